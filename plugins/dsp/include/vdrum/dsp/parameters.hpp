@@ -1,0 +1,112 @@
+#pragma once
+// Every user-facing parameter of percussion-detect, in one table. The TTL, the offline
+// tool's options, the presets and the tests are all made from it, so a range is never
+// written twice.
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace vdrum::dsp {
+
+// The drums the detector names. Order is part of the plugin's port layout: append only.
+enum class DrumClass : uint8_t {
+  Kick,
+  Snare,
+  HiHatClosed,
+  HiHatOpen,
+  HiHatPedal,
+  TomHigh,
+  TomMid,
+  TomFloor,
+  Crash,
+  Ride,
+  Count
+};
+inline constexpr int kDrumClassCount = static_cast<int>(DrumClass::Count);
+
+struct DrumClassInfo {
+  std::string_view symbol;  // "kick", used in port symbols: enable_kick, note_kick
+  std::string_view name;    // "Kick"
+  uint8_t default_note;     // General MIDI
+};
+inline constexpr std::array<DrumClassInfo, kDrumClassCount> kDrumClasses{{
+    {"kick", "Kick", 36},
+    {"snare", "Snare", 38},
+    {"hihat_closed", "Closed hi-hat", 42},
+    {"hihat_open", "Open hi-hat", 46},
+    {"hihat_pedal", "Pedal hi-hat", 44},
+    {"tom_high", "High tom", 50},
+    {"tom_mid", "Mid tom", 47},
+    {"tom_floor", "Floor tom", 43},
+    {"crash", "Crash", 49},
+    {"ride", "Ride", 51},
+}};
+
+enum class ParamKind : uint8_t { Float, Integer, Toggle, Enum };
+
+struct ParamInfo {
+  std::string_view symbol;
+  std::string_view name;
+  ParamKind kind;
+  float min, max, def;
+  std::string_view unit;  // "ms", "dB", "" ...
+  std::string_view comment;
+};
+
+// Global parameters, then per class: enable_<class>, then note_<class>.
+enum class Param : uint8_t {
+  Sensitivity,
+  Source,         // 0: drum bus, 1: full mix (stronger suppression of harmonic sound)
+  InputGainDb,
+  SilenceGateDb,
+  MinIntervalMs,
+  NoteLengthMs,
+  Channel,        // 1..16 as users count them
+  VelocityCurve,  // exponent applied to the normalised strength
+  GlobalCount
+};
+inline constexpr int kGlobalParamCount = static_cast<int>(Param::GlobalCount);
+
+inline constexpr std::array<ParamInfo, kGlobalParamCount> kGlobalParams{{
+    {"sensitivity", "Sensitivity", ParamKind::Float, 0.f, 1.f, 0.5f, "",
+     "Higher finds softer hits and risks more false notes"},
+    {"source", "Source", ParamKind::Enum, 0.f, 1.f, 0.f, "", "Drum bus, or a full mix with other instruments"},
+    {"input_gain", "Input gain", ParamKind::Float, -24.f, 24.f, 0.f, "dB", "Gain before detection"},
+    {"silence_gate", "Silence gate", ParamKind::Float, -90.f, -20.f, -60.f, "dB",
+     "Below this level nothing is detected"},
+    {"min_interval", "Minimum interval", ParamKind::Float, 5.f, 200.f, 30.f, "ms",
+     "Shortest time between two hits of the same drum"},
+    {"note_length", "Note length", ParamKind::Float, 5.f, 500.f, 50.f, "ms", "Time from note-on to note-off"},
+    {"channel", "MIDI channel", ParamKind::Integer, 1.f, 16.f, 10.f, "", "Output channel, 10 for General MIDI drums"},
+    {"velocity_curve", "Velocity curve", ParamKind::Float, 0.25f, 4.f, 1.f, "",
+     "Exponent from hit strength to velocity: below 1 louder, above 1 softer"},
+}};
+
+inline constexpr ParamInfo enable_param(int cls) {
+  return {kDrumClasses[cls].symbol, kDrumClasses[cls].name, ParamKind::Toggle, 0.f, 1.f, 1.f, "", "Detect this drum"};
+}
+inline constexpr ParamInfo note_param(int cls) {
+  return {kDrumClasses[cls].symbol, kDrumClasses[cls].name, ParamKind::Integer, 0.f, 127.f,
+          float(kDrumClasses[cls].default_note), "", "MIDI note for this drum"};
+}
+
+inline constexpr int kParamCount = kGlobalParamCount + 2 * kDrumClassCount;
+inline constexpr int enable_index(int cls) { return kGlobalParamCount + cls; }
+inline constexpr int note_index(int cls) { return kGlobalParamCount + kDrumClassCount + cls; }
+
+// Presets: values that differ from the defaults.
+struct PresetValue {
+  std::string_view symbol;
+  float value;
+};
+struct Preset {
+  std::string_view symbol;  // "drum_bus"
+  std::string_view label;   // "Drum bus"
+  std::array<PresetValue, 4> values;
+};
+inline constexpr std::array<Preset, 2> kPresets{{
+    {"drum_bus", "Drum bus", {{{"source", 0.f}, {"sensitivity", 0.5f}, {"silence_gate", -60.f}, {"min_interval", 30.f}}}},
+    {"full_mix", "Full mix", {{{"source", 1.f}, {"sensitivity", 0.45f}, {"silence_gate", -50.f}, {"min_interval", 40.f}}}},
+}};
+
+}  // namespace vdrum::dsp

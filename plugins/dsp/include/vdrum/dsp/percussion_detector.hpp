@@ -1,0 +1,52 @@
+#pragma once
+// The percussion detector: audio in, drum hits out. A plain class: the LV2 wrapper and
+// vdrum-transcribe only move data in and out of it.
+//
+// Real-time contract: init() and load_model() allocate; process(), reset() and
+// set_param() never allocate, lock, do I/O or loop without bound. process() accepts
+// any block length; hits depend only on the audio, never on how it was cut into blocks.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "vdrum/dsp/parameters.hpp"
+
+namespace vdrum::dsp {
+
+struct DrumHit {
+  uint32_t frame;     // offset within the current process() block
+  DrumClass drum;
+  uint8_t note;       // from the note_<class> parameter
+  uint8_t velocity;   // 1..127
+};
+
+class PercussionDetector {
+ public:
+  PercussionDetector();
+  ~PercussionDetector();
+  PercussionDetector(const PercussionDetector&) = delete;
+  PercussionDetector& operator=(const PercussionDetector&) = delete;
+
+  // Loads weights and templates; throws std::runtime_error with a clear message.
+  void load_model(const std::string& path);
+  // Sample rates 22050..192000. Allocates every buffer process() will use.
+  void init(double sample_rate);
+  void reset();
+
+  void set_param(int index, float value);  // index into the table of parameters.hpp; clamped
+  float param(int index) const;
+
+  // The fixed delay from a hit in the audio to its note, in frames at the init rate.
+  uint32_t latency_frames() const;
+
+  // channels: 1 or 2. Writes at most max_hits hits (frames inside [0, n)) and returns
+  // how many; hits beyond max_hits in one block are dropped and counted.
+  uint32_t process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits, uint32_t max_hits);
+  uint64_t dropped_hits() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vdrum::dsp

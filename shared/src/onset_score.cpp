@@ -1,0 +1,110 @@
+#include "vdrum/onset_score.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace vdrum {
+namespace {
+
+std::vector<double> onset_times(const std::vector<NoteEvent>& notes, std::optional<ScoreClass> cls, double merge_s) {
+  std::vector<double> t;
+  for (const NoteEvent& n : notes) {
+    const GmPercussionSound* s = gm_percussion_sound(n.note);
+    if (!s || !s->score_class) continue;
+    if (cls && *s->score_class != *cls) continue;
+    t.push_back(n.time_s);
+  }
+  std::sort(t.begin(), t.end());
+  std::vector<double> out;
+  for (double x : t)
+    if (out.empty() || x - out.back() > merge_s) out.push_back(x);
+  return out;
+}
+
+ClassScore score_times(const std::vector<double>& ref, const std::vector<double>& est, double window_s) {
+  ClassScore s;
+  s.n_ref = int(ref.size());
+  s.n_est = int(est.size());
+  for (auto [i, j] : match_onsets(ref, est, window_s)) {
+    ++s.matched;
+    s.offsets_s.push_back(est[j] - ref[i]);
+  }
+  return s;
+}
+
+}  // namespace
+
+void ClassScore::add(const ClassScore& o) {
+  matched += o.matched;
+  n_ref += o.n_ref;
+  n_est += o.n_est;
+  offsets_s.insert(offsets_s.end(), o.offsets_s.begin(), o.offsets_s.end());
+}
+
+std::vector<std::pair<int, int>> match_onsets(const std::vector<double>& ref, const std::vector<double>& est,
+                                              double window_s) {
+  // Both sorted, and each point's window is an interval: greedy matching in time order
+  // (each reference takes the earliest estimate still free within its window) is maximum.
+  std::vector<std::pair<int, int>> m;
+  size_t j = 0;
+  for (size_t i = 0; i < ref.size(); ++i) {
+    while (j < est.size() && est[j] < ref[i] - window_s) ++j;
+    if (j < est.size() && std::abs(est[j] - ref[i]) <= window_s) m.emplace_back(int(i), int(j++));
+  }
+  return m;
+}
+
+double TranscriptionScore::f3() const { return (per_class[0].f() + per_class[1].f() + per_class[2].f()) / 3.0; }
+
+double TranscriptionScore::f5() const {
+  double s = 0;
+  for (const ClassScore& c : per_class) s += c.f();
+  return s / kScoreClassCount;
+}
+
+double TranscriptionScore::median_offset_s() const {
+  std::vector<double> all;
+  for (const ClassScore& c : per_class) all.insert(all.end(), c.offsets_s.begin(), c.offsets_s.end());
+  if (all.empty()) return 0.0;
+  const size_t mid = all.size() / 2;
+  std::nth_element(all.begin(), all.begin() + long(mid), all.end());
+  double m = all[mid];
+  if (all.size() % 2 == 0) m = (m + *std::max_element(all.begin(), all.begin() + long(mid))) / 2;
+  return m;
+}
+
+void TranscriptionScore::add(const TranscriptionScore& o) {
+  for (int c = 0; c < kScoreClassCount; ++c) per_class[c].add(o.per_class[c]);
+  any.add(o.any);
+}
+
+std::string TranscriptionScore::report() const {
+  std::string out;
+  char line[160];
+  auto row = [&](const char* name, const ClassScore& c) {
+    std::snprintf(line, sizeof line, "%-4s F=%.3f P=%.3f R=%.3f ref=%d est=%d\n", name, c.f(), c.precision(),
+                  c.recall(), c.n_ref, c.n_est);
+    out += line;
+  };
+  for (int c = 0; c < kScoreClassCount; ++c)
+    row(std::string(score_class_name(ScoreClass(c))).c_str(), per_class[c]);
+  row("ANY", any);
+  std::snprintf(line, sizeof line, "F3=%.3f F5=%.3f median_offset_ms=%.2f\n", f3(), f5(), median_offset_s() * 1e3);
+  out += line;
+  return out;
+}
+
+TranscriptionScore score_transcription(const std::vector<NoteEvent>& reference, const std::vector<NoteEvent>& estimate,
+                                       const ScoreOptions& opt) {
+  TranscriptionScore s;
+  for (int c = 0; c < kScoreClassCount; ++c)
+    s.per_class[c] = score_times(onset_times(reference, ScoreClass(c), opt.merge_s),
+                                 onset_times(estimate, ScoreClass(c), opt.merge_s), opt.window_s);
+  s.any = score_times(onset_times(reference, std::nullopt, opt.merge_s), onset_times(estimate, std::nullopt, opt.merge_s),
+                      opt.window_s);
+  return s;
+}
+
+}  // namespace vdrum
