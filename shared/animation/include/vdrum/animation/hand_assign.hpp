@@ -1,0 +1,54 @@
+#pragma once
+// Which limb plays each animation event: the legs take the pedals; the hands are assigned by a
+// least-cost search over the whole song (Viterbi over hand states, as piano fingering search does).
+//
+// State after each time stamp: the drum event each hand is over, and which hand played last.
+// Costs of a move: travel distance, squared speed, playing an event with its non-preferred hand
+// (weighted by the time since the previous hand event: the longer, the more the preference counts),
+// the same hand twice in a fast run (so rolls alternate), breaking the kit's pairwise preference,
+// an arm crossing the kit does not allow, and hand positions where arms or sticks collide.
+// An arm idle for `idle_home_s` returns above its home drum.
+//
+// Impossible passages, resolved by a documented rule and reported in PlanReport:
+//  - more than two hand events at one time stamp: the two with the highest chord_priority (then
+//    velocity, then the earlier in the file) are played; the others are reported in chord_dropped;
+//  - a hand that must move faster than kMaxHandSpeed or repeat within kMinRepeat: the cheapest
+//    assignment is still played (the stroke happens, faster than human) and reported in too_fast.
+#include <cstdint>
+#include <vector>
+
+#include "vdrum/animation/events.hpp"
+#include "vdrum/animation/poses.hpp"
+
+namespace vdrum::anim {
+
+struct AssignWeights {
+  float distance_per_m = 1.0f;
+  float speed_per_m2s2 = 0.02f;
+  float max_hand_speed_m_s = 5.0f;
+  double min_repeat_s = 0.06;
+  float preference = 1.0f;
+  double preference_full_gap_s = 0.3;  // preferences count fully at this gap and beyond
+  float alternation = 2.0f;
+  double alternation_gap_s = 0.18;     // a hand repeating faster than this pays (1 - gap / this)
+  float pair = 3.0f;
+  float crossing = 4.0f;
+  float collision = 1000.0f;
+  float impossible = 1000.0f;
+  double chord_window_s = 0.008;       // events closer than this sound together
+};
+
+inline constexpr int8_t kNoLimb = -1;
+
+// The limb of each event (kNoLimb: dropped from a chord of three or more; see the report).
+std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& poses, const std::vector<AnimEvent>& events,
+                                 PlanReport& report, const AssignWeights& w = {});
+
+// The static cost of the left hand over event l and the right over event r: collisions, crossing.
+struct HandPositionTable {
+  std::array<std::array<float, kDrumEventCount>, kDrumEventCount> cost{};
+  std::array<std::array<float, kDrumEventCount>, kDrumEventCount> distance_m{};
+};
+HandPositionTable hand_position_table(const Kit& kit, const PoseSet& poses, const AssignWeights& w = {});
+
+}  // namespace vdrum::anim

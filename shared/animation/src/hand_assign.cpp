@@ -1,0 +1,238 @@
+#include "vdrum/animation/hand_assign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "vdrum/animation/collision.hpp"
+
+namespace vdrum::anim {
+namespace {
+
+constexpr int E = kDrumEventCount;
+constexpr int kLast = 3;  // last played: 0 left, 1 right, 2 both
+constexpr int kStates = E * E * kLast;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+int state_of(int l, int r, int last) { return (l * E + r) * kLast + last; }
+
+struct Option {
+  int8_t ev[2];  // event index per arm, -1 if the arm does not play
+  int8_t n;      // index of the group's events played by the left/right arm (for back-tracking)
+};
+
+struct Group {
+  double t;
+  int first, count;  // into the hand-event index list
+};
+
+LimbPose mix(const LimbPose& a, const LimbPose& b, float u) {
+  LimbPose p;
+  for (int i = 0; i < kLimbDof; ++i) p.q[i] = a.q[i] + (b.q[i] - a.q[i]) * u;
+  return p;
+}
+
+}  // namespace
+
+HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const AssignWeights& w) {
+  HandPositionTable t;
+  std::array<glm::mat4, kNodeCount> world;
+  for (int l = 0; l < E; ++l)
+    for (int r = 0; r < E; ++r) {
+      t.distance_m[l][r] = glm::length(kit.events[l].hit_world - kit.events[r].hit_world);
+      if (!ps.valid[0][l] || !ps.valid[1][r]) {
+        t.cost[l][r] = kInf;
+        continue;
+      }
+      float c = 0.0f;
+      // Both hands anywhere between UP and DOWN over their drums must keep clear.
+      float gap = 1.0f;
+      for (float ul : {0.0f, 0.5f, 1.0f})
+        for (float ur : {0.0f, 0.5f, 1.0f}) {
+          JointAngles a = ps.base;
+          set_limb(a, Limb::LeftArm, mix(ps.down[0][l], ps.up[0][l], ul));
+          set_limb(a, Limb::RightArm, mix(ps.down[1][r], ps.up[1][r], ur));
+          ps.skeleton.forward(a, world);
+          const Clearance cl = clearance(world, ps.skeleton.dims);
+          gap = std::min({gap, cl.arm_arm_m, cl.stick_stick_m});
+        }
+      if (gap < 0.01f) c += w.collision;
+      // Crossed: the left hand to the right of the right hand (the drummer's left is +X).
+      const float dx = kit.events[l].hit_world.x - kit.events[r].hit_world.x;
+      if (dx < -0.05f && !kit.crossing_allowed(static_cast<DrumEvent>(l), static_cast<DrumEvent>(r))) c += w.crossing;
+      t.cost[l][r] = c;
+    }
+  return t;
+}
+
+std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const std::vector<AnimEvent>& events,
+                                 PlanReport& report, const AssignWeights& w) {
+  std::vector<int8_t> limb(events.size(), kNoLimb);
+  std::vector<int> hand;  // indices of hand events
+  hand.reserve(events.size());
+  for (size_t i = 0; i < events.size(); ++i) {
+    const EventSpec& s = kit.event(events[i].event);
+    if (s.limbs[2] || s.limbs[3]) limb[i] = static_cast<int8_t>(s.limbs[2] ? Limb::LeftLeg : Limb::RightLeg);
+    else hand.push_back(static_cast<int>(i));
+  }
+
+  // Time stamps, keeping at most two hand events each (the documented chord rule).
+  std::vector<Group> groups;
+  std::vector<int> kept;
+  kept.reserve(hand.size());
+  for (size_t i = 0; i < hand.size();) {
+    size_t j = i + 1;
+    while (j < hand.size() && events[hand[j]].time_s - events[hand[i]].time_s < w.chord_window_s) ++j;
+    std::vector<int> g(hand.begin() + static_cast<long>(i), hand.begin() + static_cast<long>(j));
+    if (g.size() > 2) {
+      std::stable_sort(g.begin(), g.end(), [&](int a, int b) {
+        const int pa = kit.event(events[a].event).chord_priority, pb = kit.event(events[b].event).chord_priority;
+        if (pa != pb) return pa > pb;
+        return events[a].velocity > events[b].velocity;
+      });
+      for (size_t k = 2; k < g.size(); ++k)
+        report.chord_dropped.push_back({events[g[k]].time_s, events[g[k]].event,
+                                        std::to_string(g.size()) + " hand events at once; played " +
+                                            std::string(drum_event_name(events[g[0]].event)) + " and " +
+                                            std::string(drum_event_name(events[g[1]].event))});
+      g.resize(2);
+      std::sort(g.begin(), g.end());
+    }
+    groups.push_back({events[hand[i]].time_s, static_cast<int>(kept.size()), static_cast<int>(g.size())});
+    kept.insert(kept.end(), g.begin(), g.end());
+    i = j;
+  }
+  if (groups.empty()) return limb;
+
+  const HandPositionTable table = hand_position_table(kit, ps, w);
+  const int home[2] = {static_cast<int>(kit.home[0]), static_cast<int>(kit.home[1])};
+
+  // Options of a group: which arm plays which of its (one or two) events.
+  auto options = [&](const Group& g, std::array<Option, 2>& out) {
+    int n = 0;
+    const int a = static_cast<int>(events[kept[g.first]].event);
+    const EventSpec& sa = kit.events[a];
+    if (g.count == 1) {
+      if (sa.limbs[0]) out[n++] = {{static_cast<int8_t>(a), -1}, 0};
+      if (sa.limbs[1]) out[n++] = {{-1, static_cast<int8_t>(a)}, 1};
+    } else {
+      const int b = static_cast<int>(events[kept[g.first + 1]].event);
+      const EventSpec& sb = kit.events[b];
+      if (sa.limbs[0] && sb.limbs[1]) out[n++] = {{static_cast<int8_t>(a), static_cast<int8_t>(b)}, 0};
+      if (sb.limbs[0] && sa.limbs[1]) out[n++] = {{static_cast<int8_t>(b), static_cast<int8_t>(a)}, 1};
+    }
+    return n;
+  };
+
+  struct Cell {
+    float cost = kInf;
+    double t[2] = {-1e9, -1e9};
+  };
+  std::vector<Cell> cur(kStates), next(kStates);
+  std::vector<int16_t> back(groups.size() * kStates, -1);
+  std::vector<int8_t> choice(groups.size() * kStates, -1);
+  cur[state_of(home[0], home[1], 2)].cost = 0.0f;
+  double t_prev = -1e9;
+
+  auto move_cost = [&](int arm, int from, int to, double dt, bool* impossible) {
+    const float d = from == to ? 0.0f : table.distance_m[from][to];
+    const double speed = d / std::max(dt, 1e-3);
+    float c = w.distance_per_m * d + w.speed_per_m2s2 * static_cast<float>(speed * speed);
+    if (speed > w.max_hand_speed_m_s || dt < w.min_repeat_s) {
+      c += w.impossible;
+      if (impossible) *impossible = true;
+    }
+    (void)arm;
+    return c;
+  };
+
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const Group& g = groups[gi];
+    std::array<Option, 2> opts;
+    const int n_opts = options(g, opts);
+    const double gap = g.t - t_prev;
+    const float pref_scale = static_cast<float>(std::min(1.0, gap / w.preference_full_gap_s));
+    std::optional<DrumEvent> pair_left;
+    if (g.count == 2) pair_left = kit.pair_left(events[kept[g.first]].event, events[kept[g.first + 1]].event);
+    for (Cell& c : next) c.cost = kInf;
+    for (int s = 0; s < kStates; ++s) {
+      const Cell& c = cur[s];
+      if (c.cost == kInf) continue;
+      const int last = s % kLast;
+      int pos[2] = {(s / kLast) / E, (s / kLast) % E};
+      for (int arm = 0; arm < 2; ++arm)
+        if (g.t - c.t[arm] > ps.data.timing.idle_home_s) pos[arm] = home[arm];
+      for (int o = 0; o < n_opts; ++o) {
+        const Option& op = opts[o];
+        float cost = c.cost;
+        int np[2] = {pos[0], pos[1]};
+        for (int arm = 0; arm < 2; ++arm) {
+          if (op.ev[arm] < 0) continue;
+          const int e = op.ev[arm];
+          np[arm] = e;
+          cost += move_cost(arm, pos[arm], e, g.t - c.t[arm], nullptr);
+          const EventSpec& spec = kit.events[e];
+          if (static_cast<int>(spec.preferred) != arm && !pair_left)
+            cost += w.preference * spec.preference_weight * pref_scale;
+          if (g.count == 1 && last == arm && gap < w.alternation_gap_s)
+            cost += w.alternation * static_cast<float>(1.0 - gap / w.alternation_gap_s);
+        }
+        if (pair_left && static_cast<int>(*pair_left) != op.ev[0]) cost += w.pair;
+        cost += table.cost[np[0]][np[1]];
+        const int nlast = g.count == 2 ? 2 : (op.ev[0] >= 0 ? 0 : 1);
+        const int ns = state_of(np[0], np[1], nlast);
+        if (cost < next[ns].cost) {
+          next[ns].cost = cost;
+          next[ns].t[0] = op.ev[0] >= 0 ? g.t : c.t[0];
+          next[ns].t[1] = op.ev[1] >= 0 ? g.t : c.t[1];
+          back[gi * kStates + ns] = static_cast<int16_t>(s);
+          choice[gi * kStates + ns] = static_cast<int8_t>(o);
+        }
+      }
+    }
+    std::swap(cur, next);
+    t_prev = g.t;
+  }
+
+  int best = 0;
+  for (int s = 1; s < kStates; ++s)
+    if (cur[s].cost < cur[best].cost) best = s;
+  std::vector<int8_t> picked(groups.size());
+  for (size_t gi = groups.size(); gi-- > 0;) {
+    picked[gi] = choice[gi * kStates + best];
+    best = back[gi * kStates + best];
+  }
+
+  // Apply, and report the moves no human could make.
+  double last_t[2] = {-1e9, -1e9};
+  int pos[2] = {home[0], home[1]};
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const Group& g = groups[gi];
+    std::array<Option, 2> opts;
+    options(g, opts);
+    const Option& op = opts[static_cast<size_t>(picked[gi])];
+    for (int arm = 0; arm < 2; ++arm) {
+      if (op.ev[arm] < 0) continue;
+      if (g.t - last_t[arm] > ps.data.timing.idle_home_s) pos[arm] = home[arm];
+      bool impossible = false;
+      move_cost(arm, pos[arm], op.ev[arm], g.t - last_t[arm], &impossible);
+      // The event this arm plays: in a pair, the matching one of the two.
+      int k = g.first;
+      if (g.count == 2 && static_cast<int>(events[kept[k]].event) != op.ev[arm]) ++k;
+      if (g.count == 2 && events[kept[g.first]].event == events[kept[g.first + 1]].event) k = g.first + arm;
+      limb[static_cast<size_t>(kept[k])] = static_cast<int8_t>(arm);
+      if (impossible) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s moves %.2f m in %.0f ms", arm ? "right hand" : "left hand",
+                      pos[arm] == op.ev[arm] ? 0.0 : table.distance_m[pos[arm]][op.ev[arm]], (g.t - last_t[arm]) * 1000.0);
+        report.too_fast.push_back({g.t, static_cast<DrumEvent>(op.ev[arm]), buf});
+      }
+      pos[arm] = op.ev[arm];
+      last_t[arm] = g.t;
+    }
+  }
+  return limb;
+}
+
+}  // namespace vdrum::anim

@@ -1,0 +1,179 @@
+// Key frames of every limb: strokes of three key frames, merged where they overlap, with early
+// moves between drums; the hi-hat foot follows open and closed hits and pedal strokes.
+#include <algorithm>
+#include <cmath>
+
+#include "vdrum/animation/animation.hpp"
+
+namespace vdrum::anim {
+namespace {
+
+LimbPose lerp(const LimbPose& a, const LimbPose& b, float u) {
+  LimbPose p;
+  for (int i = 0; i < kLimbDof; ++i) p.q[i] = a.q[i] + (b.q[i] - a.q[i]) * u;
+  p.lift = a.lift + (b.lift - a.lift) * u;
+  return p;
+}
+
+// DOWN + s * (UP - DOWN), per joint (and the lift).
+LimbPose toward_up(const LimbPose& down, const LimbPose& up, float s) { return lerp(down, up, s); }
+
+struct Stroke {
+  double t;
+  DrumEvent event;
+  float vel;  // stroke height factor
+};
+
+constexpr double kMinKeyGap_s = 1e-4;
+
+void push(std::vector<KeyFrame>& k, double t, const LimbPose& p, KeyKind kind) {
+  if (!k.empty() && t < k.back().time_s + kMinKeyGap_s) {
+    if (kind != KeyKind::Contact) return;  // contacts are never moved or dropped
+    while (!k.empty() && k.back().kind != KeyKind::Contact && t < k.back().time_s + kMinKeyGap_s) k.pop_back();
+    if (!k.empty() && t < k.back().time_s + kMinKeyGap_s) t = k.back().time_s + kMinKeyGap_s;
+  }
+  k.push_back({t, p, kind});
+}
+
+}  // namespace
+
+struct MotionBuilder {
+  static std::vector<KeyFrame> stroke_track(const Animation& a, Limb limb, const std::vector<Stroke>& strokes,
+                                            const LimbPose& rest) {
+    const PoseSet& ps = a.poses_;
+    const StrokeTiming& tm = ps.data.timing;
+    const size_t li = static_cast<size_t>(limb);
+    std::vector<KeyFrame> k;
+    k.reserve(strokes.size() * 3 + 4);
+    const double t0 = strokes.empty() ? 0.0 : std::min(0.0, strokes.front().t - tm.before_s - tm.travel_max_s - 0.1);
+    k.push_back({t0, rest, KeyKind::After});
+    const Stroke* prev = nullptr;
+    for (const Stroke& s : strokes) {
+      const size_t e = static_cast<size_t>(s.event);
+      const LimbPose& D = ps.down[li][e];
+      const LimbPose& U = ps.up[li][e];
+      const float el = a.kit_.events[e].elasticity;
+      const LimbPose before = toward_up(D, U, s.vel), after = toward_up(D, U, s.vel * el);
+      const double tb = s.t - tm.before_s;
+      if (prev && tb <= prev->t + tm.after_s) {
+        // Overlap: the previous `after` and this `before` become one key frame between the contacts.
+        const KeyFrame prev_after = k.back();
+        if (prev_after.kind == KeyKind::After) k.pop_back();
+        const double gap = s.t - prev->t;
+        const double frac = tm.after_s / (tm.after_s + tm.before_s);
+        const LimbPose& prevD = ps.down[li][static_cast<size_t>(prev->event)];
+        const LimbPose contact_mid = lerp(prevD, D, 0.5f);
+        const LimbPose avg = lerp(prev_after.pose, before, 0.5f);
+        const float scale = static_cast<float>(std::clamp(gap / (tm.before_s + tm.after_s), 0.35, 1.0));
+        push(k, prev->t + gap * frac, lerp(contact_mid, avg, scale), KeyKind::After);
+      } else {
+        const double free_from = prev ? prev->t + tm.after_s : t0;
+        const bool idle = !prev || s.t - prev->t > tm.idle_home_s;
+        if (idle && prev) {
+          const double home_at = free_from + tm.travel_max_s, leave_at = tb - tm.travel_max_s;
+          if (leave_at > home_at) {
+            push(k, home_at, rest, KeyKind::After);
+            push(k, leave_at, rest, KeyKind::After);
+          }
+        } else if (!idle) {
+          // Leave early: arrive above the next drum as soon as a move allows, then wait there.
+          const double arrive = std::min(free_from + tm.travel_max_s, tb);
+          if (arrive < tb - 1e-3) push(k, arrive, before, KeyKind::Before);
+        } else {
+          const double leave_at = tb - tm.travel_max_s;
+          if (leave_at > k.back().time_s + 1e-3) push(k, leave_at, rest, KeyKind::After);
+        }
+        push(k, tb, before, KeyKind::Before);
+      }
+      push(k, s.t, D, KeyKind::Contact);
+      push(k, s.t + tm.after_s, after, KeyKind::After);
+      prev = &s;
+    }
+    if (prev) push(k, prev->t + tm.after_s + tm.travel_max_s, rest, KeyKind::After);
+    return k;
+  }
+
+  // The hi-hat foot: lift 1 = open. Open hits need it open, closed hits closed, pedal strokes press it.
+  static std::vector<KeyFrame> hihat_track(const Animation& a, Limb leg, const std::vector<AnimEvent>& events,
+                                           const std::vector<PlannedHit>& hits) {
+    const PoseSet& ps = a.poses_;
+    const StrokeTiming& tm = ps.data.timing;
+    const size_t li = static_cast<size_t>(leg);
+    const size_t pe = static_cast<size_t>(DrumEvent::HiHatPedal);
+    const LimbPose& D = ps.down[li][pe];
+    const LimbPose& U = ps.up[li][pe];
+    struct Req {
+      double t;
+      float lift;
+      bool hard;
+    };
+    std::vector<Req> req;
+    for (size_t i = 0; i < events.size(); ++i) {
+      const AnimEvent& ev = events[i];
+      if (ev.event == DrumEvent::HiHatPedal) {
+        const float v = ps.data.timing.min_lift + (1.0f - ps.data.timing.min_lift) * ev.velocity;
+        const float el = a.kit_.event(DrumEvent::HiHatPedal).elasticity;
+        req.push_back({ev.time_s - tm.before_s, v, false});
+        req.push_back({ev.time_s, 0.0f, true});
+        req.push_back({ev.time_s + tm.after_s, v * el, false});
+      } else if (hits[i].limb != kNoLimb && (ev.event == DrumEvent::HiHatOpen || ev.event == DrumEvent::HiHatClosed)) {
+        req.push_back({ev.time_s, ev.event == DrumEvent::HiHatOpen ? 1.0f : 0.0f, true});
+      }
+    }
+    std::stable_sort(req.begin(), req.end(), [](const Req& x, const Req& y) { return x.t < y.t; });
+    // Soft keys give way to hard ones nearby.
+    std::vector<Req> r;
+    for (size_t i = 0; i < req.size(); ++i) {
+      if (!req[i].hard) {
+        bool clash = false;
+        for (size_t j = i; j-- > 0 && req[i].t - req[j].t < 0.03;) clash |= req[j].hard;
+        for (size_t j = i + 1; j < req.size() && req[j].t - req[i].t < 0.03; ++j) clash |= req[j].hard;
+        if (clash) continue;
+      }
+      r.push_back(req[i]);
+    }
+    std::vector<KeyFrame> k;
+    k.reserve(r.size() * 2 + 2);
+    auto pose = [&](float lift) { return toward_up(D, U, lift); };
+    const double t0 = r.empty() ? 0.0 : std::min(0.0, r.front().t - 1.0);
+    k.push_back({t0, ps.rest[li], KeyKind::After});
+    constexpr double kChange_s = 0.08;  // the foot opens or closes the hi-hat in this time
+    for (const Req& q : r) {
+      const KeyFrame& last = k.back();
+      if (std::abs(last.pose.lift - q.lift) > 1e-3f && q.t - kChange_s > last.time_s + 1e-3)
+        push(k, q.t - kChange_s, last.pose, KeyKind::After);
+      push(k, q.t, pose(q.lift), q.hard && q.lift == 0.0f ? KeyKind::Contact : KeyKind::After);
+    }
+    return k;
+  }
+};
+
+Animation Animation::plan(const Kit& kit, const PoseSet& poses, const std::vector<NoteEvent>& notes,
+                          const AssignWeights& weights) {
+  Animation a;
+  a.kit_ = kit;
+  a.poses_ = poses;
+  const std::vector<AnimEvent> events = make_events(kit, notes, a.report_);
+  const std::vector<int8_t> limbs = assign_limbs(kit, poses, events, a.report_, weights);
+  a.hits_.reserve(events.size());
+  const float min_lift = poses.data.timing.min_lift;
+  std::array<std::vector<Stroke>, kLimbCount> strokes;
+  for (size_t i = 0; i < events.size(); ++i) {
+    const AnimEvent& ev = events[i];
+    a.hits_.push_back({ev.time_s, ev.event, limbs[i], ev.velocity});
+    if (limbs[i] == kNoLimb) continue;
+    a.piece_hits_[static_cast<size_t>(kit.event(ev.event).piece)].push_back({ev.time_s, ev.velocity});
+    if (ev.event == DrumEvent::HiHatPedal) continue;
+    strokes[static_cast<size_t>(limbs[i])].push_back({ev.time_s, ev.event, min_lift + (1.0f - min_lift) * ev.velocity});
+  }
+  const Limb hihat_leg = kit.event(DrumEvent::HiHatPedal).limbs[2] ? Limb::LeftLeg : Limb::RightLeg;
+  for (int l = 0; l < kLimbCount; ++l) {
+    const Limb limb = static_cast<Limb>(l);
+    a.tracks_[l] = limb == hihat_leg ? MotionBuilder::hihat_track(a, limb, events, a.hits_)
+                                     : MotionBuilder::stroke_track(a, limb, strokes[l], poses.rest[l]);
+    a.duration_s_ = std::max(a.duration_s_, a.tracks_[l].back().time_s);
+  }
+  return a;
+}
+
+}  // namespace vdrum::anim
