@@ -50,6 +50,7 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
       float gap = 1.0f;
       for (float ul : {0.0f, 0.5f, 1.0f})
         for (float ur : {0.0f, 0.5f, 1.0f}) {
+          if (l == r && ul == 0.0f && ur == 0.0f) continue;  // one event never has both hands down at once
           JointAngles a = ps.base;
           set_limb(a, Limb::LeftArm, mix(ps.down[0][l], ps.up[0][l], ul));
           set_limb(a, Limb::RightArm, mix(ps.down[1][r], ps.up[1][r], ur));
@@ -63,11 +64,38 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
       if (dx < -0.05f && !kit.crossing_allowed(static_cast<DrumEvent>(l), static_cast<DrumEvent>(r))) c += w.crossing;
       t.cost[l][r] = c;
     }
+  // Moves of one arm (through the after_before script) past the other arm hovering over its drum.
+  const auto& sc = ps.data.arm_scripts[static_cast<size_t>(Segment::AfterBefore)];
+  for (int arm = 0; arm < 2; ++arm) {
+    const int other = 1 - arm;
+    for (int a = 0; a < E; ++a)
+      for (int b = 0; b < E; ++b) {
+        if (!ps.valid[arm][a] || !ps.valid[arm][b] || a == b) continue;
+        for (int c = 0; c < E; ++c) {
+          if (!ps.valid[other][c]) continue;
+          float gap = 1.0f;
+          for (float u : {0.2f, 0.4f, 0.6f, 0.8f})
+            for (float uo : {0.5f, 1.0f}) {
+              LimbPose p;
+              const LimbPose &pa = ps.up[arm][a], &pb = ps.up[arm][b];
+              constexpr int dof_joint[kLimbDof] = {0, 0, 0, 1, 1, 2, 2};
+              for (int i = 0; i < kLimbDof; ++i) p.q[i] = pa.q[i] + (pb.q[i] - pa.q[i]) * sc[dof_joint[i]](u);
+              JointAngles ang = ps.base;
+              set_limb(ang, static_cast<Limb>(arm), p);
+              set_limb(ang, static_cast<Limb>(other), mix(ps.down[other][c], ps.up[other][c], uo));
+              ps.skeleton.forward(ang, world);
+              const Clearance cl = clearance(world, ps.skeleton.dims);
+              gap = std::min({gap, cl.arm_arm_m, cl.stick_stick_m});
+            }
+          t.move_collides[arm][a][b][c] = gap < 0.01f;
+        }
+      }
+  }
   return t;
 }
 
-std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const std::vector<AnimEvent>& events,
-                                 PlanReport& report, const AssignWeights& w) {
+std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPositionTable& table,
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w) {
   std::vector<int8_t> limb(events.size(), kNoLimb);
   std::vector<int> hand;  // indices of hand events
   hand.reserve(events.size());
@@ -85,18 +113,25 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const std::v
     size_t j = i + 1;
     while (j < hand.size() && events[hand[j]].time_s - events[hand[i]].time_s < w.chord_window_s) ++j;
     std::vector<int> g(hand.begin() + static_cast<long>(i), hand.begin() + static_cast<long>(j));
-    if (g.size() > 2) {
+    auto piece = [&](int k) { return kit.event(events[k].event).piece; };
+    if (g.size() > 2 || (g.size() == 2 && piece(g[0]) == piece(g[1]))) {
+      // The chord rule: the highest chord_priority (then velocity, then file order) is played, and
+      // with it the highest-ranked event on another piece; one piece is struck by one stick.
       std::stable_sort(g.begin(), g.end(), [&](int a, int b) {
         const int pa = kit.event(events[a].event).chord_priority, pb = kit.event(events[b].event).chord_priority;
         if (pa != pb) return pa > pb;
         return events[a].velocity > events[b].velocity;
       });
-      for (size_t k = 2; k < g.size(); ++k)
-        report.chord_dropped.push_back({events[g[k]].time_s, events[g[k]].event,
-                                        std::to_string(g.size()) + " hand events at once; played " +
-                                            std::string(drum_event_name(events[g[0]].event)) + " and " +
-                                            std::string(drum_event_name(events[g[1]].event))});
-      g.resize(2);
+      std::vector<int> play{g[0]};
+      for (size_t k = 1; k < g.size() && play.size() < 2; ++k)
+        if (piece(g[k]) != piece(g[0])) play.push_back(g[k]);
+      std::string played = std::string(drum_event_name(events[play[0]].event));
+      if (play.size() > 1) played += " and " + std::string(drum_event_name(events[play[1]].event));
+      for (int k : g)
+        if (std::find(play.begin(), play.end(), k) == play.end())
+          report.chord_dropped.push_back({events[k].time_s, events[k].event,
+                                          std::to_string(g.size()) + " hand events at once; played " + played});
+      g = play;
       std::sort(g.begin(), g.end());
     }
     groups.push_back({events[hand[i]].time_s, static_cast<int>(kept.size()), static_cast<int>(g.size())});
@@ -105,7 +140,6 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const std::v
   }
   if (groups.empty()) return limb;
 
-  const HandPositionTable table = hand_position_table(kit, ps, w);
   const int home[2] = {static_cast<int>(kit.home[0]), static_cast<int>(kit.home[1])};
 
   // Options of a group: which arm plays which of its (one or two) events.
@@ -172,6 +206,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const std::v
           const int e = op.ev[arm];
           np[arm] = e;
           cost += move_cost(arm, pos[arm], e, g.t - c.t[arm], nullptr);
+          if (table.move_collides[arm][pos[arm]][e][pos[1 - arm]]) cost += w.collision;
           const EventSpec& spec = kit.events[e];
           if (static_cast<int>(spec.preferred) != arm && !pair_left)
             cost += w.preference * spec.preference_weight * pref_scale;

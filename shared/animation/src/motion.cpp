@@ -65,7 +65,11 @@ struct MotionBuilder {
         const LimbPose contact_mid = lerp(prevD, D, 0.5f);
         const LimbPose avg = lerp(prev_after.pose, before, 0.5f);
         const float scale = static_cast<float>(std::clamp(gap / (tm.before_s + tm.after_s), 0.35, 1.0));
-        push(k, prev->t + gap * frac, lerp(contact_mid, avg, scale), KeyKind::After);
+        const bool same_piece = a.kit_.event(prev->event).piece == a.kit_.event(s.event).piece;
+        // Between two drums the stick travels high (the UP poses), clear of the other hand.
+        const LimbPose merged = same_piece ? lerp(contact_mid, avg, scale)
+                                           : lerp(ps.up[li][static_cast<size_t>(prev->event)], U, 0.5f);
+        push(k, prev->t + gap * frac, merged, KeyKind::After);
       } else {
         const double free_from = prev ? prev->t + tm.after_s : t0;
         const bool idle = !prev || s.t - prev->t > tm.idle_home_s;
@@ -78,11 +82,16 @@ struct MotionBuilder {
         } else if (!idle) {
           // Leave early: arrive above the next drum as soon as a move allows, then wait there.
           const double arrive = std::min(free_from + tm.travel_max_s, tb);
+          const size_t pe = static_cast<size_t>(prev->event);
+          if (a.kit_.events[pe].piece != a.kit_.event(s.event).piece && arrive - free_from > 0.04)
+            push(k, 0.5 * (free_from + arrive), lerp(ps.up[li][pe], U, 0.5f), KeyKind::After);
           if (arrive < tb - 1e-3) push(k, arrive, before, KeyKind::Before);
         } else {
           const double leave_at = tb - tm.travel_max_s;
           if (leave_at > k.back().time_s + 1e-3) push(k, leave_at, rest, KeyKind::After);
         }
+        if (idle && tb - k.back().time_s > 0.04)
+          push(k, 0.5 * (k.back().time_s + tb), lerp(rest, U, 0.5f), KeyKind::After);
         push(k, tb, before, KeyKind::Before);
       }
       push(k, s.t, D, KeyKind::Contact);
@@ -148,13 +157,25 @@ struct MotionBuilder {
   }
 };
 
-Animation Animation::plan(const Kit& kit, const PoseSet& poses, const std::vector<NoteEvent>& notes,
-                          const AssignWeights& weights) {
+Drummer make_drummer(const Kit& kit, const PoseData& poses, const AssignWeights& weights) {
+  Drummer d{kit, solve_poses(kit, poses), weights, {}};
+  d.hands = hand_position_table(d.kit, d.poses, weights);
+  return d;
+}
+
+Drummer load_drummer(const std::string& kit_path, const std::string& poses_path) {
+  return make_drummer(load_kit(kit_path.empty() ? default_kit_path() : kit_path),
+                      load_poses(poses_path.empty() ? default_poses_path() : poses_path));
+}
+
+Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes) {
   Animation a;
-  a.kit_ = kit;
-  a.poses_ = poses;
+  a.kit_ = d.kit;
+  a.poses_ = d.poses;
+  const Kit& kit = d.kit;
+  const PoseSet& poses = d.poses;
   const std::vector<AnimEvent> events = make_events(kit, notes, a.report_);
-  const std::vector<int8_t> limbs = assign_limbs(kit, poses, events, a.report_, weights);
+  const std::vector<int8_t> limbs = assign_limbs(kit, poses, d.hands, events, a.report_, d.weights);
   a.hits_.reserve(events.size());
   const float min_lift = poses.data.timing.min_lift;
   std::array<std::vector<Stroke>, kLimbCount> strokes;

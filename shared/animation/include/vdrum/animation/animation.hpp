@@ -1,8 +1,8 @@
 #pragma once
 // The planned performance of a song: plan once, then sample at any time t.
 //
-//   Kit kit = load_kit(path);                  PoseSet poses = solve_poses(kit, load_poses(path2));
-//   Animation anim = Animation::plan(kit, poses, song.notes);
+//   Drummer drummer = load_drummer(kit_path, poses_path);   // once: parses, solves IK, builds tables
+//   Animation anim = Animation::plan(drummer, song.notes);  // per song: well under 100 ms
 //   Frame f;  anim.sample(t, f);               // per rendered frame: no allocation, O(log n)
 //
 // A Frame holds world transforms (column-major glm::mat4, meters, +Y up, the drummer faces +Z)
@@ -54,10 +54,20 @@ struct Frame {
   std::array<PieceState, kKitPieceCount> pieces{};
 };
 
+// A kit, its solved poses and the hand-position tables: loaded once, plans any number of songs.
+struct Drummer {
+  Kit kit;
+  PoseSet poses;
+  AssignWeights weights;
+  HandPositionTable hands;
+};
+Drummer make_drummer(const Kit& kit, const PoseData& poses, const AssignWeights& weights = {});
+// Empty paths: the shipped defaults. Throws DataError with a one-line message.
+Drummer load_drummer(const std::string& kit_path = {}, const std::string& poses_path = {});
+
 class Animation {
  public:
-  static Animation plan(const Kit& kit, const PoseSet& poses, const std::vector<NoteEvent>& notes,
-                        const AssignWeights& weights = {});
+  static Animation plan(const Drummer& drummer, const std::vector<NoteEvent>& notes);
 
   // Everything at time t (seconds; clamped to the song). Allocation-free.
   void sample(double t, Frame& out) const;

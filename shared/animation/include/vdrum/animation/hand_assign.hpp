@@ -32,7 +32,7 @@ struct AssignWeights {
   float alternation = 2.0f;
   double alternation_gap_s = 0.18;     // a hand repeating faster than this pays (1 - gap / this)
   float pair = 3.0f;
-  float crossing = 4.0f;
+  float crossing = 20.0f;
   float collision = 1000.0f;
   float impossible = 1000.0f;
   double chord_window_s = 0.008;       // events closer than this sound together
@@ -40,14 +40,20 @@ struct AssignWeights {
 
 inline constexpr int8_t kNoLimb = -1;
 
+struct HandPositionTable;
 // The limb of each event (kNoLimb: dropped from a chord of three or more; see the report).
-std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& poses, const std::vector<AnimEvent>& events,
-                                 PlanReport& report, const AssignWeights& w = {});
+std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& poses, const HandPositionTable& table,
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w = {});
 
-// The static cost of the left hand over event l and the right over event r: collisions, crossing.
+// What hand positions cost, from the solved poses (computed once per kit and pose set).
 struct HandPositionTable {
+  // The left hand over event l and the right over event r: collisions, crossing.
   std::array<std::array<float, kDrumEventCount>, kDrumEventCount> cost{};
   std::array<std::array<float, kDrumEventCount>, kDrumEventCount> distance_m{};
+  // One arm moving from event a to event b while the other stays over event c collides:
+  // move_collides[arm][a][b][c].
+  std::array<std::array<std::array<std::array<bool, kDrumEventCount>, kDrumEventCount>, kDrumEventCount>, 2>
+      move_collides{};
 };
 HandPositionTable hand_position_table(const Kit& kit, const PoseSet& poses, const AssignWeights& w = {});
 
