@@ -14,9 +14,9 @@ add_library(vdrum_animation STATIC
   src/hand_assign.cpp
   src/motion.cpp
   src/animation.cpp
-#  src/gltf_export.cpp
-#  src/bvh_export.cpp
-#  src/mesh.cpp
+  src/gltf_export.cpp
+  src/bvh_export.cpp
+  src/mesh.cpp
 )
 add_library(vdrum::animation ALIAS vdrum_animation)
 target_include_directories(vdrum_animation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

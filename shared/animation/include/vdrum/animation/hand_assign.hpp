@@ -35,7 +35,7 @@ struct AssignWeights {
   float crossing = 20.0f;
   float collision = 1000.0f;
   float impossible = 1000.0f;
-  double chord_window_s = 0.008;       // events closer than this sound together
+  double chord_window_s = 0.02;        // events closer than this sound together (flams included)
 };
 
 inline constexpr int8_t kNoLimb = -1;

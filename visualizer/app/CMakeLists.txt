@@ -1,0 +1,9 @@
+# vdrum-visualizer: one executable, one file per subcommand (see commands.hpp).
+find_package(CLI11 REQUIRED)
+add_executable(vdrum-visualizer
+  main.cpp
+  export_command.cpp
+)
+target_link_libraries(vdrum-visualizer PRIVATE vdrum::core vdrum::animation CLI11::CLI11)
+vdrum_warnings(vdrum-visualizer)
+install(TARGETS vdrum-visualizer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
