@@ -1,0 +1,56 @@
+# Tests of vdrum::animation and the vdrum-visualizer export subcommand.
+find_package(TinyGLTF REQUIRED)
+set(VDRUM_OPENMSX_DIR "/usr/share/games/openttd/baseset/openmsx" CACHE PATH
+    "Debian openttd-openmsx MIDI songs, used by the animation tests (skipped when absent)")
+
+vdrum_add_test(test_animation
+  SOURCES test_kit_files.cpp test_planning.cpp test_songs.cpp test_export.cpp
+  LIBS vdrum::animation TinyGLTF::TinyGLTF
+  DEFINITIONS VDRUM_OPENMSX_DIR="${VDRUM_OPENMSX_DIR}"
+  LABELS animation)
+
+# The command line: a real export, and bad input answered with one line and a non-zero exit.
+set(song "${VDRUM_OPENMSX_DIR}/tttheme2.mid")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/export")
+file(MAKE_DIRECTORY ${out})
+add_test(NAME animation.cli.export_glb COMMAND vdrum-visualizer export ${song} -o ${out}/song.glb -q)
+add_test(NAME animation.cli.export_bvh COMMAND vdrum-visualizer export ${song} -o ${out}/song.bvh -q)
+add_test(NAME animation.cli.export_left_handed
+         COMMAND vdrum-visualizer export ${song} -o ${out}/left.glb --kit ${PROJECT_SOURCE_DIR}/data/kits/left_handed.toml -q)
+add_test(NAME animation.cli.bad_midi COMMAND vdrum-visualizer export ${PROJECT_SOURCE_DIR}/data/kits/default.toml -o ${out}/x.glb)
+set_tests_properties(animation.cli.bad_midi PROPERTIES WILL_FAIL TRUE)
+add_test(NAME animation.cli.bad_extension COMMAND vdrum-visualizer export ${song} -o ${out}/x.obj)
+set_tests_properties(animation.cli.bad_extension PROPERTIES WILL_FAIL TRUE)
+add_test(NAME animation.cli.bad_kit COMMAND vdrum-visualizer export ${song} -o ${out}/x.glb --kit ${song})
+set_tests_properties(animation.cli.bad_kit PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(animation.cli.export_glb animation.cli.export_bvh animation.cli.export_left_handed
+  PROPERTIES LABELS animation FIXTURES_SETUP animation_glb)
+
+# The Khronos glTF validator (npm: gltf-validator) on the exported files. CI installs it with
+#   npm install --no-save --prefix <repo> gltf-validator
+# (or point VDRUM_NODE_MODULES at any node_modules holding it).
+set(VDRUM_NODE_MODULES "${PROJECT_SOURCE_DIR}/node_modules" CACHE PATH "node_modules directory with gltf-validator")
+find_program(VDRUM_NODE node nodejs)
+foreach(f song.glb left.glb)
+  if(VDRUM_NODE)
+    add_test(NAME animation.gltf_validator.${f} COMMAND ${VDRUM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js ${out}/${f})
+    set_tests_properties(animation.gltf_validator.${f} PROPERTIES ENVIRONMENT "NODE_PATH=${VDRUM_NODE_MODULES}"
+      SKIP_RETURN_CODE 77 FIXTURES_REQUIRED animation_glb LABELS animation)
+  else()
+    add_test(NAME animation.gltf_validator.${f} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: node not found")
+    set_tests_properties(animation.gltf_validator.${f} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" LABELS animation)
+  endif()
+endforeach()
+
+# libFuzzer entry for the kit and pose parsers (built with -DVDRUM_FUZZ=ON and clang).
+if(VDRUM_FUZZ)
+  add_executable(fuzz_kit fuzz_kit.cpp)
+  target_link_libraries(fuzz_kit PRIVATE vdrum::animation)
+  target_compile_options(fuzz_kit PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_kit PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
+
+# Planning time: a benchmark target, not a test (run build/bin/animation_plan_bench).
+add_executable(animation_plan_bench ${PROJECT_SOURCE_DIR}/bench/animation_plan_bench.cpp)
+target_link_libraries(animation_plan_bench PRIVATE vdrum::animation)
+vdrum_warnings(animation_plan_bench)

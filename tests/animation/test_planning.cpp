@@ -1,0 +1,269 @@
+// Planning rules on small, exact inputs: doubles, the chord rule, alternation, preferences,
+// impossible passages, the hi-hat, mirroring, and an allocation-free sampler.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "anim_test_util.hpp"
+#include "vdrum/animation/collision.hpp"
+
+using namespace vdrum;
+using namespace vdrum::anim;
+using test::note;
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+float tip_distance(const Animation& a, const PlannedHit& h) {
+  Frame f;
+  a.sample(h.time_s, f);
+  return glm::length(f.stick_tip[static_cast<size_t>(h.limb)] - a.strike_point(static_cast<Limb>(h.limb), h.event));
+}
+
+}  // namespace
+
+TEST_CASE("double events are merged, other channels and unplayable notes counted") {
+  std::vector<NoteEvent> n{note(1.0, DrumEvent::Snare, 90), note(1.002, DrumEvent::Snare, 110), note(2.0, DrumEvent::Snare)};
+  NoteEvent piano = note(1.5, DrumEvent::Snare);
+  piano.channel = 0;
+  NoteEvent whistle = note(1.7, DrumEvent::Snare);
+  whistle.note = 71;  // Short Whistle: no piece plays it
+  n.push_back(piano);
+  n.push_back(whistle);
+  const Animation a = Animation::plan(test::drummer(), n);
+  REQUIRE(a.hits().size() == 2);
+  CHECK(a.hits()[0].velocity == Approx(110 / 127.0));
+  CHECK(a.report().duplicates_removed == 1);
+  CHECK(a.report().notes_other_channels == 1);
+  CHECK(a.report().notes_unplayable == 1);
+  CHECK(a.report().lines().size() == 3);
+}
+
+TEST_CASE("three hand events at once: two are played, the third is reported") {
+  std::vector<NoteEvent> n{note(1.0, DrumEvent::HiHatClosed), note(1.0, DrumEvent::Snare), note(1.0, DrumEvent::Crash),
+                           note(1.0, DrumEvent::Bass)};
+  const Animation a = Animation::plan(test::drummer(), n);
+  int hands = 0;
+  for (const PlannedHit& h : a.hits()) {
+    INFO(drum_event_name(h.event));
+    if (h.event == DrumEvent::HiHatClosed) {
+      CHECK(h.limb == kNoLimb);
+      continue;
+    }
+    if (h.event == DrumEvent::Bass) {
+      CHECK(h.limb == static_cast<int8_t>(Limb::RightLeg));
+      continue;
+    }
+    ++hands;
+    REQUIRE(is_arm(static_cast<Limb>(h.limb)));
+    CHECK(tip_distance(a, h) < 0.01f);
+  }
+  CHECK(hands == 2);
+  // The two hands took different events.
+  CHECK(a.hits()[1].limb != a.hits()[2].limb);
+  REQUIRE(a.report().chord_dropped.size() == 1);
+  CHECK(a.report().chord_dropped[0].event == DrumEvent::HiHatClosed);
+  CHECK(a.report().chord_dropped[0].time_s == Approx(1.0));
+}
+
+TEST_CASE("two events on one drum at once are one stroke, reported") {
+  const Animation a = Animation::plan(test::drummer(), {note(1.0, DrumEvent::Snare), note(1.0, DrumEvent::SnareRimShot)});
+  int played = 0;
+  for (const PlannedHit& h : a.hits()) played += h.limb != kNoLimb;
+  CHECK(played == 1);
+  CHECK(a.report().chord_dropped.size() == 1);
+}
+
+TEST_CASE("fast rolls alternate hands; slow notes go to the preferred hand") {
+  std::vector<NoteEvent> roll;
+  for (int i = 0; i < 32; ++i) roll.push_back(note(1.0 + i * 0.07, DrumEvent::Snare));
+  const Animation fast = Animation::plan(test::drummer(), roll);
+  for (size_t i = 1; i < fast.hits().size(); ++i) {
+    INFO(i);
+    CHECK(fast.hits()[i].limb != fast.hits()[i - 1].limb);
+  }
+  std::vector<NoteEvent> slow;
+  for (int i = 0; i < 8; ++i) slow.push_back(note(1.0 + i * 1.0, DrumEvent::Snare));
+  const Animation s = Animation::plan(test::drummer(), slow);
+  for (const PlannedHit& h : s.hits()) CHECK(h.limb == static_cast<int8_t>(Limb::LeftArm));
+  // A fast roll around the toms alternates too, and every stroke lands.
+  std::vector<NoteEvent> fill;
+  const DrumEvent toms[4] = {DrumEvent::TomHigh, DrumEvent::TomMid, DrumEvent::TomFloor, DrumEvent::TomFloor};
+  for (int i = 0; i < 16; ++i) fill.push_back(note(1.0 + i * 0.09, toms[i / 4]));
+  const Animation f = Animation::plan(test::drummer(), fill);
+  int changes = 0;
+  for (size_t i = 1; i < f.hits().size(); ++i) changes += f.hits()[i].limb != f.hits()[i - 1].limb;
+  CHECK(changes >= 13);
+  for (const PlannedHit& h : f.hits()) CHECK(tip_distance(f, h) < 0.01f);
+  CHECK(f.report().too_fast.empty());
+}
+
+TEST_CASE("pairwise preference: hi-hat with snare is right hand hi-hat, left hand snare (crossed)") {
+  // Where hi-hat and snare sound together the kit's pair rule decides; alone, the preferred hand
+  // plays most of them.
+  auto check = [](const Animation& a, Limb hihat_hand) {
+    const auto& h = a.hits();
+    int hh = 0, hh_pref = 0, pairs = 0;
+    for (size_t i = 0; i < h.size(); ++i) {
+      if (h[i].event != DrumEvent::HiHatClosed) continue;
+      ++hh;
+      hh_pref += h[i].limb == static_cast<int8_t>(hihat_hand);
+      for (size_t j = 0; j < h.size(); ++j)
+        if (h[j].event == DrumEvent::Snare && std::abs(h[j].time_s - h[i].time_s) < 1e-6) {
+          ++pairs;
+          CHECK(h[i].limb == static_cast<int8_t>(hihat_hand));
+          CHECK(h[j].limb == static_cast<int8_t>(other_arm(hihat_hand)));
+        }
+    }
+    CHECK(pairs >= 8);
+    CHECK(hh_pref >= 0.9 * hh);
+  };
+  check(Animation::plan(test::drummer(), test::groove(8, 100)), Limb::RightArm);
+  // Open-handed, from the kit file alone: the other way round, uncrossed.
+  check(Animation::plan(test::drummer("open_handed"), test::groove(8, 100)), Limb::LeftArm);
+}
+
+TEST_CASE("impossible speed is played anyway and reported") {
+  // Crash and floor tom, then hi-hat and ride, alternating every 40 ms: no hand can keep up.
+  std::vector<NoteEvent> n;
+  for (int i = 0; i < 10; ++i) {
+    const double t = 1.0 + i * 0.04;
+    if (i % 2 == 0) {
+      n.push_back(note(t, DrumEvent::Crash));
+      n.push_back(note(t, DrumEvent::TomFloor));
+    } else {
+      n.push_back(note(t, DrumEvent::HiHatClosed));
+      n.push_back(note(t, DrumEvent::Ride));
+    }
+  }
+  const Animation a = Animation::plan(test::drummer(), n);
+  CHECK_FALSE(a.report().too_fast.empty());
+  for (const PlannedHit& h : a.hits()) {
+    CHECK(h.limb != kNoLimb);
+    CHECK(tip_distance(a, h) < 0.01f);
+  }
+  bool mentioned = false;
+  for (const std::string& l : a.report().lines()) mentioned |= l.find("faster than a human") != std::string::npos;
+  CHECK(mentioned);
+}
+
+TEST_CASE("the hi-hat is open at open hits, closed at closed hits and pressed by the foot") {
+  const Drummer& d = test::drummer();
+  std::vector<NoteEvent> n{note(1.0, DrumEvent::HiHatClosed), note(1.5, DrumEvent::HiHatOpen), note(2.0, DrumEvent::HiHatClosed),
+                           note(3.0, DrumEvent::HiHatPedal), note(4.0, DrumEvent::HiHatOpen), note(4.5, DrumEvent::HiHatPedal)};
+  const Animation a = Animation::plan(d, n);
+  Frame f;
+  const size_t hh = static_cast<size_t>(KitPiece::HiHat);
+  a.sample(1.0, f);
+  CHECK(f.pieces[hh].open_m == Approx(0.0f).margin(1e-5));
+  a.sample(1.5, f);
+  CHECK(f.pieces[hh].open_m == Approx(d.kit.hihat_open_gap_m).margin(1e-5));
+  a.sample(1.75, f);
+  CHECK(f.pieces[hh].open_m > 0.5f * d.kit.hihat_open_gap_m);  // rings open until closed
+  a.sample(2.0, f);
+  CHECK(f.pieces[hh].open_m == Approx(0.0f).margin(1e-5));
+  a.sample(3.0 - 0.06, f);
+  CHECK(f.lift[static_cast<size_t>(Limb::LeftLeg)] > 0.2f);  // the foot comes up before the pedal stroke
+  a.sample(3.0, f);
+  CHECK(f.lift[static_cast<size_t>(Limb::LeftLeg)] == Approx(0.0f).margin(1e-5));
+  a.sample(4.5, f);
+  CHECK(f.pieces[hh].open_m == Approx(0.0f).margin(1e-5));  // the pedal closes the open hi-hat
+}
+
+TEST_CASE("strokes: three key frames by the issue's formulas, merged where they overlap") {
+  const Drummer& d = test::drummer();
+  const Animation a = Animation::plan(d, {note(1.0, DrumEvent::Snare, 127), note(3.0, DrumEvent::Snare, 64)});
+  const auto& k = a.track(Limb::LeftArm);
+  const size_t e = static_cast<size_t>(DrumEvent::Snare);
+  const LimbPose& D = d.poses.down[0][e];
+  const LimbPose& U = d.poses.up[0][e];
+  const float el = d.kit.event(DrumEvent::Snare).elasticity;
+  const StrokeTiming& tm = d.poses.data.timing;
+  for (double t : {1.0, 3.0}) {
+    const float vel = t == 1.0 ? 1.0f : tm.min_lift + (1.0f - tm.min_lift) * (64 / 127.0f);
+    auto at = [&](double time) {
+      for (const KeyFrame& f : k)
+        if (std::abs(f.time_s - time) < 1e-9) return &f;
+      return static_cast<const KeyFrame*>(nullptr);
+    };
+    const KeyFrame* before = at(t - tm.before_s);
+    const KeyFrame* contact = at(t);
+    const KeyFrame* after = at(t + tm.after_s);
+    REQUIRE(before);
+    REQUIRE(contact);
+    REQUIRE(after);
+    CHECK(contact->kind == KeyKind::Contact);
+    for (int j = 0; j < kLimbDof; ++j) {
+      const float diff = U.q[j] - D.q[j];
+      CHECK(before->pose.q[j] == Approx(D.q[j] + vel * diff).margin(1e-5));
+      CHECK(contact->pose.q[j] == Approx(D.q[j]).margin(1e-6));
+      CHECK(after->pose.q[j] == Approx(D.q[j] + vel * el * diff).margin(1e-5));
+    }
+  }
+  // 100 ms apart: the first stroke's `after` and the second's `before` are one key frame.
+  const Animation m = Animation::plan(d, {note(1.0, DrumEvent::Snare), note(1.1, DrumEvent::Snare)});
+  int between = 0;
+  for (const KeyFrame& f : m.track(Limb::LeftArm)) between += f.time_s > 1.0 && f.time_s < 1.1;
+  CHECK(between == 1);
+}
+
+TEST_CASE("the wrist lags the forearm into contact (the whip)") {
+  const Drummer& d = test::drummer();
+  const Animation a = Animation::plan(d, {note(1.0, DrumEvent::Snare, 127)});
+  const double tb = 1.0 - d.poses.data.timing.before_s;
+  const LimbPose p0 = a.limb_pose(Limb::LeftArm, tb), p1 = a.limb_pose(Limb::LeftArm, 1.0);
+  const LimbPose mid = a.limb_pose(Limb::LeftArm, tb + 0.3 * d.poses.data.timing.before_s);
+  auto progress = [&](int j) { return (mid.q[j] - p0.q[j]) / (p1.q[j] - p0.q[j]); };
+  // DOF 3 is the elbow's flexion, 5 the wrist's.
+  CHECK(progress(5) == Approx(0.0f).margin(1e-4));
+  CHECK(progress(3) > 0.01f);
+}
+
+TEST_CASE("the left-handed kit plays the mirror image of the default") {
+  const auto song = test::groove(16, 120);
+  const Animation r = Animation::plan(test::drummer("default"), song);
+  const Animation l = Animation::plan(test::drummer("left_handed"), song);
+  REQUIRE(r.hits().size() == l.hits().size());
+  int mirrored = 0, hand = 0;
+  Frame fr, fl;
+  for (size_t i = 0; i < r.hits().size(); ++i) {
+    const PlannedHit &a = r.hits()[i], &b = l.hits()[i];
+    if (a.limb == kNoLimb || !is_arm(static_cast<Limb>(a.limb))) continue;
+    ++hand;
+    if (b.limb != static_cast<int8_t>(other_arm(static_cast<Limb>(a.limb)))) continue;
+    ++mirrored;
+    r.sample(a.time_s, fr);
+    l.sample(b.time_s, fl);
+    const glm::vec3 p = fr.stick_tip[static_cast<size_t>(a.limb)], q = fl.stick_tip[static_cast<size_t>(b.limb)];
+    CHECK(glm::length(glm::vec3(-p.x, p.y, p.z) - q) < 0.005f);
+  }
+  CHECK(hand > 100);
+  CHECK(mirrored == hand);
+}
+
+TEST_CASE("sampling allocates nothing") {
+  const Animation a = Animation::plan(test::drummer(), test::groove(8, 120));
+  Frame f;
+  a.sample(0.0, f);
+  const long before = g_allocations.load();
+  double sum = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    a.sample(i * 0.01, f);
+    sum += f.stick_tip[0].y;
+  }
+  CHECK(g_allocations.load() == before);
+  CHECK(sum > 0.0);
+}
