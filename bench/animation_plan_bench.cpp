@@ -2,6 +2,8 @@
 // Build: cmake --build build --target animation_plan_bench; run: build/bin/animation_plan_bench [MIDI...]
 // Without arguments it plans a synthetic song: a groove with fills, rolls and crashes, 3000 notes
 // over 300 s. Loading the drummer (kit, IK, tables) is timed separately: it happens once.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,12 @@ using namespace vdrum;
 using Clock = std::chrono::steady_clock;
 
 static double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+// CPU time of this thread: what planning costs, independent of other load on the machine.
+static double cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 static std::vector<NoteEvent> synthetic_song() {
   std::vector<NoteEvent> n;
@@ -39,6 +47,8 @@ static std::vector<NoteEvent> synthetic_song() {
     if (bar % 8 == 0) add(t0, DrumEvent::Crash, 120);
   }
   n.resize(3000);
+  const double scale = 300.0 / n.back().time_s;  // 3000 notes in 5 minutes
+  for (NoteEvent& x : n) x.time_s *= scale;
   std::stable_sort(n.begin(), n.end(), [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
   return n;
 }
@@ -52,20 +62,23 @@ int main(int argc, char** argv) {
   if (argc < 2) songs.emplace_back("synthetic 3000 notes", synthetic_song());
   for (int i = 1; i < argc; ++i) songs.emplace_back(argv[i], read_smf(argv[i]).notes);
   for (const auto& [name, notes] : songs) {
-    std::vector<double> t;
+    std::vector<double> t, cpu;
     double duration = 0.0;
     size_t hits = 0;
     for (int rep = 0; rep < 15; ++rep) {
       const auto a = Clock::now();
+      const double c0 = cpu_ms();
       const anim::Animation plan = anim::Animation::plan(drummer, notes);
+      cpu.push_back(cpu_ms() - c0);
       const auto b = Clock::now();
       t.push_back(ms(a, b));
       duration = plan.duration_s();
       hits = plan.hits().size();
     }
     std::sort(t.begin(), t.end());
-    std::printf("%s: %zu notes, %zu events, %.0f s: plan median %.2f ms, max %.2f ms\n", name.c_str(), notes.size(), hits,
-                duration, t[t.size() / 2], t.back());
+    std::sort(cpu.begin(), cpu.end());
+    std::printf("%s: %zu notes, %zu events, %.0f s: plan median %.2f ms wall, %.2f ms CPU (max %.2f ms wall)\n", name.c_str(),
+                notes.size(), hits, duration, t[t.size() / 2], cpu[cpu.size() / 2], t.back());
     anim::Frame f;
     const anim::Animation plan = anim::Animation::plan(drummer, notes);
     const auto s0 = Clock::now();

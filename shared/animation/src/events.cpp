@@ -57,6 +57,10 @@ std::vector<std::string> PlanReport::lines() const {
                   std::string(drum_event_name(i.event)).c_str(), i.what.c_str());
     l.emplace_back(buf);
   }
+  for (const Item& i : collisions) {
+    std::snprintf(buf, sizeof buf, "%.3f s: the hands collide: %s", i.time_s, i.what.c_str());
+    l.emplace_back(buf);
+  }
   return l;
 }
 

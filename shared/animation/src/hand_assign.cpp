@@ -95,7 +95,8 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
 }
 
 std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPositionTable& table,
-                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w) {
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w,
+                                 const std::vector<std::array<float, 2>>* penalty) {
   std::vector<int8_t> limb(events.size(), kNoLimb);
   std::vector<int> hand;  // indices of hand events
   hand.reserve(events.size());
@@ -187,6 +188,16 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
     const int n_opts = options(g, opts);
     const double gap = g.t - t_prev;
     const float pref_scale = static_cast<float>(std::min(1.0, gap / w.preference_full_gap_s));
+    std::array<float, 2> option_penalty{0.0f, 0.0f};
+    if (penalty)
+      for (int o = 0; o < n_opts; ++o)
+        for (int arm = 0; arm < 2; ++arm) {
+          if (opts[o].ev[arm] < 0) continue;
+          int k = g.first;
+          if (g.count == 2 && static_cast<int>(events[kept[k]].event) != opts[o].ev[arm]) ++k;
+          if (g.count == 2 && events[kept[g.first]].event == events[kept[g.first + 1]].event) k = g.first + arm;
+          option_penalty[o] += (*penalty)[static_cast<size_t>(kept[k])][arm];
+        }
     std::optional<DrumEvent> pair_left;
     if (g.count == 2) pair_left = kit.pair_left(events[kept[g.first]].event, events[kept[g.first + 1]].event);
     for (Cell& c : next) c.cost = kInf;
@@ -214,6 +225,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
             cost += w.alternation * static_cast<float>(1.0 - gap / w.alternation_gap_s);
         }
         if (pair_left && static_cast<int>(*pair_left) != op.ev[0]) cost += w.pair;
+        if (penalty) cost += option_penalty[o];
         cost += table.cost[np[0]][np[1]];
         const int nlast = g.count == 2 ? 2 : (op.ev[0] >= 0 ? 0 : 1);
         const int ns = state_of(np[0], np[1], nlast);

@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "vdrum/animation/animation.hpp"
+#include "vdrum/animation/collision.hpp"
 
 namespace vdrum::anim {
 namespace {
@@ -168,31 +173,127 @@ Drummer load_drummer(const std::string& kit_path, const std::string& poses_path)
                       load_poses(poses_path.empty() ? default_poses_path() : poses_path));
 }
 
+namespace {
+
+// The two arms' capsules at time t, by a short forward chain (the torso does not move).
+struct ArmChecker {
+  const Animation& a;
+  glm::mat4 vl5;
+  explicit ArmChecker(const Animation& anim) : a(anim) {
+    std::array<glm::mat4, kNodeCount> w;
+    a.poses().skeleton.forward(a.poses().base, w);
+    vl5 = w[idx(Node::vl5)];
+  }
+  float gap(double t) const {
+    const Skeleton& sk = a.poses().skeleton;
+    std::array<glm::mat4, kNodeCount> w;
+    for (int arm = 0; arm < 2; ++arm) {
+      const LimbPose p = a.limb_pose(static_cast<Limb>(arm), t);
+      const auto j = limb_joints(static_cast<Limb>(arm));
+      const glm::mat4 I(1.0f);
+      w[idx(j[0])] = vl5 * glm::translate(I, sk.offset[idx(j[0])]) * joint_rotation({p.q[0], p.q[1], p.q[2]});
+      w[idx(j[1])] = w[idx(j[0])] * glm::translate(I, sk.offset[idx(j[1])]) * joint_rotation({p.q[3], p.q[4], 0.0f});
+      w[idx(j[2])] = w[idx(j[1])] * glm::translate(I, sk.offset[idx(j[2])]) * joint_rotation({p.q[5], 0.0f, p.q[6]});
+      const Node stick = arm ? Node::r_stick : Node::l_stick, tip = arm ? Node::r_stick_tip : Node::l_stick_tip;
+      w[idx(stick)] = w[idx(j[2])] * glm::translate(I, sk.offset[idx(stick)]);
+      w[idx(tip)] = w[idx(stick)] * glm::translate(I, sk.offset[idx(tip)]);
+    }
+    const Clearance c = clearance(w, sk.dims);
+    return std::min(c.arm_arm_m, c.stick_stick_m);
+  }
+};
+
+// Times where the arms or sticks touch, within [t0, t1]. Steps are as long as the current gap
+// allows at kMaxClosing (no faster limb parts closing in), so no touch is stepped over.
+void find_collisions(const ArmChecker& chk, double t0, double t1, std::vector<std::pair<double, float>>& out) {
+  constexpr double kMaxClosing_m_s = 10.0, kMinStep_s = 1.0 / 2000.0, kMaxStep_s = 1.0 / 30.0;
+  constexpr float kTouch = 0.003f;  // a little clearance, so sampling between our steps finds none either
+  double last = -1e9;
+  for (double t = std::max(0.0, t0); t <= t1;) {
+    const float g = chk.gap(t);
+    if (g < kTouch && t - last > 0.1) {
+      out.push_back({t, g});
+      last = t;
+    }
+    t += std::clamp(static_cast<double>(g) / kMaxClosing_m_s, kMinStep_s, kMaxStep_s);
+  }
+}
+
+}  // namespace
+
 Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes) {
   Animation a;
   a.kit_ = d.kit;
   a.poses_ = d.poses;
   const Kit& kit = d.kit;
   const PoseSet& poses = d.poses;
-  const std::vector<AnimEvent> events = make_events(kit, notes, a.report_);
-  const std::vector<int8_t> limbs = assign_limbs(kit, poses, d.hands, events, a.report_, d.weights);
-  a.hits_.reserve(events.size());
+  PlanReport events_report;
+  const std::vector<AnimEvent> events = make_events(kit, notes, events_report);
   const float min_lift = poses.data.timing.min_lift;
-  std::array<std::vector<Stroke>, kLimbCount> strokes;
-  for (size_t i = 0; i < events.size(); ++i) {
-    const AnimEvent& ev = events[i];
-    a.hits_.push_back({ev.time_s, ev.event, limbs[i], ev.velocity});
-    if (limbs[i] == kNoLimb) continue;
-    a.piece_hits_[static_cast<size_t>(kit.event(ev.event).piece)].push_back({ev.time_s, ev.velocity});
-    if (ev.event == DrumEvent::HiHatPedal) continue;
-    strokes[static_cast<size_t>(limbs[i])].push_back({ev.time_s, ev.event, min_lift + (1.0f - min_lift) * ev.velocity});
-  }
   const Limb hihat_leg = kit.event(DrumEvent::HiHatPedal).limbs[2] ? Limb::LeftLeg : Limb::RightLeg;
-  for (int l = 0; l < kLimbCount; ++l) {
-    const Limb limb = static_cast<Limb>(l);
-    a.tracks_[l] = limb == hihat_leg ? MotionBuilder::hihat_track(a, limb, events, a.hits_)
-                                     : MotionBuilder::stroke_track(a, limb, strokes[l], poses.rest[l]);
-    a.duration_s_ = std::max(a.duration_s_, a.tracks_[l].back().time_s);
+  std::vector<std::array<float, 2>> penalty(events.size(), {0.0f, 0.0f});
+  std::vector<int8_t> previous;
+  std::vector<std::pair<double, double>> windows{{0.0, 1e12}};
+  constexpr int kMaxRepairs = 5;
+  constexpr float kPenalty = 40.0f;
+  for (int round = 0;; ++round) {
+    PlanReport report = events_report;
+    const std::vector<int8_t> limbs = assign_limbs(kit, poses, d.hands, events, report, d.weights, round ? &penalty : nullptr);
+    a.hits_.clear();
+    a.hits_.reserve(events.size());
+    for (auto& h : a.piece_hits_) h.clear();
+    std::array<std::vector<Stroke>, kLimbCount> strokes;
+    for (size_t i = 0; i < events.size(); ++i) {
+      const AnimEvent& ev = events[i];
+      a.hits_.push_back({ev.time_s, ev.event, limbs[i], ev.velocity});
+      if (limbs[i] == kNoLimb) continue;
+      a.piece_hits_[static_cast<size_t>(kit.event(ev.event).piece)].push_back({ev.time_s, ev.velocity});
+      if (ev.event == DrumEvent::HiHatPedal) continue;
+      strokes[static_cast<size_t>(limbs[i])].push_back({ev.time_s, ev.event, min_lift + (1.0f - min_lift) * ev.velocity});
+    }
+    a.duration_s_ = 0.0;
+    for (int l = 0; l < kLimbCount; ++l) {
+      const Limb limb = static_cast<Limb>(l);
+      a.tracks_[l] = limb == hihat_leg ? MotionBuilder::hihat_track(a, limb, events, a.hits_)
+                                       : MotionBuilder::stroke_track(a, limb, strokes[l], poses.rest[l]);
+      a.duration_s_ = std::max(a.duration_s_, a.tracks_[l].back().time_s);
+    }
+    // Check where the assignment changed (everywhere, the first time).
+    if (round > 0) {
+      windows.clear();
+      for (size_t i = 0; i < limbs.size(); ++i)
+        if (limbs[i] != previous[i]) windows.push_back({events[i].time_s - 3.0, events[i].time_s + 3.0});
+    }
+    std::vector<std::pair<double, float>> hits;
+    const ArmChecker chk(a);
+    for (const auto& [t0, t1] : windows) find_collisions(chk, t0, std::min(t1, a.duration_s_), hits);
+    std::sort(hits.begin(), hits.end());
+    hits.erase(std::unique(hits.begin(), hits.end(), [](auto& x, auto& y) { return y.first - x.first < 0.1; }), hits.end());
+    report.repairs = round;
+    if (hits.empty() || round == kMaxRepairs) {
+      for (const auto& [t, g] : hits) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%.1f mm overlap", -g * 1000.0f);
+        report.collisions.push_back({t, DrumEvent::Snare, buf});
+      }
+      a.report_ = report;
+      break;
+    }
+    // Steer the search: the strokes each arm comes from and goes to around a collision cost more.
+    for (const auto& [t, g] : hits) {
+      for (int arm = 0; arm < 2; ++arm) {
+        int prev = -1, next = -1;
+        for (size_t i = 0; i < events.size(); ++i) {
+          if (limbs[i] != arm) continue;
+          if (events[i].time_s <= t) prev = static_cast<int>(i);
+          else if (next < 0) next = static_cast<int>(i);
+          if (events[i].time_s > t + 1.0) break;
+        }
+        for (int i : {prev, next})
+          if (i >= 0) penalty[static_cast<size_t>(i)][static_cast<size_t>(arm)] += kPenalty * static_cast<float>(round + 1);
+      }
+    }
+    previous = limbs;
   }
   return a;
 }

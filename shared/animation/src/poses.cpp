@@ -62,13 +62,20 @@ std::string_view segment_name(Segment s) {
   return n.at(static_cast<size_t>(s));
 }
 
+// x^p, cheap for the usual whole powers (the sampler calls this per joint per frame).
+static float ipow(float x, float p) {
+  if (p == 2.0f) return x * x;
+  if (p == 3.0f) return x * x * x;
+  return std::pow(x, p);
+}
+
 float JointScript::operator()(float u) const {
   float x = (u - delay) / (1.0f - delay);
   x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
   switch (ease) {
-    case Ease::In: return std::pow(x, power);
-    case Ease::Out: return 1.0f - std::pow(1.0f - x, power);
-    case Ease::InOut: return x < 0.5f ? 0.5f * std::pow(2.0f * x, power) : 1.0f - 0.5f * std::pow(2.0f - 2.0f * x, power);
+    case Ease::In: return ipow(x, power);
+    case Ease::Out: return 1.0f - ipow(1.0f - x, power);
+    case Ease::InOut: return x < 0.5f ? 0.5f * ipow(2.0f * x, power) : 1.0f - 0.5f * ipow(2.0f - 2.0f * x, power);
     default: return x;
   }
 }

@@ -27,6 +27,8 @@ struct PlanReport {
   };
   std::vector<Item> chord_dropped;  // a third (or later) hand event at one time: not played by a hand
   std::vector<Item> too_fast;       // a hand asked to move faster than a human can: played anyway
+  std::vector<Item> collisions;     // sticks or arms touching that re-planning could not avoid
+  int repairs = 0;                  // re-planning rounds spent steering hands apart
   std::vector<std::string> lines() const;  // human-readable, one issue per line
 };
 

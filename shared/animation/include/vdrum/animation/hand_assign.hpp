@@ -41,9 +41,12 @@ struct AssignWeights {
 inline constexpr int8_t kNoLimb = -1;
 
 struct HandPositionTable;
+// `penalty` (optional, per event): extra cost of playing it with the left/right arm; planning
+// uses it to steer the search away from assignments whose motion was found to collide.
 // The limb of each event (kNoLimb: dropped from a chord of three or more; see the report).
 std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& poses, const HandPositionTable& table,
-                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w = {});
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w = {},
+                                 const std::vector<std::array<float, 2>>* penalty = nullptr);
 
 // What hand positions cost, from the solved poses (computed once per kit and pose set).
 struct HandPositionTable {
