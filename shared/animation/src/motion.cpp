@@ -206,7 +206,7 @@ struct ArmChecker {
 // Times where the arms or sticks touch, within [t0, t1]. Steps are as long as the current gap
 // allows at kMaxClosing (no faster limb parts closing in), so no touch is stepped over.
 void find_collisions(const ArmChecker& chk, double t0, double t1, std::vector<std::pair<double, float>>& out) {
-  constexpr double kMaxClosing_m_s = 10.0, kMinStep_s = 1.0 / 2000.0, kMaxStep_s = 1.0 / 30.0;
+  constexpr double kMaxClosing_m_s = 20.0, kMinStep_s = 1.0 / 2000.0, kMaxStep_s = 1.0 / 30.0;
   constexpr float kTouch = 0.003f;  // a little clearance, so sampling between our steps finds none either
   double last = -1e9;
   for (double t = std::max(0.0, t0); t <= t1;) {
