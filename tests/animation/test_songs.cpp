@@ -17,15 +17,17 @@ struct Songs {
   std::vector<std::pair<std::string, Animation>> plans;
 };
 
+Songs plan_all(const std::string& kit) {
+  Songs out;
+  for (const std::string& path : test::openmsx_songs()) {
+    const MidiSong song = read_smf(path);
+    out.plans.emplace_back(path.substr(path.rfind('/') + 1), Animation::plan(test::drummer(kit), song.notes));
+  }
+  return out;
+}
+
 const Songs& songs() {
-  static Songs s = [] {
-    Songs out;
-    for (const std::string& path : test::openmsx_songs()) {
-      const MidiSong song = read_smf(path);
-      out.plans.emplace_back(path.substr(path.rfind('/') + 1), Animation::plan(test::drummer(), song.notes));
-    }
-    return out;
-  }();
+  static const Songs s = plan_all("default");
   return s;
 }
 
@@ -118,11 +120,10 @@ TEST_CASE("every kick note: the beater tip reaches the kick head") {
   CHECK(kicks > 3000);
 }
 
-TEST_CASE("no frame where sticks or arms pass through each other (sampled at 240 Hz)") {
-  if (!have_songs()) return;
+void check_collisions(const Songs& all) {
   Frame f;
   float worst_arm = 1.0f, worst_stick = 1.0f;
-  for (const auto& [name, a] : songs().plans) {
+  for (const auto& [name, a] : all.plans) {
     INFO(name);
     float arm = 1.0f, stick = 1.0f;
     double at_arm = 0.0, at_stick = 0.0;
@@ -135,8 +136,19 @@ TEST_CASE("no frame where sticks or arms pass through each other (sampled at 240
     INFO("closest arms " << arm * 1000.0f << " mm at " << at_arm << " s, sticks " << stick * 1000.0f << " mm at " << at_stick << " s");
     CHECK(arm > 0.0f);
     CHECK(stick > 0.0f);
+    CHECK(a.report().collisions.empty());
     worst_arm = std::min(worst_arm, arm);
     worst_stick = std::min(worst_stick, stick);
   }
   std::printf("closest approach over all songs: arms %.1f mm, sticks %.1f mm\n", worst_arm * 1000.0f, worst_stick * 1000.0f);
+}
+
+TEST_CASE("no frame where sticks or arms pass through each other (sampled at 240 Hz)") {
+  if (!have_songs()) return;
+  check_collisions(songs());
+}
+
+TEST_CASE("no frame where sticks or arms pass through each other: left-handed kit") {
+  if (!have_songs()) return;
+  check_collisions(plan_all("left_handed"));
 }

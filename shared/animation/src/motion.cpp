@@ -267,11 +267,15 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes)
     std::vector<std::pair<double, float>> hits;
     const ArmChecker chk(a);
     for (const auto& [t0, t1] : windows) find_collisions(chk, t0, std::min(t1, a.duration_s_), hits);
+    // A changed arm may also move differently far from the change (long idle travels): before
+    // accepting a re-planned song, sweep all of it.
+    if (hits.empty() && round > 0) find_collisions(chk, 0.0, a.duration_s_, hits);
     std::sort(hits.begin(), hits.end());
     hits.erase(std::unique(hits.begin(), hits.end(), [](auto& x, auto& y) { return y.first - x.first < 0.1; }), hits.end());
     report.repairs = round;
     if (hits.empty() || round == kMaxRepairs) {
       for (const auto& [t, g] : hits) {
+        if (g >= 0.0f) continue;  // closer than the margin the repair aims for, but clear
         char buf[96];
         std::snprintf(buf, sizeof buf, "%.1f mm overlap", -g * 1000.0f);
         report.collisions.push_back({t, DrumEvent::Snare, buf});
