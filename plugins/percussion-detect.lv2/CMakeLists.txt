@@ -1,0 +1,57 @@
+# percussion-detect.lv2: the complete loadable bundle lands in ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2/
+# (binary, TTLs generated from parameters.hpp, presets, model file); cmake --install copies it
+# to ${VDRUM_LV2_INSTALL_DIR}.
+pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
+
+set(bundle_dir ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2)
+set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percussion-detect bundle")
+
+# Parameter names by index, shared with vdrum-transcribe.
+add_library(vdrum_param_symbols INTERFACE)
+add_library(vdrum::param_symbols ALIAS vdrum_param_symbols)
+target_include_directories(vdrum_param_symbols INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vdrum_param_symbols INTERFACE vdrum::dsp)
+
+# The model file, if the engine has one, ships inside the bundle under its own name.
+set(model_file_name "")
+if(VDRUM_DETECTOR_MODEL)
+  get_filename_component(model_file_name ${VDRUM_DETECTOR_MODEL} NAME)
+  add_custom_command(OUTPUT ${bundle_dir}/${model_file_name}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VDRUM_DETECTOR_MODEL} ${bundle_dir}/${model_file_name}
+    DEPENDS ${VDRUM_DETECTOR_MODEL}
+    COMMENT "Copying the detector model into percussion-detect.lv2")
+  set(model_output ${bundle_dir}/${model_file_name})
+endif()
+
+add_library(percussion_detect MODULE percussion_detect.cpp)
+target_link_libraries(percussion_detect PRIVATE vdrum::dsp vdrum::param_symbols PkgConfig::LV2)
+target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}")
+set_target_properties(percussion_detect PROPERTIES
+  PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${bundle_dir}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(percussion_detect PRIVATE -Wl,--no-undefined)
+vdrum_warnings(percussion_detect)
+
+# The TTL generator is a build-time tool: it never ships.
+add_executable(vdrum_generate_ttl ttl/generate_ttl.cpp)
+target_link_libraries(vdrum_generate_ttl PRIVATE vdrum::param_symbols)
+target_compile_definitions(vdrum_generate_ttl PRIVATE
+  VDRUM_VERSION_MINOR=${PROJECT_VERSION_MINOR} VDRUM_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+set_target_properties(vdrum_generate_ttl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+vdrum_warnings(vdrum_generate_ttl)
+
+set(ttl_files ${bundle_dir}/manifest.ttl ${bundle_dir}/percussion-detect.ttl ${bundle_dir}/presets.ttl)
+add_custom_command(OUTPUT ${ttl_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
+  COMMAND vdrum_generate_ttl ${bundle_dir} $<TARGET_FILE_NAME:percussion_detect>
+  DEPENDS vdrum_generate_ttl
+  COMMENT "Generating percussion-detect.lv2 Turtle from parameters.hpp")
+add_custom_target(percussion_detect_bundle ALL DEPENDS ${ttl_files} ${model_output})
+add_dependencies(percussion_detect percussion_detect_bundle)
+
+set(install_dir ${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2)
+install(TARGETS percussion_detect LIBRARY DESTINATION ${install_dir})
+install(FILES ${ttl_files} ${model_output} DESTINATION ${install_dir})
