@@ -23,6 +23,7 @@ if(VDRUM_DETECTOR_MODEL)
     COMMENT "Copying the detector model into percussion-detect.lv2")
   set(model_output ${bundle_dir}/${model_file_name})
 endif()
+set(PERCUSSION_DETECT_MODEL_FILE_NAME "${model_file_name}" CACHE INTERNAL "The model's name inside the bundle")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
 target_link_libraries(percussion_detect PRIVATE vdrum::dsp vdrum::param_symbols PkgConfig::LV2)

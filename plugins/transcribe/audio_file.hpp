@@ -1,0 +1,19 @@
+#pragma once
+// Reading a sound file (anything libsndfile reads) into planar float channels.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vdrum::transcribe {
+
+struct Audio {
+  double sample_rate = 0.0;
+  std::vector<std::vector<float>> channels;  // 1 or 2, each the same length
+  size_t frames() const { return channels.empty() ? 0 : channels[0].size(); }
+};
+
+// Throws std::runtime_error with a one-line reason: missing file, not audio, no frames,
+// a channel count other than 1 or 2, a sample rate outside 22050..192000.
+Audio read_audio(const std::string& path);
+
+}  // namespace vdrum::transcribe

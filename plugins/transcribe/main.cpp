@@ -1,0 +1,195 @@
+// vdrum-transcribe: drums in a sound file -> a Standard MIDI File (or TSV), with the very
+// detector the LV2 plugin runs; and a scorer of transcriptions against a reference.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "audio_file.hpp"
+#include "note_tsv.hpp"
+#include "param_symbols.hpp"
+#include "transcriber.hpp"
+#include "vdrum/onset_score.hpp"
+#include "vdrum/smf.hpp"
+
+#ifndef VDRUM_MODEL_BUILD_PATH
+#define VDRUM_MODEL_BUILD_PATH ""
+#endif
+#ifndef VDRUM_MODEL_INSTALL_PATH
+#define VDRUM_MODEL_INSTALL_PATH ""
+#endif
+
+namespace {
+
+using namespace vdrum;
+namespace dsp = vdrum::dsp;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+void apply_preset(const std::string& name, std::array<float, dsp::kParamCount>& params) {
+  for (const dsp::Preset& p : dsp::kPresets) {
+    if (name != p.symbol && lower(name) != lower(std::string(p.label))) continue;
+    for (const dsp::PresetValue& v : p.values)
+      if (const auto i = dsp::param_index_of(v.symbol)) params[size_t(*i)] = v.value;
+    return;
+  }
+  std::string known;
+  for (const dsp::Preset& p : dsp::kPresets) known += (known.empty() ? "" : ", ") + std::string(p.symbol);
+  throw std::runtime_error("unknown preset \"" + name + "\" (known: " + known + ")");
+}
+
+// "sensitivity=0.6": the name must be in the table, the value a number inside its range.
+void apply_param(const std::string& assignment, std::array<float, dsp::kParamCount>& params) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos) throw std::runtime_error("--param " + assignment + ": expected NAME=VALUE");
+  const std::string name = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  const auto index = dsp::param_index_of(name);
+  if (!index) {
+    std::string known;
+    for (int i = 0; i < dsp::kParamCount; ++i) known += (i ? ", " : "") + dsp::param_symbol(i);
+    throw std::runtime_error("--param: no parameter \"" + name + "\" (known: " + known + ")");
+  }
+  const dsp::ParamInfo info = dsp::param_info(*index);
+  float value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  char range[96];
+  std::snprintf(range, sizeof range, "%g..%g", double(info.min), double(info.max));
+  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value) || value < info.min ||
+      value > info.max)
+    throw std::runtime_error("--param " + assignment + ": " + name + " takes a number in " + range);
+  if (info.kind != dsp::ParamKind::Float && value != std::round(value))
+    throw std::runtime_error("--param " + assignment + ": " + name + " takes a whole number in " + range);
+  params[size_t(*index)] = value;
+}
+
+std::string model_path(const std::string& given) {
+  if (!given.empty()) {
+    if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
+    return given;
+  }
+  for (const char* candidate : {VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH})
+    if (*candidate && std::filesystem::exists(candidate)) return candidate;
+  if (*VDRUM_MODEL_BUILD_PATH)
+    throw std::runtime_error(std::string("model file not found (looked at ") + VDRUM_MODEL_BUILD_PATH + " and " +
+                             VDRUM_MODEL_INSTALL_PATH + "); give one with --model");
+  return "";  // the engine needs no model
+}
+
+std::string score_json(const TranscriptionScore& s) {
+  std::string out = "{";
+  char buf[200];
+  for (int c = 0; c < kScoreClassCount; ++c) {
+    const ClassScore& k = s.per_class[size_t(c)];
+    std::snprintf(buf, sizeof buf, "\"%s\": {\"f\": %.4f, \"p\": %.4f, \"r\": %.4f, \"n_ref\": %d, \"n_est\": %d}, ",
+                  std::string(score_class_name(ScoreClass(c))).c_str(), k.f(), k.precision(), k.recall(), k.n_ref,
+                  k.n_est);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "\"any_f\": %.4f, \"f3\": %.4f, \"f5\": %.4f, \"median_offset_ms\": %.3f}", s.any.f(),
+                s.f3(), s.f5(), s.median_offset_s() * 1e3);
+  return out + buf;
+}
+
+int run_score(const std::vector<std::string>& pair, const std::string& pairs_file, double window_s, bool json) {
+  ScoreOptions opt;
+  opt.window_s = window_s;
+  TranscriptionScore total;
+  if (!pair.empty()) total = score_transcription(transcribe::read_drum_notes(pair[0]), transcribe::read_drum_notes(pair[1]), opt);
+  if (!pairs_file.empty()) {
+    std::ifstream f(pairs_file);
+    if (!f) throw std::runtime_error(pairs_file + ": cannot open");
+    std::string line;
+    while (std::getline(f, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const size_t tab = line.find('\t');
+      if (tab == std::string::npos) throw std::runtime_error(pairs_file + ": expected REF<TAB>EST on every line");
+      total.add(score_transcription(transcribe::read_drum_notes(line.substr(0, tab)),
+                                    transcribe::read_drum_notes(line.substr(tab + 1)), opt));
+    }
+  }
+  std::fputs(json ? (score_json(total) + "\n").c_str() : total.report().c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vdrum-transcribe: drums in a sound file to General MIDI drum notes"};
+  std::string input, output, model, preset, pairs_file;
+  std::vector<std::string> params, score;
+  int format = 0;
+  bool tsv = false, quiet = false, json = false;
+  double window_s = 0.05;
+  app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
+  app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
+  app.add_flag("--tsv", tsv, "Write time_s<TAB>note<TAB>velocity instead of MIDI");
+  app.add_option("--format", format, "SMF format: 0 (one track) or 1 (tempo track + drum track)")->check(CLI::IsMember({0, 1}));
+  app.add_option("--preset", preset, "Start from a preset: drum_bus or full_mix");
+  app.add_option("--param", params, "NAME=VALUE, e.g. sensitivity=0.6 (repeatable; after --preset)");
+  app.add_option("--model", model, "Detector model file (default: the one built or installed with the plugin)");
+  app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+  app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
+  app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
+  app.add_option("--window", window_s, "Tolerance of --score in seconds")->check(CLI::Range(0.001, 1.0));
+  app.add_flag("--json", json, "--score output as JSON");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "vdrum-transcribe: %s (see --help)\n", e.what());
+    return 2;
+  }
+
+  try {
+    if (!score.empty() || !pairs_file.empty()) return run_score(score, pairs_file, window_s, json);
+    if (input.empty()) throw std::runtime_error("no input file (see --help)");
+    if (output.empty()) throw std::runtime_error("no output file: give -o OUT.mid (or --tsv -o OUT.tsv)");
+    if (output == "-" && !tsv) throw std::runtime_error("-o - (stdout) needs --tsv");
+
+    transcribe::TranscribeOptions options;
+    options.params = transcribe::default_params();
+    if (!preset.empty()) apply_preset(preset, options.params);
+    for (const std::string& p : params) apply_param(p, options.params);
+    options.model_path = model_path(model);
+
+    const transcribe::Audio audio = transcribe::read_audio(input);
+    const double seconds = double(audio.frames()) / audio.sample_rate;
+    const bool tty = isatty(STDERR_FILENO);
+    if (!quiet && seconds > 60)
+      options.progress = [tty](double done) { std::fprintf(stderr, tty ? "\rvdrum-transcribe: %3.0f%%" : "vdrum-transcribe: %3.0f%%\n", done * 100); };
+    const transcribe::Transcription result = transcribe::transcribe(audio, options);
+    if (options.progress) std::fprintf(stderr, tty ? "\rvdrum-transcribe: 100%%\n" : "vdrum-transcribe: 100%%\n");
+    if (result.dropped_hits)
+      std::fprintf(stderr, "vdrum-transcribe: warning: %llu hits dropped\n", (unsigned long long)result.dropped_hits);
+
+    if (tsv) {
+      const std::string text = transcribe::format_note_tsv(result.notes);
+      if (output == "-") std::fputs(text.c_str(), stdout);
+      else transcribe::write_text_atomically(output, text);
+    } else {
+      SmfWriteOptions smf;
+      smf.format = format;
+      smf.track_name = "vdrum drums";
+      write_smf(output, result.notes, smf);
+    }
+    if (!quiet)
+      std::fprintf(stderr, "vdrum-transcribe: %zu notes in %.1f s of audio (latency %u frames compensated)\n",
+                   result.notes.size(), seconds, result.latency_frames);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vdrum-transcribe: %s\n", e.what());
+    return 1;
+  }
+}

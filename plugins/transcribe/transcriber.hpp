@@ -1,0 +1,32 @@
+#pragma once
+// Runs the percussion detector over a whole recording, the way the plugin runs it in a
+// host, and turns its hits into notes whose times line up with the audio.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "audio_file.hpp"
+#include "vdrum/dsp/parameters.hpp"
+#include "vdrum/note_event.hpp"
+
+namespace vdrum::transcribe {
+
+struct TranscribeOptions {
+  std::array<float, dsp::kParamCount> params{};  // every parameter of the table, by index
+  std::string model_path;                        // empty: the engine needs none
+  std::function<void(double fraction_done)> progress;  // optional, called now and then
+};
+
+struct Transcription {
+  std::vector<NoteEvent> notes;  // onsets compensated by the detector's latency
+  uint32_t latency_frames = 0;
+  uint64_t dropped_hits = 0;
+};
+
+Transcription transcribe(const Audio& audio, const TranscribeOptions& options);
+
+// The table's defaults.
+std::array<float, dsp::kParamCount> default_params();
+
+}  // namespace vdrum::transcribe
