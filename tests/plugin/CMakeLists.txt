@@ -1,0 +1,60 @@
+# Tests of percussion-detect.lv2 (loaded from the built bundle through lilv, as a host does)
+# and of vdrum-transcribe (the built executable). The material is rendered at test time
+# with fluidsynth (CTest fixture vdrum_rendered_pattern).
+if(NOT TARGET percussion_detect OR NOT TARGET vdrum-transcribe)
+  return()
+endif()
+pkg_check_modules(LILV REQUIRED IMPORTED_TARGET lilv-0)
+find_program(FLUIDSYNTH_EXE fluidsynth REQUIRED)
+find_program(LV2_VALIDATE_EXE lv2_validate)
+
+set(material_dir ${CMAKE_CURRENT_BINARY_DIR}/material)
+set(soundfonts "FluidR3=/usr/share/sounds/sf2/FluidR3_GM.sf2;TimGM6mb=/usr/share/sounds/sf2/TimGM6mb.sf2")
+
+add_executable(make_test_pattern make_test_pattern.cpp)
+target_link_libraries(make_test_pattern PRIVATE vdrum::core)
+set_target_properties(make_test_pattern PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+vdrum_warnings(make_test_pattern)
+
+add_test(NAME plugin.render_pattern
+  COMMAND ${CMAKE_COMMAND} -DMAKER=$<TARGET_FILE:make_test_pattern> -DFLUIDSYNTH=${FLUIDSYNTH_EXE}
+          -DOUT=${material_dir} "-DSOUNDFONTS=${soundfonts}" -P ${CMAKE_CURRENT_SOURCE_DIR}/render_pattern.cmake)
+set_tests_properties(plugin.render_pattern PROPERTIES FIXTURES_SETUP vdrum_rendered_pattern)
+
+add_library(vdrum_lv2_test_host STATIC lv2_test_host.cpp alloc_counter.cpp)
+target_link_libraries(vdrum_lv2_test_host PUBLIC PkgConfig::LILV ${CMAKE_DL_LIBS})
+target_compile_definitions(vdrum_lv2_test_host PRIVATE
+  VDRUM_TEST_LV2_PATH="${VDRUM_LV2_BUILD_DIR}"
+  VDRUM_TEST_PLUGIN_URI="https://github.com/vdrum/vdrum/lv2/percussion-detect")
+vdrum_warnings(vdrum_lv2_test_host)
+
+set(common_defs VDRUM_TEST_MATERIAL_DIR="${material_dir}")
+vdrum_add_test(plugin_percussion_detect
+  SOURCES test_percussion_detect_lv2.cpp
+  LIBS vdrum_lv2_test_host vdrum_transcribe_lib
+  DEFINITIONS ${common_defs}
+  LABELS plugin)
+vdrum_add_test(plugin_transcribe_cli
+  SOURCES test_transcribe_cli.cpp
+  LIBS vdrum_lv2_test_host vdrum_transcribe_lib
+  DEFINITIONS ${common_defs} VDRUM_TRANSCRIBE_EXE="$<TARGET_FILE:vdrum-transcribe>"
+  LABELS plugin)
+# The tests load what the build made: the bundle and the executable must exist first.
+add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
+add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)
+
+# Catch's discovered tests only exist at ctest time; this include, run after Catch's,
+# makes each of them need the rendered material.
+set(fixture_include ${CMAKE_CURRENT_BINARY_DIR}/require_rendered_pattern.cmake)
+file(WRITE ${fixture_include}
+  "foreach(t IN LISTS plugin_percussion_detect_TESTS plugin_transcribe_cli_TESTS)\n"
+  "  set_tests_properties(\"\${t}\" PROPERTIES FIXTURES_REQUIRED vdrum_rendered_pattern)\n"
+  "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${fixture_include})
+
+if(LV2_VALIDATE_EXE)
+  add_test(NAME plugin.lv2_validate
+    COMMAND ${CMAKE_COMMAND} -DVALIDATE=${LV2_VALIDATE_EXE} -DBUNDLE=${PERCUSSION_DETECT_BUNDLE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/lv2_validate.cmake)
+  set_tests_properties(plugin.lv2_validate PROPERTIES LABELS plugin)
+endif()

@@ -1,0 +1,278 @@
+// percussion-detect.lv2 loaded from the build's bundle through lilv, as a host loads it.
+#include <lv2/atom/atom.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <random>
+
+#include "lv2_test_host.hpp"
+#include "param_symbols.hpp"
+#include "test_material.hpp"
+
+using namespace vdrum;
+using namespace vdrum::test;
+
+namespace {
+
+constexpr double kRate = 44100.0;
+
+std::vector<std::vector<float>> silence(size_t frames, size_t channels = 2) {
+  return std::vector<std::vector<float>>(channels, std::vector<float>(frames, 0.f));
+}
+
+// The test material, padded with a second of silence so the last notes come out.
+std::vector<std::vector<float>> pattern(const std::string& kit = "FluidR3", const std::string& part = "drums",
+                                        int rate = 44100) {
+  auto audio = pattern_audio(kit, part, rate).channels;
+  for (auto& ch : audio) ch.resize(ch.size() + size_t(rate), 0.f);
+  return audio;
+}
+
+// Splices b after a.
+std::vector<std::vector<float>> concat(std::vector<std::vector<float>> a, const std::vector<std::vector<float>>& b) {
+  for (size_t c = 0; c < a.size(); ++c) a[c].insert(a[c].end(), b[c].begin(), b[c].end());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("bundle: the plugin loads through lilv with its ports and the table's defaults", "[plugin]") {
+  Lv2TestHost host(kRate);
+  const auto symbols = host.port_symbols();
+  REQUIRE(symbols.size() == size_t(4 + dsp::kParamCount));
+  CHECK(symbols[0] == "in_left");
+  CHECK(symbols[1] == "in_right");
+  CHECK(symbols[2] == "midi_out");
+  CHECK(symbols[3] == "latency");
+  for (int i = 0; i < dsp::kParamCount; ++i) {
+    CHECK(symbols[size_t(4 + i)] == dsp::param_symbol(i));
+    CHECK(host.port_default(dsp::param_symbol(i)) == Approx(dsp::param_info(i).def));
+  }
+}
+
+TEST_CASE("bundle: sample rates 22.05 to 192 kHz instantiate, others are refused", "[plugin]") {
+  for (double rate : {22050.0, 44100.0, 48000.0, 88200.0, 96000.0, 192000.0}) CHECK(Lv2TestHost::instantiates(rate));
+  CHECK_FALSE(Lv2TestHost::instantiates(8000.0));
+  CHECK_FALSE(Lv2TestHost::instantiates(384000.0));
+}
+
+TEST_CASE("presets: Drum bus and Full mix restore through lilv to the values of kPresets", "[plugin]") {
+  for (const dsp::Preset& preset : dsp::kPresets) {
+    Lv2TestHost host(kRate);
+    host.set_control("note_kick", 60.f);  // a preset sets every port, so this goes back to default
+    host.apply_preset(std::string(preset.label));
+    for (int i = 0; i < dsp::kParamCount; ++i) {
+      float expected = dsp::param_info(i).def;
+      for (const auto& v : preset.values)
+        if (v.symbol == dsp::param_symbol(i)) expected = v.value;
+      INFO(preset.label << " " << dsp::param_symbol(i));
+      CHECK(host.control(dsp::param_symbol(i)) == Approx(expected));
+    }
+  }
+}
+
+TEST_CASE("latency: reported on the latency port, at most 512 frames at 44.1 kHz", "[plugin]") {
+  Lv2TestHost host(kRate);
+  const RunResult r = host.run(silence(4096), fixed_blocks(256));
+  CHECK(r.latency_frames >= 0.f);
+  CHECK(r.latency_frames <= 512.f);
+  CHECK(r.latency_frames == std::round(r.latency_frames));
+}
+
+TEST_CASE("pattern: drums alone give notes of the right classes at the right times", "[plugin][accuracy]") {
+  for (const std::string kit : {"FluidR3", "TimGM6mb"}) {
+    Lv2TestHost host(kRate);
+    const RunResult r = host.run(pattern(kit), fixed_blocks(256));
+    const TranscriptionScore s = score_at(notes_of(r, kRate));
+    INFO(kit << "\n" << s.report());
+    const auto& kd = s.per_class[size_t(ScoreClass::KD)];
+    const auto& sd = s.per_class[size_t(ScoreClass::SD)];
+    const auto& hh = s.per_class[size_t(ScoreClass::HH)];
+    // Floors on this deterministic material, set from the current engine; raise them as it improves.
+    CHECK(kd.f() >= 0.90);
+    CHECK(sd.f() >= 0.90);
+    CHECK(hh.f() >= 0.80);
+    CHECK(s.f5() >= 0.60);
+    // Latency compensated: the notes sit on the hits.
+    CHECK(std::abs(s.median_offset_s()) <= 0.005);
+    CHECK(s.per_class[size_t(ScoreClass::KD)].n_est > 0);
+  }
+}
+
+TEST_CASE("pattern: in a mix with piano bass and chords the drums are still found", "[plugin][accuracy]") {
+  Lv2TestHost host(kRate);
+  host.apply_preset("Full mix");
+  const RunResult r = host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
+  const TranscriptionScore s = score_at(notes_of(r, kRate));
+  INFO(s.report());
+  CHECK(s.f3() >= 0.70);
+  CHECK(s.any.precision() >= 0.80);  // the piano must not turn into drum notes
+}
+
+TEST_CASE("pattern: at 48 kHz the notes are as good", "[plugin][accuracy]") {
+  Lv2TestHost host(48000.0);
+  const RunResult r = host.run(pattern("FluidR3", "drums", 48000), fixed_blocks(256));
+  const TranscriptionScore s = score_at(notes_of(r, 48000.0));
+  INFO(s.report());
+  CHECK(s.f3() >= 0.85);
+  CHECK(std::abs(s.median_offset_s()) <= 0.005);
+}
+
+TEST_CASE("notes: each note-on has its note-off note_length later, on the chosen channel", "[plugin]") {
+  Lv2TestHost host(kRate);
+  host.set_control("note_length", 20.f);
+  host.set_control("channel", 3.f);
+  const RunResult r = host.run(pattern(), random_blocks(700, 7));
+  REQUIRE(r.sequence_ok);
+  const auto length = uint64_t(std::lround(20.0 * kRate / 1000.0));
+  std::vector<MidiOut> ons, offs;
+  for (const MidiOut& m : r.midi) {
+    CHECK((m.status & 0x0F) == 2);  // channel 3 as users count
+    (m.note_on() ? ons : offs).push_back(m);
+  }
+  REQUIRE(!ons.empty());
+  REQUIRE(ons.size() == offs.size());
+  // Notes of the same number never overlap here (hits of one drum are > 20 ms apart),
+  // so each note-on's off is the first off of that note after it.
+  size_t exact = 0;
+  for (const MidiOut& on : ons) {
+    for (const MidiOut& off : offs)
+      if (off.data1 == on.data1 && off.frame > on.frame) {
+        exact += off.frame == on.frame + length;
+        break;
+      }
+  }
+  CHECK(exact == ons.size());
+}
+
+TEST_CASE("notes: a disabled class is silent, a note number is followed", "[plugin]") {
+  Lv2TestHost host(kRate);
+  host.set_control("enable_snare", 0.f);
+  host.set_control("note_kick", 35.f);
+  const RunResult r = host.run(pattern(), fixed_blocks(512));
+  bool kick35 = false;
+  for (const MidiOut& m : r.note_ons()) {
+    CHECK(m.data1 != 38);
+    CHECK(m.data1 != 36);
+    kick35 |= m.data1 == 35;
+  }
+  CHECK(kick35);
+}
+
+TEST_CASE("blocks: sizes 1, 64, 1000 and random give identical MIDI at identical frames", "[plugin]") {
+  const auto audio = pattern();
+  Lv2TestHost reference_host(kRate);
+  const RunResult reference = reference_host.run(audio, fixed_blocks(256));
+  REQUIRE(reference.note_ons().size() > 20);
+  struct Case {
+    const char* name;
+    BlockSizes blocks;
+  };
+  for (const Case& c : {Case{"1", fixed_blocks(1)}, Case{"64", fixed_blocks(64)}, Case{"1000", fixed_blocks(1000)},
+                        Case{"random 1..8192", random_blocks(8192, 1)}, Case{"random 1..300", random_blocks(300, 2)}}) {
+    Lv2TestHost host(kRate);
+    const RunResult r = host.run(audio, c.blocks);
+    INFO("block size " << c.name);
+    CHECK(r.sequence_ok);
+    CHECK(r.midi == reference.midi);
+  }
+}
+
+TEST_CASE("realtime: run() makes no allocation, free or lock", "[plugin]") {
+  Lv2TestHost host(kRate);
+  const RunResult r = host.run(pattern(), random_blocks(4096, 3));
+  REQUIRE(!r.note_ons().empty());
+  CHECK(r.in_run.allocs == 0);
+  CHECK(r.in_run.frees == 0);
+  CHECK(r.in_run.locks == 0);
+}
+
+TEST_CASE("realtime: the hook counts allocations when there are some", "[plugin]") {
+  void* (*volatile allocate)(size_t) = std::malloc;  // volatile: the call cannot be elided
+  start_counting();
+  void* p = allocate(100);
+  std::free(p);
+  const AllocCounts c = stop_counting();
+  CHECK(c.allocs >= 1);
+  CHECK(c.frees >= 1);
+}
+
+TEST_CASE("input: silence and DC produce no notes", "[plugin]") {
+  Lv2TestHost host(kRate);
+  CHECK(host.run(silence(size_t(kRate * 3)), fixed_blocks(256)).note_ons().empty());
+  auto dc = silence(size_t(kRate * 3));
+  for (auto& ch : dc) std::fill(ch.begin(), ch.end(), 0.5f);
+  Lv2TestHost dc_host(kRate);
+  CHECK(dc_host.run(dc, fixed_blocks(256)).note_ons().empty());
+  auto tiny = silence(size_t(kRate * 2));  // denormal-sized input
+  for (auto& ch : tiny) std::fill(ch.begin(), ch.end(), 1e-39f);
+  Lv2TestHost tiny_host(kRate);
+  CHECK(tiny_host.run(tiny, fixed_blocks(256)).note_ons().empty());
+}
+
+TEST_CASE("input: NaN and Inf produce no notes and do not poison the state", "[plugin]") {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  auto bad = silence(size_t(kRate * 2));
+  for (size_t i = 0; i < bad[0].size(); ++i) {
+    bad[0][i] = i % 3 == 0 ? nan : i % 3 == 1 ? inf : -inf;
+    bad[1][i] = i % 2 ? nan : 0.3f;
+  }
+  Lv2TestHost host(kRate);
+  const RunResult r = host.run(concat(bad, pattern()), fixed_blocks(256));
+  // Nothing during the bad input (allowing the detector's latency)...
+  const auto bad_end = uint64_t(bad[0].size()) + uint64_t(r.latency_frames);
+  for (const MidiOut& m : r.note_ons()) CHECK(m.frame >= bad_end);
+  // ...and the real hits after it come out as well as without it.
+  std::vector<NoteEvent> shifted = notes_of(r, kRate);
+  for (auto& e : shifted) e.time_s -= double(bad[0].size()) / kRate;
+  Lv2TestHost clean_host(kRate);
+  const auto clean = score_at(notes_of(clean_host.run(pattern(), fixed_blocks(256)), kRate));
+  const auto after = score_at(shifted);
+  INFO(after.report());
+  CHECK(after.any.recall() >= clean.any.recall() - 0.02);
+  CHECK(after.any.n_est > 0);
+}
+
+TEST_CASE("input: white-noise bursts give notes only where a burst starts", "[plugin]") {
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.f, 0.2f);
+  auto audio = silence(size_t(kRate * 6));
+  std::vector<size_t> starts;
+  for (size_t b = 0; b < 5; ++b) {
+    const size_t start = size_t(kRate * (0.5 + b * 1.1));
+    starts.push_back(start);
+    for (size_t i = 0; i < size_t(kRate * 0.3); ++i)
+      for (auto& ch : audio) ch[start + i] = noise(rng);
+  }
+  Lv2TestHost host(kRate);
+  const RunResult r = host.run(audio, fixed_blocks(256));
+  for (const MidiOut& m : r.note_ons()) {
+    const double hit = double(m.frame) - r.latency_frames;
+    bool near_start = false;
+    for (size_t s : starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
+    INFO("note " << int(m.data1) << " at " << hit / kRate << " s");
+    CHECK(near_start);
+  }
+  CHECK(r.note_ons().size() <= starts.size() * 4);
+}
+
+TEST_CASE("output: a small atom buffer is never overrun, and the notes that fit come out", "[plugin]") {
+  // Room for the sequence header and two MIDI events (16-byte event header + 8 bytes).
+  const uint32_t capacity = uint32_t(sizeof(LV2_Atom_Sequence) + 2 * 24);
+  Lv2TestHost host(kRate, 8192, capacity);
+  const RunResult r = host.run(pattern(), fixed_blocks(8192));
+  CHECK(r.sequence_ok);
+  CHECK(!r.note_ons().empty());
+}
+
+TEST_CASE("mono: with the right input unconnected the left input alone is analysed", "[plugin]") {
+  auto audio = pattern();
+  std::vector<std::vector<float>> mono{audio[0]};
+  for (size_t i = 0; i < mono[0].size(); ++i) mono[0][i] = 0.5f * (audio[0][i] + audio[1][i]);
+  Lv2TestHost host(kRate);
+  const TranscriptionScore s = score_at(notes_of(host.run(mono, fixed_blocks(256)), kRate));
+  INFO(s.report());
+  CHECK(s.f3() >= 0.85);
+}

@@ -1,0 +1,163 @@
+// vdrum-transcribe, the built executable, run as a user runs it.
+#include <sndfile.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "test_material.hpp"
+#include "vdrum/smf.hpp"
+
+#ifndef VDRUM_TRANSCRIBE_EXE
+#error "VDRUM_TRANSCRIBE_EXE must name the built vdrum-transcribe"
+#endif
+
+namespace fs = std::filesystem;
+using namespace vdrum;
+using namespace vdrum::test;
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+fs::path scratch() {
+  const fs::path dir = fs::path(VDRUM_TEST_MATERIAL_DIR) / "cli";
+  fs::create_directories(dir);
+  return dir;
+}
+
+Run run_cli(const std::string& args) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd = std::string("'") + VDRUM_TRANSCRIBE_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+void write_wav(const fs::path& path, int channels, int frames) {
+  SF_INFO info{};
+  info.samplerate = 44100;
+  info.channels = channels;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  SNDFILE* f = sf_open(path.c_str(), SFM_WRITE, &info);
+  REQUIRE(f);
+  std::vector<float> zeros(size_t(channels * frames), 0.f);
+  sf_writef_float(f, zeros.data(), frames);
+  sf_close(f);
+}
+
+// A failing run: non-zero exit, one line on stderr naming the problem, no output file.
+void check_refused(const std::string& args, const fs::path& output, const std::string& mentions) {
+  fs::remove(output);
+  const Run r = run_cli(args + " -o '" + output.string() + "'");
+  INFO(args << "\nstderr: " << r.err);
+  CHECK(r.exit_code != 0);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find(mentions) != std::string::npos);
+  CHECK_FALSE(fs::exists(output));
+}
+
+}  // namespace
+
+TEST_CASE("transcribe: bad input gets one line of error, a non-zero exit and no output", "[transcribe]") {
+  const fs::path dir = scratch(), out = dir / "refused.mid";
+  check_refused("'" + (dir / "missing.wav").string() + "'", out, "no such file");
+  { std::ofstream(dir / "text.wav") << "this is not audio\n"; }
+  check_refused("'" + (dir / "text.wav").string() + "'", out, "not a sound file");
+  { std::ofstream(dir / "empty.wav"); }
+  check_refused("'" + (dir / "empty.wav").string() + "'", out, "empty");
+  write_wav(dir / "noframes.wav", 2, 0);
+  check_refused("'" + (dir / "noframes.wav").string() + "'", out, "no audio frames");
+  write_wav(dir / "six.wav", 6, 1000);
+  check_refused("'" + (dir / "six.wav").string() + "'", out, "channels");
+  const std::string good = "'" + material("FluidR3_drums_44100.wav") + "'";
+  check_refused(good + " --param sensitivity=7", out, "sensitivity");
+  check_refused(good + " --param sensitivity=abc", out, "sensitivity");
+  check_refused(good + " --param no_such=1", out, "no_such");
+  check_refused(good + " --param channel=2.5", out, "whole number");
+  check_refused(good + " --preset nope", out, "nope");
+  check_refused(good + " --format 7", out, "format");
+  const Run no_output = run_cli(good);
+  CHECK(no_output.exit_code != 0);
+  CHECK(lines(no_output.err) == 1);
+}
+
+TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on channel 10", "[transcribe][accuracy]") {
+  for (int format : {0, 1}) {
+    const fs::path out = scratch() / ("pattern" + std::to_string(format) + ".mid");
+    fs::remove(out);
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --format " + std::to_string(format) +
+                             " -o '" + out.string() + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const MidiSong song = read_smf(out.string());
+    CHECK(song.format == format);
+    REQUIRE(!song.notes.empty());
+    for (const NoteEvent& e : song.notes) {
+      CHECK(e.channel == kGmDrumChannel);
+      CHECK(e.duration_s == Approx(0.05).margin(0.002));  // note_length's default
+    }
+    const TranscriptionScore s = score_at(song.notes);
+    INFO(s.report());
+    CHECK(s.f3() >= 0.90);
+    CHECK(std::abs(s.median_offset_s()) <= 0.005);
+  }
+}
+
+TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcribe]") {
+  const fs::path out = scratch() / "pattern.tsv";
+  const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --tsv --preset full_mix --param note_kick=35 -o '" +
+                           out.string() + "'");
+  REQUIRE(r.exit_code == 0);
+  const auto notes = transcribe::read_drum_notes(out.string());
+  REQUIRE(!notes.empty());
+  bool kick35 = false;
+  for (const auto& e : notes) {
+    CHECK(e.note != 36);
+    kick35 |= e.note == 35;
+  }
+  CHECK(kick35);
+
+  // The same engine in the plugin, with the same settings, gives the same notes.
+  Lv2TestHost host(44100.0);
+  host.apply_preset("Full mix");
+  host.set_control("note_kick", 35.f);
+  auto audio = pattern_audio().channels;
+  for (auto& ch : audio) ch.resize(ch.size() + 44100, 0.f);
+  const auto plugin_notes = notes_of(host.run(audio, fixed_blocks(333)), 44100.0);
+  REQUIRE(plugin_notes.size() == notes.size());
+  for (size_t i = 0; i < notes.size(); ++i) {
+    CHECK(plugin_notes[i].note == notes[i].note);
+    CHECK(plugin_notes[i].time_s == Approx(notes[i].time_s).margin(1e-5));
+  }
+}
+
+TEST_CASE("transcribe: --score prints per-class precision, recall and F", "[transcribe]") {
+  const fs::path est = scratch() / "score_est.tsv";
+  REQUIRE(run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --tsv -o '" + est.string() + "'").exit_code == 0);
+  const Run r = run_cli("--score '" + material("pattern.tsv") + "' '" + est.string() + "' --window 0.02");
+  REQUIRE(r.exit_code == 0);
+  for (const char* cls : {"KD", "SD", "HH", "TT", "CY"}) CHECK(r.out.find(cls) != std::string::npos);
+  CHECK(r.out.find("F3=") != std::string::npos);
+  // Scoring the reference against itself is perfect; the reference as MIDI works too.
+  const Run self = run_cli("--score '" + material("pattern.tsv") + "' '" + material("pattern_mix.mid") + "' --json");
+  INFO(self.err);
+  REQUIRE(self.exit_code == 0);
+  CHECK(self.out.find("\"any_f\": 1.0000") != std::string::npos);
+  const Run bad = run_cli("--score '" + material("pattern.tsv") + "' '" + material("FluidR3_drums_44100.wav") + "'");
+  CHECK(bad.exit_code != 0);
+  CHECK(lines(bad.err) == 1);
+}
