@@ -28,6 +28,8 @@ class PercussionDetector {
   PercussionDetector& operator=(const PercussionDetector&) = delete;
 
   // Loads weights and templates; throws std::runtime_error with a clear message.
+  // An empty path keeps the built-in band-flux baseline (no data needed). Before or
+  // after init(); never concurrently with process().
   void load_model(const std::string& path);
   // Sample rates 22050..192000. Allocates every buffer process() will use.
   void init(double sample_rate);

@@ -1,0 +1,36 @@
+# vdrum::dsp: the percussion detector engine (front end, network, peak picking). No I/O
+# in the engine except load_model(); the tools read sound files for training and tests.
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+
+add_library(vdrum_dsp STATIC
+  src/band_frontend.cpp
+  src/onset_network.cpp
+  src/percussion_detector.cpp
+)
+add_library(vdrum::dsp ALIAS vdrum_dsp)
+target_include_directories(vdrum_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vdrum_dsp PUBLIC vdrum::core PRIVATE PkgConfig::FFTW3F)
+set_target_properties(vdrum_dsp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The inner loops are plain axpy loops: let the compiler vectorise them in every build type.
+target_compile_options(vdrum_dsp PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-O3>)
+vdrum_warnings(vdrum_dsp)
+
+# The shipped model, installed by the plugin bundle and vdrum-transcribe. Empty while no
+# model is trained yet: the detector then runs its band-flux baseline.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net.txt)
+  set(VDRUM_DETECTOR_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net.txt CACHE INTERNAL "detector model file")
+else()
+  set(VDRUM_DETECTOR_MODEL "" CACHE INTERNAL "detector model file")
+endif()
+
+# Tools: features for training (the same code as the plugin), and a file-to-TSV driver.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+add_library(vdrum_dsp_audio_file STATIC tools/audio_file.cpp)
+target_link_libraries(vdrum_dsp_audio_file PUBLIC PkgConfig::SNDFILE)
+target_include_directories(vdrum_dsp_audio_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+vdrum_warnings(vdrum_dsp_audio_file)
+foreach(tool vdrum-dsp-features vdrum-dsp-run)
+  add_executable(${tool} tools/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE vdrum::dsp vdrum_dsp_audio_file)
+  vdrum_warnings(${tool})
+endforeach()

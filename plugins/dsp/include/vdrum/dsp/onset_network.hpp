@@ -1,0 +1,53 @@
+#pragma once
+// A small causal convolutional network over BandFrontend frames, run one frame at a time.
+// Output k at step t is the onset activation of class k for frame t - lookahead_frames().
+// The weights come from a text file written by scripts/train/export_model.py; its format
+// is described in plugins/dsp/model/README.md. load() allocates; step() never does.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vdrum/dsp/parameters.hpp"
+
+namespace vdrum::dsp {
+
+class OnsetNetwork {
+ public:
+  enum class Activation : uint8_t { None, Relu, Sigmoid };
+  struct Layer {
+    int in = 0, out = 0, kernel = 1, dilation = 1;
+    Activation act = Activation::None;
+    std::vector<float> weight;  // [kernel][in][out], kernel 0 the oldest frame
+    std::vector<float> bias;    // [out]
+    std::vector<float> history; // ring of inputs: [ring][in]
+    int ring = 1, pos = 0;      // ring size (power of two), next write slot
+  };
+
+  // Throws std::runtime_error("model FILE: line N: what") on any problem.
+  void load(const std::string& path);
+  void parse(std::string_view text, const std::string& name = "model");
+  bool loaded() const { return !layers_.empty(); }
+  void reset();
+
+  // bands: BandFrontend::kBandCount values; out: kDrumClassCount activations in [0, 1].
+  void step(const float* bands, float* out);
+
+  int lookahead_frames() const { return lookahead_; }
+  float threshold(int cls, bool full_mix) const { return thresholds_[full_mix ? 1 : 0][cls]; }
+  std::array<int, 2> velocity_bands(int cls) const { return velocity_bands_[cls]; }
+  double onset_offset_hops() const { return onset_offset_hops_; }
+  const std::vector<Layer>& layers() const { return layers_; }
+
+ private:
+  std::vector<Layer> layers_;
+  std::vector<float> norm_mean_, norm_scale_;
+  std::vector<float> buf_a_, buf_b_;
+  int lookahead_ = 0;
+  double onset_offset_hops_ = 0.5;
+  std::array<std::array<float, kDrumClassCount>, 2> thresholds_{};
+  std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
+};
+
+}  // namespace vdrum::dsp

@@ -1,0 +1,195 @@
+#include "vdrum/dsp/onset_network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "vdrum/dsp/band_frontend.hpp"
+
+namespace vdrum::dsp {
+namespace {
+
+// Whitespace-separated tokens with line numbers, for error messages.
+class Tokens {
+ public:
+  Tokens(std::string_view text, const std::string& name) : text_(text), name_(name) {}
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(name_ + ": line " + std::to_string(line_) + ": " + what);
+  }
+  std::string_view word() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    if (pos_ >= text_.size()) fail("unexpected end of file");
+    const size_t start = pos_;
+    while (pos_ < text_.size() && !(text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) ++pos_;
+    return text_.substr(start, pos_ - start);
+  }
+  void expect(std::string_view w) {
+    const auto got = word();
+    if (got != w) fail("expected '" + std::string(w) + "', got '" + std::string(got) + "'");
+  }
+  double number() {
+    const std::string w(word());
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail("not a finite number: '" + w + "'");
+    return v;
+  }
+  int integer(int lo, int hi) {
+    const double v = number();
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return int(v);
+  }
+
+ private:
+  std::string_view text_;
+  std::string name_;
+  size_t pos_ = 0;
+  int line_ = 1;
+};
+
+int pow2_at_least(int v) {
+  int p = 1;
+  while (p < v) p <<= 1;
+  return p;
+}
+
+}  // namespace
+
+void OnsetNetwork::load(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("model " + path + ": cannot open");
+  std::ostringstream s;
+  s << f.rdbuf();
+  parse(s.str(), "model " + path);
+}
+
+void OnsetNetwork::parse(std::string_view text, const std::string& name) {
+  Tokens t(text, name);
+  t.expect("vdrum-onset-net");
+  if (t.integer(1, 1000) != 1) t.fail("unsupported format version");
+  t.expect("feature_version");
+  if (t.integer(0, 1000) != BandFrontend::kFeatureVersion) t.fail("model was trained on other features");
+  t.expect("bands");
+  const int bands = t.integer(1, 4096);
+  if (bands != BandFrontend::kBandCount) t.fail("band count does not match the front end");
+  t.expect("classes");
+  if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
+  t.expect("lookahead");
+  const int lookahead = t.integer(0, 2);  // peak picking adds one frame: 2 is the latency budget
+  t.expect("onset_offset_hops");
+  const double offset = t.number();
+  if (offset < 0.0 || offset >= 1.0) t.fail("onset_offset_hops must be in [0, 1)");
+  std::array<std::array<float, kDrumClassCount>, 2> thr{};
+  for (int m = 0; m < 2; ++m) {
+    t.expect(m == 0 ? "thresholds_drum_bus" : "thresholds_full_mix");
+    for (auto& v : thr[m]) {
+      v = float(t.number());
+      if (!(v > 0.f && v < 1.f)) t.fail("thresholds must be in (0, 1)");
+    }
+  }
+  std::array<std::array<int, 2>, kDrumClassCount> vb{};
+  t.expect("velocity_bands");
+  for (auto& v : vb) {
+    v[0] = t.integer(0, bands - 1);
+    v[1] = t.integer(v[0], bands - 1);
+  }
+  std::vector<float> mean(bands), scale(bands);
+  t.expect("norm_mean");
+  for (auto& v : mean) v = float(t.number());
+  t.expect("norm_scale");
+  for (auto& v : scale) v = float(t.number());
+  t.expect("layers");
+  const int count = t.integer(1, 64);
+  std::vector<Layer> layers(count);
+  int width = bands, widest = bands;
+  for (auto& l : layers) {
+    t.expect("conv");
+    l.in = t.integer(1, 4096);
+    if (l.in != width) t.fail("layer input width does not match the previous layer");
+    l.out = t.integer(1, 4096);
+    l.kernel = t.integer(1, 64);
+    l.dilation = t.integer(1, 64);
+    const auto act = t.word();
+    if (act == "relu") l.act = Activation::Relu;
+    else if (act == "sigmoid") l.act = Activation::Sigmoid;
+    else if (act == "none") l.act = Activation::None;
+    else t.fail("unknown activation '" + std::string(act) + "'");
+    // File order is torch's Conv1d: [out][in][kernel]; kept as [kernel][in][out].
+    l.weight.assign(size_t(l.kernel) * l.in * l.out, 0.f);
+    for (int o = 0; o < l.out; ++o)
+      for (int i = 0; i < l.in; ++i)
+        for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = float(t.number());
+    l.bias.resize(l.out);
+    for (auto& v : l.bias) v = float(t.number());
+    l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 1);
+    l.history.assign(size_t(l.ring) * l.in, 0.f);
+    width = l.out;
+    widest = std::max(widest, width);
+  }
+  if (width != kDrumClassCount) t.fail("last layer must have one output per class");
+  if (layers.back().act != Activation::Sigmoid) t.fail("last layer must be a sigmoid");
+  t.expect("end");
+
+  layers_ = std::move(layers);
+  norm_mean_ = std::move(mean);
+  norm_scale_ = std::move(scale);
+  buf_a_.assign(widest, 0.f);
+  buf_b_.assign(widest, 0.f);
+  lookahead_ = lookahead;
+  onset_offset_hops_ = offset;
+  thresholds_ = thr;
+  velocity_bands_ = vb;
+  reset();
+}
+
+void OnsetNetwork::reset() {
+  // Histories start as the input of a silent signal, so the first frames see silence.
+  for (auto& l : layers_) {
+    std::fill(l.history.begin(), l.history.end(), 0.f);
+    l.pos = 0;
+  }
+  if (layers_.empty()) return;
+  // Silence through the net once per layer so every ring holds the silent steady state.
+  std::vector<float> silent(BandFrontend::kBandCount, BandFrontend::kFloorDb);
+  std::array<float, kDrumClassCount> out{};
+  int reach = 0;
+  for (const auto& l : layers_) reach += (l.kernel - 1) * l.dilation;
+  for (int i = 0; i <= reach; ++i) step(silent.data(), out.data());
+}
+
+void OnsetNetwork::step(const float* bands, float* out) {
+  float* x = buf_a_.data();
+  float* y = buf_b_.data();
+  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (bands[i] - norm_mean_[i]) * norm_scale_[i];
+  for (auto& l : layers_) {
+    float* slot = l.history.data() + size_t(l.pos) * l.in;
+    std::copy(x, x + l.in, slot);
+    for (int o = 0; o < l.out; ++o) y[o] = l.bias[o];
+    for (int k = 0; k < l.kernel; ++k) {
+      const int age = (l.kernel - 1 - k) * l.dilation;
+      const float* in = l.history.data() + size_t((l.pos - age) & (l.ring - 1)) * l.in;
+      const float* w = l.weight.data() + size_t(k) * l.in * l.out;
+      for (int i = 0; i < l.in; ++i) {
+        const float xi = in[i];
+        const float* wi = w + size_t(i) * l.out;
+        for (int o = 0; o < l.out; ++o) y[o] += wi[o] * xi;
+      }
+    }
+    l.pos = (l.pos + 1) & (l.ring - 1);
+    if (l.act == Activation::Relu)
+      for (int o = 0; o < l.out; ++o) y[o] = std::max(0.f, y[o]);
+    else if (l.act == Activation::Sigmoid)
+      for (int o = 0; o < l.out; ++o) y[o] = 1.f / (1.f + std::exp(-std::clamp(y[o], -30.f, 30.f)));
+    std::swap(x, y);
+  }
+  std::copy(x, x + kDrumClassCount, out);
+}
+
+}  // namespace vdrum::dsp

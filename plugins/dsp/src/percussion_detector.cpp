@@ -1,0 +1,281 @@
+#include "vdrum/dsp/percussion_detector.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "vdrum/dsp/band_frontend.hpp"
+#include "vdrum/dsp/denormal_guard.hpp"
+#include "vdrum/dsp/hit_queue.hpp"
+#include "vdrum/dsp/onset_network.hpp"
+
+namespace vdrum::dsp {
+namespace {
+constexpr int kBands = BandFrontend::kBandCount;
+constexpr int kHistory = 8;  // frames of band energies kept (power of two)
+constexpr uint32_t kLatencyHops = 4;  // onset hop + 3 hops of look-ahead: 512 frames at 44.1 kHz
+constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
+
+// Baseline band groups (Hz): low thump, snare body and wires, cymbal sizzle.
+enum BaselineGroup { kLow, kMid, kHigh, kGroupCount };
+constexpr std::array<std::array<double, 2>, kGroupCount> kGroupHz{{{30.0, 130.0}, {150.0, 5000.0}, {7000.0, 16000.0}}};
+constexpr std::array<float, kGroupCount> kGroupThresholdDb{7.f, 7.f, 3.5f};
+constexpr uint64_t kBaselineLagHops = 2;
+constexpr std::array<DrumClass, kGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
+
+float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
+}  // namespace
+
+struct PercussionDetector::Impl {
+  std::array<float, kParamCount> params{};
+  double sample_rate = 0.0;
+  bool initialised = false;
+  BandFrontend frontend;
+  OnsetNetwork network;
+  uint32_t hop = 0;
+  uint64_t abs_frame = 0;  // samples consumed since init/reset
+  uint64_t step = 0;       // hops completed
+
+  // Band energies of the last kHistory frames; index with (frame & (kHistory - 1)).
+  std::array<std::array<float, kBands>, kHistory> bands_db{};
+  std::array<float, kHistory> level_db{};
+
+  // Baseline: per group flux and its slow mean.
+  std::array<std::array<float, kHistory>, kGroupCount> flux{};
+  std::array<float, kGroupCount> flux_mean{};
+  std::array<std::array<int, 2>, kGroupCount> group_bands{};  // [first, last] band
+
+  // Network: activations of the last frames, per class.
+  std::array<std::array<float, kHistory>, kDrumClassCount> activation{};
+
+  std::array<int64_t, kDrumClassCount> last_onset{};  // absolute frame of the last hit per class
+  HitQueue queue;
+  uint64_t dropped = 0;
+
+  float p(Param which) const { return params[static_cast<int>(which)]; }
+  bool enabled(int cls) const { return params[enable_index(cls)] >= 0.5f; }
+
+  void clear_state() {
+    frontend.reset();
+    network.reset();
+    abs_frame = 0;
+    step = 0;
+    for (auto& f : bands_db) f.fill(BandFrontend::kFloorDb);
+    level_db.fill(BandFrontend::kFloorDb);
+    for (auto& f : flux) f.fill(0.f);
+    flux_mean.fill(0.f);
+    for (auto& a : activation) a.fill(0.f);
+    last_onset.fill(INT64_MIN / 2);
+    queue.clear();
+  }
+
+  // Velocity from the loudest of the frames around the onset, in the bands of its class.
+  uint8_t velocity_for(uint64_t onset_frame, int first_band, int last_band) const {
+    float best = BandFrontend::kFloorDb;
+    for (uint64_t f = onset_frame; f <= onset_frame + 2 && f < step; ++f) {
+      const auto& b = bands_db[f & (kHistory - 1)];
+      float sum = 0.f;
+      for (int i = first_band; i <= last_band; ++i) sum += std::pow(10.f, b[i] * 0.1f);
+      best = std::max(best, 10.f * std::log10(sum + 1e-12f));
+    }
+    const float norm = clampf((best + 60.f) / 55.f, 0.f, 1.f);
+    const float curved = std::pow(norm, p(Param::VelocityCurve));
+    return uint8_t(clampf(1.f + std::round(curved * 126.f), 1.f, 127.f));
+  }
+
+  bool gate_open(uint64_t onset_frame) const {
+    float best = BandFrontend::kFloorDb;
+    for (uint64_t f = onset_frame; f < step && f <= onset_frame + 2; ++f) best = std::max(best, level_db[f & (kHistory - 1)]);
+    return best >= p(Param::SilenceGateDb);
+  }
+
+  void emit(int cls, uint64_t onset_frame_index, double offset_in_hop, uint8_t velocity) {
+    if (!enabled(cls)) return;
+    // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
+    const int64_t onset_sample = int64_t(onset_frame_index) * hop + int64_t(std::lround(offset_in_hop * hop));
+    const int64_t min_gap = int64_t(p(Param::MinIntervalMs) * 1e-3 * sample_rate);
+    if (onset_sample - last_onset[cls] < min_gap) return;
+    last_onset[cls] = onset_sample;
+    const uint64_t due = uint64_t(onset_sample) + uint64_t(kLatencyHops) * hop;
+    DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity};
+    if (!queue.push(due, h)) ++dropped;
+  }
+
+  // One hop of audio is in the front end: update history, decide, schedule hits.
+  void on_frame() {
+    const uint64_t f = step;
+    const int slot = int(f & (kHistory - 1));
+    const float* b = frontend.bands_db();
+    std::copy(b, b + kBands, bands_db[slot].begin());
+    level_db[slot] = frontend.level_db();
+    ++step;
+    if (network.loaded()) network_frame(f);
+    else baseline_frame(f);
+  }
+
+  void network_frame(uint64_t f) {
+    // The network's output now is about frame f - lookahead.
+    std::array<float, kDrumClassCount> y{};
+    network.step(bands_db[f & (kHistory - 1)].data(), y.data());
+    const int64_t target = int64_t(f) - network.lookahead_frames();
+    if (target < 0) return;
+    for (int c = 0; c < kDrumClassCount; ++c) activation[c][target & (kHistory - 1)] = y[c];
+    // Peak-pick frame target - 1 with one frame either side.
+    const int64_t j = target - 1;
+    if (j < 1) return;
+    const bool full_mix = p(Param::Source) >= 0.5f;
+    const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
+    if (!gate_open(uint64_t(j))) return;
+    for (int c = 0; c < kDrumClassCount; ++c) {
+      const auto& a = activation[c];
+      const float prev = a[(j - 1) & (kHistory - 1)], here = a[j & (kHistory - 1)], next = a[(j + 1) & (kHistory - 1)];
+      const float thr = clampf(network.threshold(c, full_mix) * sens_scale, 0.02f, 0.98f);
+      if (here < thr || here < prev || here <= next) continue;
+      const auto [lo, hi] = network.velocity_bands(c);
+      emit(c, uint64_t(j), network.onset_offset_hops(), velocity_for(uint64_t(j), lo, hi));
+    }
+  }
+
+  void baseline_frame(uint64_t f) {
+    const int slot = int(f & (kHistory - 1));
+    const auto& now = bands_db[slot];
+    // SuperFlux-like: rise against the max of the two previous frames, so vibrato and
+    // slow swells count less.
+    const auto& b1 = bands_db[(f - 1) & (kHistory - 1)];
+    const auto& b2 = bands_db[(f - 2) & (kHistory - 1)];
+    for (int g = 0; g < kGroupCount; ++g) {
+      float sum = 0.f;
+      for (int i = group_bands[g][0]; i <= group_bands[g][1]; ++i) sum += std::max(0.f, now[i] - std::max(b1[i], b2[i]));
+      flux[g][slot] = sum / float(group_bands[g][1] - group_bands[g][0] + 1);
+    }
+    if (f < 3 + kBaselineLagHops) return;
+    // Peak-pick frame j = f - 1 against its neighbours.
+    const uint64_t j = f - 1;
+    const bool full_mix = p(Param::Source) >= 0.5f;
+    const float sens = p(Param::Sensitivity);
+    // Fixed part of the threshold in dB of mean band rise.
+    const float sens_scale = (full_mix ? 1.2f : 1.f) * std::exp((0.5f - sens) * 1.5f);
+    std::array<bool, kGroupCount> peak{};
+    std::array<float, kGroupCount> strength{};
+    for (int g = 0; g < kGroupCount; ++g) {
+      const float prev = flux[g][(j - 1) & (kHistory - 1)], here = flux[g][j & (kHistory - 1)],
+                  next = flux[g][(j + 1) & (kHistory - 1)];
+      const float thr = kGroupThresholdDb[g] * sens_scale + 1.5f * flux_mean[g];
+      peak[g] = here >= thr && here >= prev && here > next;
+      strength[g] = here / thr;
+    }
+    // Slow mean, updated after the decision so a hit does not raise its own bar.
+    const float alpha = 1.f - std::exp(-float(hop) / float(0.25 * sample_rate));
+    for (int g = 0; g < kGroupCount; ++g) flux_mean[g] += alpha * (flux[g][j & (kHistory - 1)] - flux_mean[g]);
+    if (!gate_open(j)) return;
+    // Snare wires reach the highest band too: a hi-hat needs the highs to dominate.
+    if (peak[kHigh] && peak[kMid] && strength[kMid] > 0.8f * strength[kHigh]) peak[kHigh] = false;
+    // A kick's click reaches the mids and a snare's body the lows: the weaker side goes.
+    if (peak[kLow] && peak[kMid]) {
+      if (strength[kMid] < 0.7f * strength[kLow]) peak[kMid] = false;
+      else if (strength[kLow] < 0.7f * strength[kMid]) peak[kLow] = false;
+    }
+    for (int g = 0; g < kGroupCount; ++g) {
+      if (!peak[g]) continue;
+      // The flux peaks about kBaselineLagHops after the onset hop.
+      emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, 0.5, velocity_for(j, group_bands[g][0], group_bands[g][1]));
+    }
+  }
+};
+
+PercussionDetector::PercussionDetector() : impl_(std::make_unique<Impl>()) {
+  for (int i = 0; i < kGlobalParamCount; ++i) impl_->params[i] = kGlobalParams[i].def;
+  for (int c = 0; c < kDrumClassCount; ++c) {
+    impl_->params[enable_index(c)] = enable_param(c).def;
+    impl_->params[note_index(c)] = note_param(c).def;
+  }
+}
+PercussionDetector::~PercussionDetector() = default;
+
+void PercussionDetector::load_model(const std::string& path) {
+  if (path.empty()) return;  // no model: the band-flux baseline runs
+  impl_->network.load(path);
+  if (impl_->initialised) impl_->clear_state();
+}
+
+void PercussionDetector::init(double sample_rate) {
+  if (!(sample_rate >= 22050.0 && sample_rate <= 192000.0))
+    throw std::runtime_error("PercussionDetector: sample rate must be 22050..192000 Hz");
+  Impl& d = *impl_;
+  d.sample_rate = sample_rate;
+  d.frontend.init(sample_rate);
+  d.hop = d.frontend.hop_frames();
+  for (int g = 0; g < kGroupCount; ++g) {
+    int first = -1, last = -1;
+    for (int i = 0; i < kBands; ++i) {
+      const double c = d.frontend.band_centre_hz(i);
+      if (c >= kGroupHz[g][0] && c <= kGroupHz[g][1] && c < 0.45 * sample_rate) {
+        if (first < 0) first = i;
+        last = i;
+      }
+    }
+    d.group_bands[g] = {std::max(0, first), std::max(0, last)};
+  }
+  d.queue.init(256);
+  d.initialised = true;
+  d.clear_state();
+}
+
+void PercussionDetector::reset() {
+  if (impl_->initialised) impl_->clear_state();
+}
+
+void PercussionDetector::set_param(int index, float value) {
+  if (index < 0 || index >= kParamCount) return;
+  ParamInfo info = index < kGlobalParamCount ? kGlobalParams[index]
+                   : index < kGlobalParamCount + kDrumClassCount ? enable_param(index - kGlobalParamCount)
+                                                                  : note_param(index - kGlobalParamCount - kDrumClassCount);
+  if (!std::isfinite(value)) value = info.def;
+  impl_->params[index] = clampf(value, info.min, info.max);
+}
+
+float PercussionDetector::param(int index) const {
+  if (index < 0 || index >= kParamCount) return 0.f;
+  return impl_->params[index];
+}
+
+uint32_t PercussionDetector::latency_frames() const { return kLatencyHops * impl_->hop; }
+
+uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits,
+                                     uint32_t max_hits) {
+  Impl& d = *impl_;
+  if (!d.initialised || n == 0) return 0;
+  DenormalGuard guard;
+  const float gain = std::pow(10.f, d.p(Param::InputGainDb) / 20.f);
+  const uint32_t ch = in ? std::min<uint32_t>(channels, 2) : 0;
+  const float mix = ch ? gain / float(ch) : 0.f;
+  for (uint32_t i = 0; i < n; ++i) {
+    float x = 0.f;
+    for (uint32_t c = 0; c < ch; ++c) {
+      const float v = in[c] ? in[c][i] : 0.f;
+      x += std::isfinite(v) ? clampf(v, -kMaxAbsSample, kMaxAbsSample) : 0.f;
+    }
+    ++d.abs_frame;
+    if (d.frontend.push(x * mix)) d.on_frame();
+  }
+  // Everything due before the end of this block goes out now; hits are never due before
+  // the hop that found them, so their frame lies inside this block.
+  const uint64_t block_start = d.abs_frame - n;
+  uint32_t count = 0;
+  while (!d.queue.empty() && d.queue.front_due() < d.abs_frame) {
+    DrumHit h = d.queue.pop();
+    if (count < max_hits) {
+      h.frame = uint32_t(d.queue.last_due() - block_start);
+      hits[count++] = h;
+    } else {
+      ++d.dropped;
+    }
+  }
+  return count;
+}
+
+uint64_t PercussionDetector::dropped_hits() const { return impl_->dropped; }
+
+}  // namespace vdrum::dsp
