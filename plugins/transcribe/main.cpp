@@ -97,8 +97,14 @@ std::string score_json(const TranscriptionScore& s) {
                   k.n_est);
     out += buf;
   }
-  std::snprintf(buf, sizeof buf, "\"any_f\": %.4f, \"f3\": %.4f, \"f5\": %.4f, \"median_offset_ms\": %.3f}", s.any.f(),
-                s.f3(), s.f5(), s.median_offset_s() * 1e3);
+  std::vector<double> abs_offsets;
+  for (const ClassScore& k : s.per_class)
+    for (double o : k.offsets_s) abs_offsets.push_back(std::abs(o));
+  std::sort(abs_offsets.begin(), abs_offsets.end());
+  const double median_abs = abs_offsets.empty() ? 0.0 : abs_offsets[abs_offsets.size() / 2];
+  std::snprintf(buf, sizeof buf,
+                "\"any_f\": %.4f, \"f3\": %.4f, \"f5\": %.4f, \"median_offset_ms\": %.3f, \"median_abs_offset_ms\": %.3f}",
+                s.any.f(), s.f3(), s.f5(), s.median_offset_s() * 1e3, median_abs * 1e3);
   return out + buf;
 }
 

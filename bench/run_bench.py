@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""vdrum's benchmark: percussion-detect on held-out songs and kits.
+
+Renders the evaluation corpus (bench/corpus.py --eval: openmsx songs and kits never used in
+development), runs every file through
+  - the LV2 plugin, hosted offline through lilv (build/bench/vdrum-lv2-bench), in fixed
+    256-frame blocks and in random blocks of 1..8192 frames (the notes must be identical),
+  - vdrum-transcribe,
+scores both with vdrum-transcribe --score-pairs at 50 ms and 20 ms, and prints per-class F,
+F3/F5, the median timing error, the real-time factor, the worst block time against its
+budget and the allocations/frees/locks made inside run().
+
+usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
+                          [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--seed 1]
+--presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
+"""
+import argparse, json, os, resource, subprocess, sys, time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+CLASSES = ["KD", "SD", "HH", "TT", "CY"]
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        sys.exit(f"run_bench: {' '.join(cmd)} failed: {r.stderr.strip()}")
+    return r.stdout
+
+
+def child_cpu():
+    u = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return u.ru_utime + u.ru_stime
+
+
+def score(transcribe, pairs, window):
+    return json.loads(run([transcribe, "--score-pairs", pairs, "--json", "--window", str(window)]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--corpus", default=os.path.expanduser("~/.cache/vdrum-bench/eval"))
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--songs", type=int, default=8)
+    ap.add_argument("--kits", default="")
+    ap.add_argument("--parts", default="drums,mix")
+    ap.add_argument("--presets", action="store_true")
+    ap.add_argument("--seed", type=int, default=1)
+    a = ap.parse_args()
+    build = os.path.abspath(a.build)
+    out = os.path.abspath(a.out or os.path.join(build, "bench", "results"))
+    transcribe = os.path.join(build, "bin", "vdrum-transcribe")
+    bundle = os.path.join(build, "lv2", "percussion-detect.lv2")
+    if not os.path.exists(transcribe) or not os.path.isdir(bundle):
+        sys.exit(f"run_bench: build the project first (cmake -S . -B {a.build} && cmake --build {a.build} -j2)")
+
+    # The offline host: a small CMake project of its own.
+    host_build = os.path.join(build, "bench")
+    run(["cmake", "-S", HERE, "-B", host_build, "-DCMAKE_BUILD_TYPE=RelWithDebInfo"])
+    run(["cmake", "--build", host_build, "-j2"])
+    host = os.path.join(host_build, "vdrum-lv2-bench")
+
+    if not os.path.exists(os.path.join(a.corpus, "split.json")) or a.kits:
+        cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
+               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs)]
+        if a.kits: cmd += ["--kits", a.kits]
+        print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
+        subprocess.run(cmd, check=True)
+    split = json.load(open(os.path.join(a.corpus, "split.json")))
+
+    env = dict(os.environ, LV2_PATH=os.path.join(build, "lv2"))
+    parts = a.parts.split(",")
+    pairs = {(tool, part): [] for tool in ("plugin", "transcribe") for part in parts}
+    stats = {"audio_s": 0.0, "plugin_cpu_s": 0.0, "worst_block_us": 0.0, "worst_block_budget_us": 0.0,
+             "allocs": 0, "frees": 0, "locks": 0, "latency_frames": None, "random_block_mismatches": 0,
+             "files": 0, "transcribe_cpu_s": 0.0, "sequence_ok": True}
+    for kit in split["kits"]:
+        kdir = os.path.join(a.corpus, kit.replace(" ", "_"))
+        for song in split["songs"]:
+            ref = os.path.join(kdir, song + ".tsv")
+            if not os.path.exists(ref): continue
+            for part in parts:
+                audio = os.path.join(kdir, f"{song}.{part}.flac")
+                odir = os.path.join(out, kit.replace(" ", "_"))
+                os.makedirs(odir, exist_ok=True)
+                est_plugin = os.path.join(odir, f"{song}.{part}.plugin.tsv")
+                est_random = os.path.join(odir, f"{song}.{part}.plugin_random.tsv")
+                est_cli = os.path.join(odir, f"{song}.{part}.transcribe.tsv")
+                preset = (["-p", "Drum bus" if part == "drums" else "Full mix"] if a.presets else [])
+                s = json.loads(run([host, audio, "-o", est_plugin, "-b", "256"] + preset, env=env))
+                r = json.loads(run([host, audio, "-o", est_random, "-B", "8192", "-s", str(a.seed)] + preset, env=env))
+                if open(est_plugin).read() != open(est_random).read(): stats["random_block_mismatches"] += 1
+                for k in (s, r):
+                    stats["allocs"] += k["allocs_in_run"]; stats["frees"] += k["frees_in_run"]; stats["locks"] += k["locks_in_run"]
+                    stats["sequence_ok"] &= k["sequence_ok"]
+                stats["audio_s"] += s["seconds"]; stats["plugin_cpu_s"] += s["cpu_s"]
+                if s["worst_block_us"] > stats["worst_block_us"]:
+                    stats["worst_block_us"] = s["worst_block_us"]; stats["worst_block_budget_us"] = s["worst_block_budget_us"]
+                stats["latency_frames"] = s["latency_frames"]
+                cli_preset = (["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else [])
+                c0 = child_cpu()
+                run([transcribe, audio, "--tsv", "-q", "-o", est_cli] + cli_preset)
+                stats["transcribe_cpu_s"] += child_cpu() - c0
+                stats["files"] += 1
+                pairs[("plugin", part)].append(f"{ref}\t{est_plugin}")
+                pairs[("transcribe", part)].append(f"{ref}\t{est_cli}")
+            print(f"  {kit} {song}", file=sys.stderr, flush=True)
+
+    results = {"split": split, "presets": a.presets, "stats": stats, "scores": {}}
+    for (tool, part), rows in pairs.items():
+        if not rows: continue
+        pf = os.path.join(out, f"pairs.{tool}.{part}.tsv")
+        with open(pf, "w") as f: f.write("\n".join(rows) + "\n")
+        results["scores"][f"{tool}.{part}"] = {"50ms": score(transcribe, pf, 0.05), "20ms": score(transcribe, pf, 0.02)}
+    with open(os.path.join(out, "results.json"), "w") as f: json.dump(results, f, indent=1)
+
+    print(f"\nEvaluation: {len(split['songs'])} songs x {len(split['kits'])} kits ({', '.join(split['kits'])}), "
+          f"{stats['files']} files, {stats['audio_s'] / 60:.1f} min of audio; presets: {'Drum bus / Full mix' if a.presets else 'defaults'}")
+    print(f"{'run':<18}" + "".join(f"{c:>7}" for c in CLASSES) + f"{'F3':>7}{'F5':>7}{'F3@20':>7}{'F5@20':>7}{'med ms':>8}{'|med| ms':>9}")
+    for key, sc in results["scores"].items():
+        s50, s20 = sc["50ms"], sc["20ms"]
+        print(f"{key:<18}" + "".join(f"{s50[c]['f']:>7.3f}" for c in CLASSES) +
+              f"{s50['f3']:>7.3f}{s50['f5']:>7.3f}{s20['f3']:>7.3f}{s20['f5']:>7.3f}"
+              f"{s50['median_offset_ms']:>8.2f}{s50['median_abs_offset_ms']:>9.2f}")
+    rt = stats["audio_s"] / stats["plugin_cpu_s"] if stats["plugin_cpu_s"] else 0
+    rt_cli = stats["audio_s"] / stats["transcribe_cpu_s"] if stats["transcribe_cpu_s"] else 0
+    print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; worst block {stats['worst_block_us']:.1f} us "
+          f"(budget {stats['worst_block_budget_us']:.0f} us); latency {stats['latency_frames']} frames")
+    print(f"inside run(): {stats['allocs']} allocations, {stats['frees']} frees, {stats['locks']} locks; "
+          f"atom output well-formed: {stats['sequence_ok']}; "
+          f"random 1..8192 blocks differ from 256 in {stats['random_block_mismatches']} of {stats['files']} files")
+    print(f"vdrum-transcribe: {rt_cli:.0f}x real time (process CPU time, file decoding included)")
+    print(f"results: {os.path.join(out, 'results.json')}")
+
+
+if __name__ == "__main__":
+    main()
