@@ -18,11 +18,11 @@
 #include <random>
 #include <stdexcept>
 
-#ifndef VDRUM_TEST_LV2_PATH
-#error "VDRUM_TEST_LV2_PATH must name the build's lv2 directory"
-#endif
+#include <time.h>
+
+// The tests fix both at build time; the benchmark takes LV2_PATH from the environment.
 #ifndef VDRUM_TEST_PLUGIN_URI
-#error "VDRUM_TEST_PLUGIN_URI must name the plugin under test"
+#define VDRUM_TEST_PLUGIN_URI "https://github.com/vdrum/vdrum/lv2/percussion-detect"
 #endif
 
 namespace vdrum::test {
@@ -67,7 +67,9 @@ struct World {
   LilvWorld* world = nullptr;
   const LilvPlugin* plugin = nullptr;
   World() {
+#ifdef VDRUM_TEST_LV2_PATH
     setenv("LV2_PATH", VDRUM_TEST_LV2_PATH, 1);
+#endif
     world = lilv_world_new();
     lilv_world_load_all(world);
     LilvNode* uri = lilv_new_uri(world, VDRUM_TEST_PLUGIN_URI);
@@ -77,11 +79,20 @@ struct World {
 };
 World& world() {
   static World w;
-  if (!w.plugin) throw std::runtime_error(std::string("plugin ") + VDRUM_TEST_PLUGIN_URI + " not found in " + VDRUM_TEST_LV2_PATH);
+  if (!w.plugin) {
+    const char* path = std::getenv("LV2_PATH");
+    throw std::runtime_error(std::string("plugin ") + VDRUM_TEST_PLUGIN_URI + " not found in LV2_PATH=" + (path ? path : ""));
+  }
   return w;
 }
 
 }  // namespace
+
+static double thread_cpu_s() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
 
 std::vector<MidiOut> RunResult::note_ons() const {
   std::vector<MidiOut> out;
@@ -106,7 +117,7 @@ struct Lv2TestHost::Impl {
   std::vector<float> defaults;
   std::vector<std::vector<float>> audio_in;  // per audio input port, in port order
   std::vector<uint32_t> audio_ports;
-  uint32_t atom_port = UINT32_MAX;
+  uint32_t atom_port = UINT32_MAX;  // the MIDI output
   int latency_port = -1;
   std::vector<uint8_t> sequence;  // capacity bytes + guard
 
@@ -226,9 +237,17 @@ RunResult Lv2TestHost::run(const std::vector<std::vector<float>>& audio, const B
     seq->atom.size = m.capacity;
     seq->atom.type = 0;
 
+    const double t0 = thread_cpu_s();
     start_counting();
     lilv_instance_run(m.instance, n);
     const AllocCounts c = stop_counting();
+    const double dt = thread_cpu_s() - t0;
+    result.cpu_s += dt;
+    if (dt > result.worst_block_s) {
+      result.worst_block_s = dt;
+      result.worst_block_frames = n;
+    }
+    ++result.blocks;
     total.allocs += c.allocs;
     total.frees += c.frees;
     total.locks += c.locks;

@@ -1,6 +1,6 @@
 #pragma once
-// A strict offline LV2 host for the tests: loads the BUILT bundle through lilv (LV2_PATH =
-// the build's lv2 directory), connects every port, runs audio through in blocks of given
+// A strict offline LV2 host for the tests and the benchmark: loads the BUILT bundle through
+// lilv (LV2_PATH = the build's lv2 directory, fixed at build time for the tests), connects every port, runs audio through in blocks of given
 // sizes and collects the MIDI the plugin writes, with absolute frames.
 #include <cstdint>
 #include <functional>
@@ -25,6 +25,10 @@ struct RunResult {
   float latency_frames = -1;
   AllocCounts in_run;            // made inside run()
   bool sequence_ok = true;       // every output was a well-formed atom:Sequence within capacity
+  // Thread CPU time spent in run(): for the benchmark, never asserted by tests.
+  double cpu_s = 0, worst_block_s = 0;
+  uint32_t worst_block_frames = 0;
+  long blocks = 0;
   std::vector<MidiOut> note_ons() const;
 };
 

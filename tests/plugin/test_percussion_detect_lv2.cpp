@@ -117,6 +117,34 @@ TEST_CASE("pattern: at 48 kHz the notes are as good", "[plugin][accuracy]") {
   CHECK(std::abs(s.median_offset_s()) <= 0.005);
 }
 
+// Linear interpolation: plenty for onsets, and it keeps the test free of a resampler.
+std::vector<std::vector<float>> resampled(const std::vector<std::vector<float>>& audio, double from, double to) {
+  std::vector<std::vector<float>> out;
+  for (const auto& ch : audio) {
+    std::vector<float> o(size_t(double(ch.size()) * to / from));
+    for (size_t i = 0; i < o.size(); ++i) {
+      const double x = double(i) * from / to;
+      const size_t k = std::min(size_t(x), ch.size() - 2);
+      const float f = float(x - double(k));
+      o[i] = ch[k] * (1 - f) + ch[k + 1] * f;
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+TEST_CASE("pattern: at 22.05 kHz and 192 kHz (resampled) the hits are still found", "[plugin][accuracy]") {
+  const auto audio = pattern("FluidR3", "drums", 48000);
+  for (double rate : {22050.0, 192000.0}) {
+    Lv2TestHost host(rate);
+    const RunResult r = host.run(resampled(audio, 48000.0, rate), fixed_blocks(512));
+    const TranscriptionScore s = score_at(notes_of(r, rate));
+    INFO(rate << " Hz\n" << s.report());
+    CHECK(s.any.f() >= 0.85);
+    CHECK(std::abs(s.median_offset_s()) <= 0.005);
+  }
+}
+
 TEST_CASE("notes: each note-on has its note-off note_length later, on the chosen channel", "[plugin]") {
   Lv2TestHost host(kRate);
   host.set_control("note_length", 20.f);
