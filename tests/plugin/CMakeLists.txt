@@ -58,3 +58,12 @@ if(LV2_VALIDATE_EXE)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/lv2_validate.cmake)
   set_tests_properties(plugin.lv2_validate PROPERTIES LABELS plugin)
 endif()
+
+# Optional: jalv (a real host) on a private dummy JACK server.
+find_program(JALV_EXE jalv)
+find_program(JACKD_EXE jackd)
+if(JALV_EXE AND JACKD_EXE)
+  add_test(NAME plugin.jalv_instantiates
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jalv_smoke.sh ${VDRUM_LV2_BUILD_DIR} https://github.com/vdrum/vdrum/lv2/percussion-detect)
+  set_tests_properties(plugin.jalv_instantiates PROPERTIES LABELS plugin RESOURCE_LOCK jack TIMEOUT 60)
+endif()
