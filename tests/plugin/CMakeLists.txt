@@ -67,3 +67,13 @@ if(JALV_EXE AND JACKD_EXE)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jalv_smoke.sh ${VDRUM_LV2_BUILD_DIR} https://github.com/vdrum/vdrum/lv2/percussion-detect)
   set_tests_properties(plugin.jalv_instantiates PROPERTIES LABELS plugin RESOURCE_LOCK jack TIMEOUT 60)
 endif()
+
+# A libFuzzer target for the TSV parser vdrum-transcribe --score uses (clang, -DVDRUM_FUZZ=ON).
+if(VDRUM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  add_executable(fuzz_note_tsv fuzz_note_tsv.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/note_tsv.cpp)
+  target_include_directories(fuzz_note_tsv PRIVATE ${PROJECT_SOURCE_DIR}/plugins/transcribe)
+  target_link_libraries(fuzz_note_tsv PRIVATE vdrum::core)
+  target_compile_options(fuzz_note_tsv PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_note_tsv PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(fuzz_note_tsv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+endif()
