@@ -5,6 +5,7 @@
 //   LV2_PATH=build/lv2 vdrum-lv2-bench IN.flac -o OUT.tsv [-b 256 | -B 8192 -s SEED] [-p LABEL] [-c SYMBOL VALUE]...
 #include <sndfile.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -89,12 +90,15 @@ int main(int argc, char** argv) {
       std::fprintf(f, "%.6f\t%d\t%d\n", (double(m.frame) - r.latency_frames) / rate, m.data1, m.data2);
     std::fclose(f);
     const double seconds = double(audio[0].size()) / rate;
+    std::vector<float> sorted = r.block_cpu_s;
+    std::sort(sorted.begin(), sorted.end());
+    const auto quantile_us = [&](double q) { return sorted.empty() ? 0.0 : 1e6 * sorted[size_t(q * double(sorted.size() - 1))]; };
     std::printf("{\"seconds\": %.3f, \"rate\": %.0f, \"blocks\": %ld, \"cpu_s\": %.6f, \"realtime_x\": %.1f, "
-                "\"worst_block_us\": %.1f, \"worst_block_frames\": %u, \"worst_block_budget_us\": %.1f, "
+                "\"p99_block_us\": %.1f, \"p999_block_us\": %.1f, \"worst_block_us\": %.1f, \"worst_block_index\": %ld, \"worst_block_frames\": %u, \"worst_block_budget_us\": %.1f, "
                 "\"allocs_in_run\": %ld, \"frees_in_run\": %ld, \"locks_in_run\": %ld, \"note_ons\": %zu, "
                 "\"latency_frames\": %.0f, \"sequence_ok\": %s}\n",
-                seconds, rate, r.blocks, r.cpu_s, r.cpu_s > 0 ? seconds / r.cpu_s : 0.0, r.worst_block_s * 1e6,
-                r.worst_block_frames, 1e6 * r.worst_block_frames / rate, r.in_run.allocs, r.in_run.frees, r.in_run.locks,
+                seconds, rate, r.blocks, r.cpu_s, r.cpu_s > 0 ? seconds / r.cpu_s : 0.0, quantile_us(0.99), quantile_us(0.999), r.worst_block_s * 1e6,
+                r.worst_block_index, r.worst_block_frames, 1e6 * r.worst_block_frames / rate, r.in_run.allocs, r.in_run.frees, r.in_run.locks,
                 r.note_ons().size(), double(r.latency_frames), r.sequence_ok ? "true" : "false");
     return 0;
   } catch (const std::exception& e) {

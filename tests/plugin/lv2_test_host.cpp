@@ -246,8 +246,10 @@ RunResult Lv2TestHost::run(const std::vector<std::vector<float>>& audio, const B
     if (dt > result.worst_block_s) {
       result.worst_block_s = dt;
       result.worst_block_frames = n;
+      result.worst_block_index = result.blocks;
     }
     ++result.blocks;
+    result.block_cpu_s.push_back(float(dt));
     total.allocs += c.allocs;
     total.frees += c.frees;
     total.locks += c.locks;

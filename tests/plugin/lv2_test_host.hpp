@@ -28,7 +28,8 @@ struct RunResult {
   // Thread CPU time spent in run(): for the benchmark, never asserted by tests.
   double cpu_s = 0, worst_block_s = 0;
   uint32_t worst_block_frames = 0;
-  long blocks = 0;
+  long blocks = 0, worst_block_index = -1;
+  std::vector<float> block_cpu_s;  // per run() call
   std::vector<MidiOut> note_ons() const;
 };
 
