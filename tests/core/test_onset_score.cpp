@@ -1,0 +1,71 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "vdrum/onset_score.hpp"
+
+using namespace vdrum;
+
+namespace {
+
+NoteEvent hit(double t, int note) { return {t, -1, 0.0, kGmDrumChannel, uint8_t(note), 100}; }
+
+// The slow, obvious maximum matching: augmenting paths over all pairs in the window.
+int max_matching_slow(const std::vector<double>& ref, const std::vector<double>& est, double w) {
+  std::vector<int> owner(est.size(), -1);
+  std::function<bool(int, std::vector<bool>&)> augment = [&](int i, std::vector<bool>& seen) {
+    for (size_t j = 0; j < est.size(); ++j) {
+      if (std::abs(est[j] - ref[i]) > w || seen[j]) continue;
+      seen[j] = true;
+      if (owner[j] < 0 || augment(owner[j], seen)) {
+        owner[j] = i;
+        return true;
+      }
+    }
+    return false;
+  };
+  int n = 0;
+  for (size_t i = 0; i < ref.size(); ++i) {
+    std::vector<bool> seen(est.size());
+    n += augment(int(i), seen);
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("onset matching is a maximum matching, as mir_eval's", "[score]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 2.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> ref(rng() % 30), est(rng() % 30);
+    for (double& x : ref) x = u(rng);
+    for (double& x : est) x = u(rng);
+    std::sort(ref.begin(), ref.end());
+    std::sort(est.begin(), est.end());
+    const auto m = match_onsets(ref, est, 0.05);
+    CHECK(int(m.size()) == max_matching_slow(ref, est, 0.05));
+    for (auto [i, j] : m) CHECK(std::abs(ref[i] - est[j]) <= 0.05);
+  }
+}
+
+TEST_CASE("per-class scores, merging and offsets", "[score]") {
+  const std::vector<NoteEvent> ref{hit(1.0, 36), hit(2.0, 36), hit(1.0, 38), hit(1.5, 42), hit(1.505, 44),
+                                   hit(3.0, 49)};
+  const std::vector<NoteEvent> est{hit(1.01, 35), hit(2.2, 36), hit(1.0, 40), hit(1.5, 46), hit(3.0, 51),
+                                   hit(4.0, 50)};
+  const TranscriptionScore s = score_transcription(ref, est);
+  const auto& kd = s.per_class[int(ScoreClass::KD)];
+  CHECK(kd.matched == 1);
+  CHECK(kd.n_ref == 2);
+  CHECK(kd.f() == Approx(0.5));
+  CHECK(s.per_class[int(ScoreClass::SD)].f() == Approx(1.0));
+  // Two hi-hat hits 5 ms apart count once.
+  CHECK(s.per_class[int(ScoreClass::HH)].n_ref == 1);
+  CHECK(s.per_class[int(ScoreClass::HH)].f() == Approx(1.0));
+  CHECK(s.per_class[int(ScoreClass::CY)].f() == Approx(1.0));  // ride for crash: same class
+  CHECK(s.per_class[int(ScoreClass::TT)].precision() == 0.0);
+  CHECK(s.f3() == Approx((0.5 + 1.0 + 1.0) / 3));
+  CHECK(s.median_offset_s() == Approx(0.0).margin(1e-9));
+  CHECK_THAT(s.report(), Catch::Contains("KD   F=0.500"));
+}
