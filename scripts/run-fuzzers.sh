@@ -17,7 +17,7 @@ for target in build-fuzz/bin/fuzz_*; do
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true
   log="build-fuzz/$name.log"
   if "$target" -max_total_time="$seconds" -rss_limit_mb=1024 -malloc_limit_mb=512 -timeout=10 \
-      -print_final_stats=1 "$work" >"$log" 2>&1; then
+      -print_final_stats=1 -artifact_prefix="build-fuzz/$name-" "$work" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     echo "fuzz $name: no crash in ${seconds} s, $runs executions"
   else

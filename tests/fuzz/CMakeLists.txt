@@ -17,3 +17,9 @@ endfunction()
 
 vdrum_add_fuzzer(fuzz_smf_reader fuzz_smf_reader.cpp
   ${PROJECT_SOURCE_DIR}/shared/src/smf_reader.cpp)
+
+pkg_check_modules(FUZZ_LIBLO REQUIRED IMPORTED_TARGET liblo)
+vdrum_add_fuzzer(fuzz_osc_packet fuzz_osc_packet.cpp
+  ${PROJECT_SOURCE_DIR}/shared/osc/src/osc_notes.cpp)
+target_include_directories(fuzz_osc_packet PRIVATE ${PROJECT_SOURCE_DIR}/shared/osc/include)
+target_link_libraries(fuzz_osc_packet PRIVATE PkgConfig::FUZZ_LIBLO)
