@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DVDRUM_FUZZ=ON \
-  -DVDRUM_BUILD_PLUGINS=OFF -DVDRUM_BUILD_VISUALIZER=OFF -DVDRUM_BUILD_TESTS=OFF >/dev/null
+  -DVDRUM_BUILD_PLUGINS=OFF -DVDRUM_BUILD_VISUALIZER=OFF -DVDRUM_BUILD_TOOLS=OFF -DVDRUM_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" >/dev/null
 
 status=0

@@ -10,3 +10,4 @@ target_include_directories(vdrum_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_features(vdrum_core PUBLIC cxx_std_20)
 vdrum_warnings(vdrum_core)
 add_subdirectory(osc)
+add_subdirectory(jack)

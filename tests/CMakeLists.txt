@@ -21,6 +21,26 @@ function(vdrum_add_test name)
   endif()
 endfunction()
 
+# vdrum_tests_require(TARGET FIXTURE [ENVIRONMENT VAR=VALUE...]): every test case that
+# catch_discover_tests finds in TARGET needs FIXTURE (a CTest fixture, e.g. a server).
+function(vdrum_tests_require target fixture)
+  cmake_parse_arguments(R "" "" "ENVIRONMENT" ${ARGN})
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/${target}_requires_${fixture}.cmake)
+  set(props "FIXTURES_REQUIRED ${fixture}")
+  if(R_ENVIRONMENT)
+    string(APPEND props " ENVIRONMENT \"${R_ENVIRONMENT}\"")
+  endif()
+  file(WRITE ${file} "foreach(t IN LISTS ${target}_TESTS)\n  set_tests_properties(\${t} PROPERTIES ${props})\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${file})
+endfunction()
+
+# A JACK server with the dummy driver, for the tests of the live path.
+set(VDRUM_TEST_JACK_SERVER vdrum-ctest)
+add_test(NAME jackd_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jackd_fixture.sh start ${VDRUM_TEST_JACK_SERVER} ${CMAKE_BINARY_DIR}/jackd)
+add_test(NAME jackd_stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jackd_fixture.sh stop ${VDRUM_TEST_JACK_SERVER} ${CMAKE_BINARY_DIR}/jackd)
+set_tests_properties(jackd_start PROPERTIES FIXTURES_SETUP jackd)
+set_tests_properties(jackd_stop PROPERTIES FIXTURES_CLEANUP jackd)
+
 foreach(dir core dsp plugin animation visualizer live)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

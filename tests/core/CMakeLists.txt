@@ -14,7 +14,4 @@ vdrum_add_test(test_smf_mido
 add_test(NAME mido_reference
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mido_reference.py ${OPENMSX_DIR} ${MIDO_REFERENCE_DIR})
 set_tests_properties(mido_reference PROPERTIES FIXTURES_SETUP mido_reference)
-# catch_discover_tests registers at build time; the fixture requirement goes on every case.
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/mido_fixture.cmake)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/mido_fixture.cmake
-  "foreach(t IN LISTS test_smf_mido_TESTS)\n  set_tests_properties(\${t} PROPERTIES FIXTURES_REQUIRED mido_reference)\nendforeach()\n")
+vdrum_tests_require(test_smf_mido mido_reference)

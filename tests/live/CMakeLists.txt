@@ -4,3 +4,12 @@ vdrum_add_test(test_osc
   SOURCES test_osc_decode.cpp test_osc_receiver.cpp
   LIBS vdrum::osc
   DEFINITIONS OSCSEND="${OSCSEND}")
+
+vdrum_add_test(test_jack_midi SOURCES test_jack_midi.cpp LIBS vdrum::jack)
+vdrum_tests_require(test_jack_midi jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
+
+if(TARGET vdrum-bridge)
+  vdrum_add_test(test_bridge SOURCES test_bridge.cpp LIBS vdrum::jack vdrum::osc
+    DEFINITIONS VDRUM_BRIDGE="$<TARGET_FILE:vdrum-bridge>")
+  vdrum_tests_require(test_bridge jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
+endif()

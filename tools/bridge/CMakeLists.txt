@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+add_executable(vdrum-bridge main.cpp bridge.cpp)
+target_link_libraries(vdrum-bridge PRIVATE vdrum::osc vdrum::jack CLI11::CLI11)
+vdrum_warnings(vdrum-bridge)
+install(TARGETS vdrum-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
