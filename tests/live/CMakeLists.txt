@@ -1,7 +1,7 @@
 find_program(OSCSEND oscsend REQUIRED)  # liblo-tools: a real OSC sender that is not ours
 
 vdrum_add_test(test_osc
-  SOURCES test_osc_decode.cpp test_osc_receiver.cpp
+  SOURCES test_osc_decode.cpp test_osc_receiver.cpp test_osc_flood.cpp
   LIBS vdrum::osc
   DEFINITIONS OSCSEND="${OSCSEND}")
 

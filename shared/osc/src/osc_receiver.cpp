@@ -33,6 +33,7 @@ OscNoteReceiver::OscNoteReceiver(const OscReceiverConfig& config) : capacity_(co
   if (!config.multicast_group.empty()) setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   const int rcvbuf = 4 << 20;  // floods arrive faster than a frame: let the kernel hold them
   setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
+  setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
     const std::string err = std::strerror(errno);
     ::close(fd_);
@@ -63,11 +64,25 @@ OscNoteReceiver::~OscNoteReceiver() {
 void OscNoteReceiver::run() {
   std::vector<uint8_t> buf(65536);
   std::vector<OscNote> notes;
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(uint32_t))];
   while (!stop_) {
     pollfd p{fd_, POLLIN, 0};
     if (::poll(&p, 1, 50) <= 0) continue;
-    const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
+    iovec iov{buf.data(), buf.size()};
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+    const ssize_t n = ::recvmsg(fd_, &msg, 0);
     if (n < 0) continue;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+        uint32_t total;
+        std::memcpy(&total, CMSG_DATA(c), sizeof total);
+        kernel_dropped_ = total;  // the kernel's running count for this socket
+      }
+    }
     const double now = steady_now_s();
     notes.clear();
     OscDecodeStats s;

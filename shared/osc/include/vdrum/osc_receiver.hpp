@@ -37,6 +37,9 @@ class OscNoteReceiver {
   size_t drain(std::vector<ReceivedNote>& out);
   OscDecodeStats stats() const;
   uint64_t dropped_queue_full() const { return dropped_.load(); }
+  // Datagrams the kernel dropped because its socket buffer was full (SO_RXQ_OVFL):
+  // with the counters above, every packet sent is accounted for.
+  uint64_t dropped_by_kernel() const { return kernel_dropped_.load(); }
 
  private:
   void run();
@@ -46,6 +49,7 @@ class OscNoteReceiver {
   size_t capacity_;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> dropped_{0};
+  std::atomic<uint64_t> kernel_dropped_{0};
   mutable std::mutex mutex_;
   std::deque<ReceivedNote> queue_;
   OscDecodeStats stats_;
