@@ -30,6 +30,12 @@ set(VDRUM_LV2_BUILD_DIR ${CMAKE_BINARY_DIR}/lv2)
 
 find_package(PkgConfig REQUIRED)
 
+if(VDRUM_FUZZ)
+  # Every library is instrumented, so coverage reaches into the code the fuzzers call.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(shared)
 if(VDRUM_FUZZ)
   add_subdirectory(tests/fuzz)

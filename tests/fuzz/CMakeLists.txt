@@ -1,25 +1,22 @@
-# libFuzzer targets. Configure a separate build with clang:
+# libFuzzer targets, one per parser of outside data. Configure a separate build with clang:
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DVDRUM_FUZZ=ON
+# (scripts/run-fuzzers.sh does it, and runs each target on its seeds in tests/fuzz/corpus/NAME).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "VDRUM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-set(VDRUM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-
-# vdrum_add_fuzzer(NAME SOURCE LIBS...): a fuzz target over sources that are rebuilt
-# instrumented, so coverage reaches inside the library.
-function(vdrum_add_fuzzer name source)
-  add_executable(${name} ${source} ${ARGN})
-  target_compile_options(${name} PRIVATE ${VDRUM_FUZZ_FLAGS} -g -O1)
-  target_link_options(${name} PRIVATE ${VDRUM_FUZZ_FLAGS})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/shared/include)
+# vdrum_add_fuzzer(NAME SOURCES... LIBS libs...)
+function(vdrum_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-vdrum_add_fuzzer(fuzz_smf_reader fuzz_smf_reader.cpp
-  ${PROJECT_SOURCE_DIR}/shared/src/smf_reader.cpp)
-
-pkg_check_modules(FUZZ_LIBLO REQUIRED IMPORTED_TARGET liblo)
-vdrum_add_fuzzer(fuzz_osc_packet fuzz_osc_packet.cpp
-  ${PROJECT_SOURCE_DIR}/shared/osc/src/osc_notes.cpp)
-target_include_directories(fuzz_osc_packet PRIVATE ${PROJECT_SOURCE_DIR}/shared/osc/include)
-target_link_libraries(fuzz_osc_packet PRIVATE PkgConfig::FUZZ_LIBLO)
+vdrum_add_fuzzer(fuzz_smf_reader SOURCES fuzz_smf_reader.cpp LIBS vdrum::core)
+vdrum_add_fuzzer(fuzz_osc_packet SOURCES fuzz_osc_packet.cpp LIBS vdrum::osc)
+vdrum_add_fuzzer(fuzz_kit SOURCES ${PROJECT_SOURCE_DIR}/tests/animation/fuzz_kit.cpp LIBS vdrum::animation)
+vdrum_add_fuzzer(fuzz_note_tsv
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_note_tsv.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/note_tsv.cpp
+  LIBS vdrum::core)
+target_include_directories(fuzz_note_tsv PRIVATE ${PROJECT_SOURCE_DIR}/plugins/transcribe)
