@@ -10,7 +10,7 @@ packages=(
   libglm-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libtinygltf-dev libstb-dev catch2
   # tests and the example
-  lilv-utils sordi serdi jalv jackd2 liblo-tools xvfb ffmpeg
+  lilv-utils sordi serdi jalv jackd2 liblo-tools xvfb ffmpeg ardour
   fluidsynth fluid-soundfont-gm timgm6mb-soundfont openttd-openmsx
   python3 python3-mido python3-numpy python3-soundfile python3-mir-eval
 )

@@ -41,7 +41,7 @@ add_test(NAME jackd_stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jackd_fixture.sh st
 set_tests_properties(jackd_start PROPERTIES FIXTURES_SETUP jackd)
 set_tests_properties(jackd_stop PROPERTIES FIXTURES_CLEANUP jackd)
 
-foreach(dir core dsp plugin animation visualizer live)
+foreach(dir core dsp plugin daw animation visualizer live)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
