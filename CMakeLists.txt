@@ -21,7 +21,7 @@ option(VDRUM_BUILD_TESTS "Build the test suite" ON)
 option(VDRUM_BUILD_TOOLS "Build vdrum-bridge and the other MIDI tools" ON)
 option(VDRUM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
-set(VDRUM_LV2_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/lv2" CACHE STRING
+set(VDRUM_LV2_INSTALL_DIR "lib/lv2" CACHE STRING
     "Where cmake --install puts LV2 bundles (relative to the prefix, or absolute, e.g. ~/.lv2)")
 
 # Every executable lands in build/bin, every LV2 bundle in build/lv2/NAME.lv2.
