@@ -42,13 +42,7 @@ foreach(f song.glb left.glb)
   endif()
 endforeach()
 
-# libFuzzer entry for the kit and pose parsers (built with -DVDRUM_FUZZ=ON and clang).
-if(VDRUM_FUZZ)
-  add_executable(fuzz_kit fuzz_kit.cpp)
-  target_link_libraries(fuzz_kit PRIVATE vdrum::animation)
-  target_compile_options(fuzz_kit PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_kit PRIVATE -fsanitize=fuzzer,address,undefined)
-endif()
+# fuzz_kit.cpp (libFuzzer entry for the kit and pose parsers) is built by tests/fuzz/ with -DVDRUM_FUZZ=ON.
 
 # Planning time: a benchmark target, not a test (run build/bin/animation_plan_bench).
 add_executable(animation_plan_bench ${PROJECT_SOURCE_DIR}/bench/animation_plan_bench.cpp)
