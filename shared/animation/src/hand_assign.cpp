@@ -143,6 +143,13 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
 
   const int home[2] = {static_cast<int>(kit.home[0]), static_cast<int>(kit.home[1])};
 
+  // Index into `kept` of the event an arm plays under an option (in a pair, the matching one).
+  auto played_by = [&](const Group& g, const Option& op, int arm) {
+    int k = g.first;
+    if (g.count == 2 && static_cast<int>(events[kept[k]].event) != op.ev[arm]) ++k;
+    return k;
+  };
+
   // Options of a group: which arm plays which of its (one or two) events.
   auto options = [&](const Group& g, std::array<Option, 2>& out) {
     int n = 0;
@@ -193,10 +200,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
       for (int o = 0; o < n_opts; ++o)
         for (int arm = 0; arm < 2; ++arm) {
           if (opts[o].ev[arm] < 0) continue;
-          int k = g.first;
-          if (g.count == 2 && static_cast<int>(events[kept[k]].event) != opts[o].ev[arm]) ++k;
-          if (g.count == 2 && events[kept[g.first]].event == events[kept[g.first + 1]].event) k = g.first + arm;
-          option_penalty[o] += (*penalty)[static_cast<size_t>(kept[k])][arm];
+          option_penalty[o] += (*penalty)[static_cast<size_t>(kept[played_by(g, opts[o], arm)])][arm];
         }
     std::optional<DrumEvent> pair_left;
     if (g.count == 2) pair_left = kit.pair_left(events[kept[g.first]].event, events[kept[g.first + 1]].event);
@@ -264,11 +268,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
       if (g.t - last_t[arm] > ps.data.timing.idle_home_s) pos[arm] = home[arm];
       bool impossible = false;
       move_cost(arm, pos[arm], op.ev[arm], g.t - last_t[arm], &impossible);
-      // The event this arm plays: in a pair, the matching one of the two.
-      int k = g.first;
-      if (g.count == 2 && static_cast<int>(events[kept[k]].event) != op.ev[arm]) ++k;
-      if (g.count == 2 && events[kept[g.first]].event == events[kept[g.first + 1]].event) k = g.first + arm;
-      limb[static_cast<size_t>(kept[k])] = static_cast<int8_t>(arm);
+      limb[static_cast<size_t>(kept[played_by(g, op, arm)])] = static_cast<int8_t>(arm);
       if (impossible) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "%s moves %.2f m in %.0f ms", arm ? "right hand" : "left hand",
