@@ -262,7 +262,11 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes)
     if (round > 0) {
       windows.clear();
       for (size_t i = 0; i < limbs.size(); ++i)
-        if (limbs[i] != previous[i]) windows.push_back({events[i].time_s - 3.0, events[i].time_s + 3.0});
+        if (limbs[i] != previous[i]) {
+          const double t0 = events[i].time_s - 3.0, t1 = events[i].time_s + 3.0;
+          if (!windows.empty() && t0 <= windows.back().second) windows.back().second = t1;  // events are in time order
+          else windows.push_back({t0, t1});
+        }
     }
     std::vector<std::pair<double, float>> hits;
     const ArmChecker chk(a);
