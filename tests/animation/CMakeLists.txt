@@ -17,12 +17,16 @@ add_test(NAME animation.cli.export_glb COMMAND vdrum-visualizer export ${song} -
 add_test(NAME animation.cli.export_bvh COMMAND vdrum-visualizer export ${song} -o ${out}/song.bvh -q)
 add_test(NAME animation.cli.export_left_handed
          COMMAND vdrum-visualizer export ${song} -o ${out}/left.glb --kit ${PROJECT_SOURCE_DIR}/data/kits/left_handed.toml -q)
-add_test(NAME animation.cli.bad_midi COMMAND vdrum-visualizer export ${PROJECT_SOURCE_DIR}/data/kits/default.toml -o ${out}/x.glb)
-set_tests_properties(animation.cli.bad_midi PROPERTIES WILL_FAIL TRUE)
-add_test(NAME animation.cli.bad_extension COMMAND vdrum-visualizer export ${song} -o ${out}/x.obj)
-set_tests_properties(animation.cli.bad_extension PROPERTIES WILL_FAIL TRUE)
-add_test(NAME animation.cli.bad_kit COMMAND vdrum-visualizer export ${song} -o ${out}/x.glb --kit ${song})
-set_tests_properties(animation.cli.bad_kit PROPERTIES WILL_FAIL TRUE)
+function(animation_cli_error name)
+  add_test(NAME animation.cli.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:vdrum-visualizer>;${ARGN}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+  set_tests_properties(animation.cli.${name} PROPERTIES LABELS animation)
+endfunction()
+animation_cli_error(bad_midi export ${PROJECT_SOURCE_DIR}/data/kits/default.toml -o ${out}/x.glb)
+animation_cli_error(bad_extension export ${song} -o ${out}/x.obj)
+animation_cli_error(bad_kit export ${song} -o ${out}/x.glb --kit ${song})
+animation_cli_error(unwritable export ${song} -o /nonexistent-dir/x.glb)
+animation_cli_error(unknown_option export ${song} -o ${out}/x.glb --frobnicate)
 set_tests_properties(animation.cli.export_glb animation.cli.export_bvh animation.cli.export_left_handed
   PROPERTIES LABELS animation FIXTURES_SETUP animation_glb)
 
