@@ -10,8 +10,9 @@
 // An arm idle for `idle_home_s` returns above its home drum.
 //
 // Impossible passages, resolved by a documented rule and reported in PlanReport:
-//  - more than two hand events at one time stamp: the two with the highest chord_priority (then
-//    velocity, then the earlier in the file) are played; the others are reported in chord_dropped;
+//  - more than two hand events at one time stamp (within chord_window_s), or two on one piece: the
+//    event with the highest chord_priority (then velocity, then file order) is played, and with it
+//    the highest-ranked event on another piece; the others are reported in chord_dropped;
 //  - a hand that must move faster than kMaxHandSpeed or repeat within kMinRepeat: the cheapest
 //    assignment is still played (the stroke happens, faster than human) and reported in too_fast.
 #include <cstdint>
