@@ -87,7 +87,7 @@ TEST_CASE("two events on one drum at once are one stroke, reported") {
   CHECK(a.report().chord_dropped.size() == 1);
 }
 
-TEST_CASE("fast rolls alternate hands; slow notes go to the preferred hand") {
+TEST_CASE("fast rolls alternate hands, slow notes go to the preferred hand") {
   std::vector<NoteEvent> roll;
   for (int i = 0; i < 32; ++i) roll.push_back(note(1.0 + i * 0.07, DrumEvent::Snare));
   const Animation fast = Animation::plan(test::drummer(), roll);
