@@ -212,7 +212,14 @@ void find_collisions(const ArmChecker& chk, double t0, double t1, std::vector<st
   for (double t = std::max(0.0, t0); t <= t1;) {
     const float g = chk.gap(t);
     if (g < kTouch && t - last > 0.1) {
-      out.push_back({t, g});
+      // The closest moment nearby, finely: what the report states must be the true overlap.
+      float worst = g;
+      double at = t;
+      for (double u = t - 0.01; u <= t + 0.01; u += 1.0 / 8000.0) {
+        const float gu = chk.gap(u);
+        if (gu < worst) worst = gu, at = u;
+      }
+      out.push_back({at, worst});
       last = t;
     }
     t += std::clamp(static_cast<double>(g) / kMaxClosing_m_s, kMinStep_s, kMaxStep_s);
