@@ -13,3 +13,40 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_AS(net.load("/nonexistent/model.txt"), std::runtime_error);
   CHECK_FALSE(net.loaded());
 }
+
+#include <cmath>
+#include <fstream>
+
+#include "vdrum/dsp/band_frontend.hpp"
+
+TEST_CASE("C++ inference of the shipped model matches torch on a stored example", "[dsp]") {
+  const std::string model = VDRUM_DETECTOR_MODEL_PATH;
+  if (model.empty()) {
+    WARN("no model shipped yet");
+    return;
+  }
+  OnsetNetwork net;
+  net.load(model);
+  std::ifstream f(std::string(VDRUM_DSP_TEST_DATA) + "/net_example.txt");
+  REQUIRE(f);
+  int frames = 0;
+  f >> frames;
+  REQUIRE(frames > 10);
+  constexpr int kBands = vdrum::dsp::BandFrontend::kBandCount;
+  std::vector<float> x(size_t(frames) * kBands), want(size_t(frames) * vdrum::dsp::kDrumClassCount);
+  for (auto& v : x) f >> v;
+  for (auto& v : want) f >> v;
+  REQUIRE(f);
+  float worst = 0.f, peak = 0.f;
+  std::array<float, vdrum::dsp::kDrumClassCount> got{};
+  for (int t = 0; t < frames; ++t) {
+    net.step(x.data() + size_t(t) * kBands, got.data());
+    for (int c = 0; c < vdrum::dsp::kDrumClassCount; ++c) {
+      const float w = want[size_t(t) * vdrum::dsp::kDrumClassCount + c];
+      worst = std::max(worst, std::abs(got[c] - w));
+      peak = std::max(peak, w);
+    }
+  }
+  CHECK(worst < 1e-4f);
+  CHECK(peak > 0.5f);  // the example holds real hits, not only silence
+}

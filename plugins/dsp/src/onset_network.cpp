@@ -86,7 +86,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   t.expect("onset_offset_hops");
   const double offset = t.number();
   if (offset < 0.0 || offset >= 1.0) t.fail("onset_offset_hops must be in [0, 1)");
-  std::array<std::array<float, kDrumClassCount>, 2> thr{};
+  std::array<std::array<float, kGroupCount>, 2> thr{};
   for (int m = 0; m < 2; ++m) {
     t.expect(m == 0 ? "thresholds_drum_bus" : "thresholds_full_mix");
     for (auto& v : thr[m]) {
@@ -164,24 +164,52 @@ void OnsetNetwork::reset() {
   for (int i = 0; i <= reach; ++i) step(silent.data(), out.data());
 }
 
+namespace {
+constexpr int kBlock = 16;  // outputs kept in registers at once
+
+// y[o] = bias[o] + sum_k sum_i w[k][i][o] * x_k[i], outputs in blocks of kBlock so the
+// accumulators stay in registers. Built for AVX2 too (no FMA: the same sums as SSE,
+// so every machine computes the same hits).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
+  const int ring_mask = l.ring - 1;
+  int o0 = 0;
+  for (; o0 + kBlock <= l.out; o0 += kBlock) {
+    float acc[kBlock];
+    for (int j = 0; j < kBlock; ++j) acc[j] = l.bias[o0 + j];
+    for (int k = 0; k < l.kernel; ++k) {
+      const int age = (l.kernel - 1 - k) * l.dilation;
+      const float* __restrict in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
+      const float* __restrict w = l.weight.data() + size_t(k) * l.in * l.out + o0;
+      for (int i = 0; i < l.in; ++i) {
+        const float xi = in[i];
+        for (int j = 0; j < kBlock; ++j) acc[j] += w[size_t(i) * l.out + j] * xi;
+      }
+    }
+    for (int j = 0; j < kBlock; ++j) y[o0 + j] = acc[j];
+  }
+  for (int o = o0; o < l.out; ++o) {
+    float acc = l.bias[o];
+    for (int k = 0; k < l.kernel; ++k) {
+      const int age = (l.kernel - 1 - k) * l.dilation;
+      const float* in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
+      const float* w = l.weight.data() + size_t(k) * l.in * l.out + o;
+      for (int i = 0; i < l.in; ++i) acc += w[size_t(i) * l.out] * in[i];
+    }
+    y[o] = acc;
+  }
+}
+}  // namespace
+
 void OnsetNetwork::step(const float* bands, float* out) {
   float* x = buf_a_.data();
   float* y = buf_b_.data();
   for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (bands[i] - norm_mean_[i]) * norm_scale_[i];
   for (auto& l : layers_) {
-    float* slot = l.history.data() + size_t(l.pos) * l.in;
-    std::copy(x, x + l.in, slot);
-    for (int o = 0; o < l.out; ++o) y[o] = l.bias[o];
-    for (int k = 0; k < l.kernel; ++k) {
-      const int age = (l.kernel - 1 - k) * l.dilation;
-      const float* in = l.history.data() + size_t((l.pos - age) & (l.ring - 1)) * l.in;
-      const float* w = l.weight.data() + size_t(k) * l.in * l.out;
-      for (int i = 0; i < l.in; ++i) {
-        const float xi = in[i];
-        const float* wi = w + size_t(i) * l.out;
-        for (int o = 0; o < l.out; ++o) y[o] += wi[o] * xi;
-      }
-    }
+    std::copy(x, x + l.in, l.history.data() + size_t(l.pos) * l.in);
+    causal_conv(l, y);
     l.pos = (l.pos + 1) & (l.ring - 1);
     if (l.act == Activation::Relu)
       for (int o = 0; o < l.out; ++o) y[o] = std::max(0.f, y[o]);

@@ -19,11 +19,11 @@ constexpr uint32_t kLatencyHops = 4;  // onset hop + 3 hops of look-ahead: 512 f
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
 
 // Baseline band groups (Hz): low thump, snare body and wires, cymbal sizzle.
-enum BaselineGroup { kLow, kMid, kHigh, kGroupCount };
-constexpr std::array<std::array<double, 2>, kGroupCount> kGroupHz{{{30.0, 130.0}, {150.0, 5000.0}, {7000.0, 16000.0}}};
-constexpr std::array<float, kGroupCount> kGroupThresholdDb{7.f, 7.f, 3.5f};
+enum BaselineGroup { kLow, kMid, kHigh, kBaselineGroupCount };
+constexpr std::array<std::array<double, 2>, kBaselineGroupCount> kGroupHz{{{30.0, 130.0}, {150.0, 5000.0}, {7000.0, 16000.0}}};
+constexpr std::array<float, kBaselineGroupCount> kGroupThresholdDb{7.f, 7.f, 3.5f};
 constexpr uint64_t kBaselineLagHops = 2;
-constexpr std::array<DrumClass, kGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
+constexpr std::array<DrumClass, kBaselineGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
 
 float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
 }  // namespace
@@ -43,9 +43,9 @@ struct PercussionDetector::Impl {
   std::array<float, kHistory> level_db{};
 
   // Baseline: per group flux and its slow mean.
-  std::array<std::array<float, kHistory>, kGroupCount> flux{};
-  std::array<float, kGroupCount> flux_mean{};
-  std::array<std::array<int, 2>, kGroupCount> group_bands{};  // [first, last] band
+  std::array<std::array<float, kHistory>, kBaselineGroupCount> flux{};
+  std::array<float, kBaselineGroupCount> flux_mean{};
+  std::array<std::array<int, 2>, kBaselineGroupCount> group_bands{};  // [first, last] band
 
   // Network: activations of the last frames, per class.
   std::array<std::array<float, kHistory>, kDrumClassCount> activation{};
@@ -128,13 +128,24 @@ struct PercussionDetector::Impl {
     const bool full_mix = p(Param::Source) >= 0.5f;
     const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
     if (!gate_open(uint64_t(j))) return;
-    for (int c = 0; c < kDrumClassCount; ++c) {
-      const auto& a = activation[c];
-      const float prev = a[(j - 1) & (kHistory - 1)], here = a[j & (kHistory - 1)], next = a[(j + 1) & (kHistory - 1)];
-      const float thr = clampf(network.threshold(c, full_mix) * sens_scale, 0.02f, 0.98f);
+    std::array<float, kHistory> joined{};
+    for (int g = 0; g < kGroupCount; ++g) {
+      const DrumGroup grp = kDrumGroups[g];
+      // Joined activation of the group at frames j - 1, j, j + 1.
+      for (int64_t k = j - 1; k <= j + 1; ++k) {
+        float none = 1.f;
+        for (int c = grp.first; c < grp.first + grp.count; ++c) none *= 1.f - activation[c][k & (kHistory - 1)];
+        joined[k & (kHistory - 1)] = 1.f - none;
+      }
+      const float prev = joined[(j - 1) & (kHistory - 1)], here = joined[j & (kHistory - 1)],
+                  next = joined[(j + 1) & (kHistory - 1)];
+      const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
       if (here < thr || here < prev || here <= next) continue;
-      const auto [lo, hi] = network.velocity_bands(c);
-      emit(c, uint64_t(j), network.onset_offset_hops(), velocity_for(uint64_t(j), lo, hi));
+      int best = grp.first;
+      for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
+        if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
+      const auto [lo, hi] = network.velocity_bands(best);
+      emit(best, uint64_t(j), network.onset_offset_hops(), velocity_for(uint64_t(j), lo, hi));
     }
   }
 
@@ -145,7 +156,7 @@ struct PercussionDetector::Impl {
     // slow swells count less.
     const auto& b1 = bands_db[(f - 1) & (kHistory - 1)];
     const auto& b2 = bands_db[(f - 2) & (kHistory - 1)];
-    for (int g = 0; g < kGroupCount; ++g) {
+    for (int g = 0; g < kBaselineGroupCount; ++g) {
       float sum = 0.f;
       for (int i = group_bands[g][0]; i <= group_bands[g][1]; ++i) sum += std::max(0.f, now[i] - std::max(b1[i], b2[i]));
       flux[g][slot] = sum / float(group_bands[g][1] - group_bands[g][0] + 1);
@@ -157,9 +168,9 @@ struct PercussionDetector::Impl {
     const float sens = p(Param::Sensitivity);
     // Fixed part of the threshold in dB of mean band rise.
     const float sens_scale = (full_mix ? 1.2f : 1.f) * std::exp((0.5f - sens) * 1.5f);
-    std::array<bool, kGroupCount> peak{};
-    std::array<float, kGroupCount> strength{};
-    for (int g = 0; g < kGroupCount; ++g) {
+    std::array<bool, kBaselineGroupCount> peak{};
+    std::array<float, kBaselineGroupCount> strength{};
+    for (int g = 0; g < kBaselineGroupCount; ++g) {
       const float prev = flux[g][(j - 1) & (kHistory - 1)], here = flux[g][j & (kHistory - 1)],
                   next = flux[g][(j + 1) & (kHistory - 1)];
       const float thr = kGroupThresholdDb[g] * sens_scale + 1.5f * flux_mean[g];
@@ -168,7 +179,7 @@ struct PercussionDetector::Impl {
     }
     // Slow mean, updated after the decision so a hit does not raise its own bar.
     const float alpha = 1.f - std::exp(-float(hop) / float(0.25 * sample_rate));
-    for (int g = 0; g < kGroupCount; ++g) flux_mean[g] += alpha * (flux[g][j & (kHistory - 1)] - flux_mean[g]);
+    for (int g = 0; g < kBaselineGroupCount; ++g) flux_mean[g] += alpha * (flux[g][j & (kHistory - 1)] - flux_mean[g]);
     if (!gate_open(j)) return;
     // Snare wires reach the highest band too: a hi-hat needs the highs to dominate.
     if (peak[kHigh] && peak[kMid] && strength[kMid] > 0.8f * strength[kHigh]) peak[kHigh] = false;
@@ -177,7 +188,7 @@ struct PercussionDetector::Impl {
       if (strength[kMid] < 0.7f * strength[kLow]) peak[kMid] = false;
       else if (strength[kLow] < 0.7f * strength[kMid]) peak[kLow] = false;
     }
-    for (int g = 0; g < kGroupCount; ++g) {
+    for (int g = 0; g < kBaselineGroupCount; ++g) {
       if (!peak[g]) continue;
       // The flux peaks about kBaselineLagHops after the onset hop.
       emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, 0.5, velocity_for(j, group_bands[g][0], group_bands[g][1]));
@@ -207,7 +218,7 @@ void PercussionDetector::init(double sample_rate) {
   d.sample_rate = sample_rate;
   d.frontend.init(sample_rate);
   d.hop = d.frontend.hop_frames();
-  for (int g = 0; g < kGroupCount; ++g) {
+  for (int g = 0; g < kBaselineGroupCount; ++g) {
     int first = -1, last = -1;
     for (int i = 0; i < kBands; ++i) {
       const double c = d.frontend.band_centre_hz(i);

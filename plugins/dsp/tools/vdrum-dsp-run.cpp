@@ -3,6 +3,7 @@
 // times with the reported latency subtracted (--raw keeps them as the plugin emits them).
 // Prints the real-time factor. A development driver; users have vdrum-transcribe.
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
     std::vector<DrumHit> hits(1024);
     const double latency = raw ? 0.0 : det.latency_frames();
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t cpu0 = std::clock();
     for (size_t pos = 0; pos < audio.frames(); pos += block) {
       const uint32_t n = uint32_t(std::min<size_t>(block, audio.frames() - pos));
       const float* in[2] = {audio.channels[0].data() + pos, audio.channels[ch - 1].data() + pos};
@@ -68,9 +70,11 @@ int main(int argc, char** argv) {
                      hits[h].velocity);
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_secs = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
     std::fclose(out);
-    std::printf("realtime_factor %.1f latency_frames %u dropped %llu\n",
-                double(audio.frames()) / audio.sample_rate / std::max(secs, 1e-9), det.latency_frames(),
+    const double audio_s = double(audio.frames()) / audio.sample_rate;
+    std::printf("realtime_factor %.1f cpu_realtime_factor %.1f latency_frames %u dropped %llu\n",
+                audio_s / std::max(secs, 1e-9), audio_s / std::max(cpu_secs, 1e-9), det.latency_frames(),
                 (unsigned long long)det.dropped_hits());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vdrum-dsp-run: %s\n", e.what());

@@ -13,6 +13,15 @@
 
 namespace vdrum::dsp {
 
+// Drums that sound alike enough to share one onset decision: the network's activations of
+// a group are joined (1 - prod(1 - p)) and peak-picked together, and the group's most
+// active class names the hit. Kick, snare, hi-hats, toms, cymbals.
+inline constexpr int kGroupCount = 5;
+struct DrumGroup {
+  int first, count;  // a run of DrumClass values
+};
+inline constexpr std::array<DrumGroup, kGroupCount> kDrumGroups{{{0, 1}, {1, 1}, {2, 3}, {5, 3}, {8, 2}}};
+
 class OnsetNetwork {
  public:
   enum class Activation : uint8_t { None, Relu, Sigmoid };
@@ -35,7 +44,7 @@ class OnsetNetwork {
   void step(const float* bands, float* out);
 
   int lookahead_frames() const { return lookahead_; }
-  float threshold(int cls, bool full_mix) const { return thresholds_[full_mix ? 1 : 0][cls]; }
+  float threshold(int group, bool full_mix) const { return thresholds_[full_mix ? 1 : 0][group]; }
   std::array<int, 2> velocity_bands(int cls) const { return velocity_bands_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
   const std::vector<Layer>& layers() const { return layers_; }
@@ -46,7 +55,7 @@ class OnsetNetwork {
   std::vector<float> buf_a_, buf_b_;
   int lookahead_ = 0;
   double onset_offset_hops_ = 0.5;
-  std::array<std::array<float, kDrumClassCount>, 2> thresholds_{};
+  std::array<std::array<float, kGroupCount>, 2> thresholds_{};
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
 };
 

@@ -1,0 +1,57 @@
+"""Features and labels for training, made by the plugin's own front end.
+
+Features come from build/bin/vdrum-dsp-features (the C++ BandFrontend), never from a
+Python re-implementation, so training and the plugin see the same numbers.
+"""
+import os
+import subprocess
+
+import numpy as np
+
+BANDS = 48
+HOP = 128          # frames at 44.1 kHz, BandFrontend::kHopAt44k
+RATE = 44100
+FEATURE_VERSION = 1
+CLASSES = ["kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal",
+           "tom_high", "tom_mid", "tom_floor", "crash", "ride"]
+# General MIDI note -> class index (parameters.hpp order). Other percussion is a negative.
+NOTE_CLASS = {35: 0, 36: 0, 37: 1, 38: 1, 40: 1, 42: 2, 46: 3, 44: 4,
+              48: 5, 50: 5, 45: 6, 47: 6, 41: 7, 43: 7,
+              49: 8, 52: 8, 55: 8, 57: 8, 51: 9, 53: 9, 59: 9}
+# Scored groups (score.py: KD SD HH TT CY).
+GROUPS = [[0], [1], [2, 3, 4], [5, 6, 7], [8, 9]]
+
+
+def features(tool, audio_path, cache_dir):
+    """float32 [frames, BANDS] from the C++ front end, cached next to the corpus."""
+    os.makedirs(cache_dir, exist_ok=True)
+    # Keyed by the front end's feature version (BandFrontend::kFeatureVersion): bump both
+    # together when the features change.
+    key = audio_path.replace("/", "_").strip("_") + f".v{FEATURE_VERSION}.f32"
+    out = os.path.join(cache_dir, key)
+    if not os.path.exists(out):
+        subprocess.run([tool, audio_path, out], check=True, stdout=subprocess.DEVNULL)
+    return np.fromfile(out, dtype=np.float32).reshape(-1, BANDS)
+
+
+def onsets(tsv_path):
+    """[(time_s, class_index, velocity)] of the hits the detector should name."""
+    rows = []
+    for line in open(tsv_path):
+        p = line.split("\t")
+        if len(p) < 3:
+            continue
+        note = int(float(p[1]))
+        if note in NOTE_CLASS:
+            rows.append((float(p[0]), NOTE_CLASS[note], int(float(p[2]))))
+    return rows
+
+
+def labels(hits, frames):
+    """[frames, classes] targets: 1 on the hop that holds the onset sample."""
+    y = np.zeros((frames, len(CLASSES)), dtype=np.float32)
+    for t, c, _ in hits:
+        j = int(round(t * RATE)) // HOP
+        if 0 <= j < frames:
+            y[j, c] = 1.0
+    return y

@@ -1,0 +1,72 @@
+"""Peak picking as in PercussionDetector (C++), and scoring as in the reference bench.
+
+pick() mirrors PercussionDetector::Impl::network_frame(): per scored group the union
+activation 1 - prod(1 - p) must reach the group's threshold and be a local peak
+(>= previous frame, > next frame); the group's most active class is named; hits of one
+class closer than the minimum interval are dropped.
+"""
+import numpy as np
+import mir_eval
+
+import dataset
+
+GROUP_NAMES = ["KD", "SD", "HH", "TT", "CY"]
+
+
+def union(p):
+    """p [T, classes] -> [T, groups]."""
+    return np.stack([1 - np.prod(1 - p[:, g], axis=1) for g in dataset.GROUPS], axis=1)
+
+
+def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
+    """p [T, classes] activations aligned to frames -> [(time_s, class, group)]."""
+    u = union(p)
+    out = []
+    last = np.full(len(dataset.CLASSES), -1e9)
+    hop_s = dataset.HOP / dataset.RATE
+    for g, members in enumerate(dataset.GROUPS):
+        if only_group is not None and g != only_group:
+            continue
+        a = u[:, g]
+        prev = np.concatenate([[1.0], a[:-1]])
+        nxt = np.concatenate([a[1:], [0.0]])
+        peaks = np.nonzero((a >= thresholds[g]) & (a >= prev) & (a > nxt))[0]
+        for j in peaks:
+            c = members[int(np.argmax(p[j, members]))]
+            t = (j + offset_hops) * hop_s
+            out.append((t, c, g))
+    out.sort()
+    kept = []
+    for t, c, g in out:
+        if t - last[c] >= min_interval_s:
+            last[c] = t
+            kept.append((t, c, g))
+    return kept
+
+
+def ref_times(hits, g, merge=0.015):
+    t = sorted(h[0] for h in hits if dataset.CLASSES[h[1]] and h[1] in dataset.GROUPS[g])
+    out = []
+    for x in t:
+        if not out or x - out[-1] > merge:
+            out.append(x)
+    return np.array(out)
+
+
+def counts(ref_hits, est, window=0.05):
+    """Per group [matched, n_ref, n_est], and the timing offsets (est - ref)."""
+    res = np.zeros((len(dataset.GROUPS), 3))
+    offs = []
+    for g in range(len(dataset.GROUPS)):
+        r = ref_times(ref_hits, g)
+        e = ref_times([(t, c) for t, c, gg in est if gg == g], g)
+        m = mir_eval.util.match_events(r, e, window) if len(r) and len(e) else []
+        res[g] = (len(m), len(r), len(e))
+        offs += [e[j] - r[i] for i, j in m]
+    return res, offs
+
+
+def fscores(c):
+    p = np.where(c[:, 2] > 0, c[:, 0] / np.maximum(c[:, 2], 1), 0)
+    r = np.where(c[:, 1] > 0, c[:, 0] / np.maximum(c[:, 1], 1), 0)
+    return np.where(p + r > 0, 2 * p * r / np.maximum(p + r, 1e-9), 0)

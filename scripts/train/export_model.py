@@ -1,0 +1,49 @@
+"""Write an OnsetNet as the text model format read by OnsetNetwork::parse()
+(plugins/dsp/model/README.md describes it)."""
+import numpy as np
+
+import dataset
+from model import LOOKAHEAD
+
+# Bands (Hz) whose energy gives each class's velocity.
+VELOCITY_HZ = [(30, 150), (150, 5000), (5000, 16000), (5000, 16000), (5000, 16000),
+               (60, 1000), (60, 1000), (40, 800), (3000, 16000), (3000, 16000)]
+
+
+def band_centres_hz():
+    """Centre frequencies of BandFrontend's mel bands (30 Hz .. 16 kHz)."""
+    mel = lambda hz: 2595.0 * np.log10(1.0 + hz / 700.0)
+    inv = lambda m: 700.0 * (10 ** (m / 2595.0) - 1.0)
+    lo, hi = mel(30.0), mel(16000.0)
+    return [inv(lo + (hi - lo) * (b + 1) / (dataset.BANDS + 1)) for b in range(dataset.BANDS)]
+
+
+def velocity_bands():
+    c = band_centres_hz()
+    out = []
+    for lo, hi in VELOCITY_HZ:
+        idx = [b for b, f in enumerate(c) if lo <= f <= hi]
+        out.append((idx[0], idx[-1]))
+    return out
+
+
+def fmt(values):
+    return " ".join(f"{float(v):.9g}" for v in values)
+
+
+def export(net, path, thr_drums, thr_mix, offset_hops):
+    lines = ["vdrum-onset-net 1", "feature_version 1", f"bands {dataset.BANDS}",
+             f"classes {len(dataset.CLASSES)}", f"lookahead {LOOKAHEAD}", f"onset_offset_hops {offset_hops:.6f}",
+             "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
+             "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
+             "norm_mean " + fmt(net.mean.numpy()), "norm_scale " + fmt(net.scale.numpy()),
+             f"layers {len(net.convs)}"]
+    for (cin, cout, k, d, act), conv in zip(net.spec, net.convs):
+        lines.append(f"conv {cin} {cout} {k} {d} {act}")
+        w = conv.weight.detach().numpy()  # [out, in, kernel]
+        for o in range(cout):
+            lines.append(fmt(w[o].reshape(-1)))
+        lines.append(fmt(conv.bias.detach().numpy()))
+    lines.append("end")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")

@@ -1,0 +1,40 @@
+"""The onset network: causal dilated convolutions over front-end frames.
+
+Valid (unpadded) convolutions: an input of T + reach frames gives T outputs, output t
+seeing inputs t .. t + reach, exactly what OnsetNetwork::step() computes in C++ once its
+history holds the frames before. Output t is about input frame t + reach - LOOKAHEAD.
+"""
+import torch
+import torch.nn as nn
+
+import dataset
+
+LOOKAHEAD = 2
+# (out channels, kernel, dilation); the last layer is 1x1 to the classes.
+ARCH = [(48, 5, 1), (48, 3, 2), (48, 3, 4), (48, 3, 8)]
+
+
+class OnsetNet(nn.Module):
+    def __init__(self, arch=ARCH, bands=dataset.BANDS, classes=len(dataset.CLASSES)):
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(bands))
+        self.register_buffer("scale", torch.ones(bands))
+        layers, width = [], bands
+        self.spec = []
+        for out, k, d in arch:
+            layers.append(nn.Conv1d(width, out, k, dilation=d))
+            self.spec.append((width, out, k, d, "relu"))
+            width = out
+        layers.append(nn.Conv1d(width, classes, 1))
+        self.spec.append((width, classes, 1, 1, "sigmoid"))
+        self.convs = nn.ModuleList(layers)
+        self.reach = sum((k - 1) * d for _, _, k, d, _ in self.spec)
+
+    def forward(self, x):
+        """x: [B, T + reach, bands] in dB -> logits [B, T, classes]."""
+        h = ((x - self.mean) * self.scale).transpose(1, 2)
+        for i, c in enumerate(self.convs):
+            h = c(h)
+            if i + 1 < len(self.convs):
+                h = torch.relu(h)
+        return h.transpose(1, 2)

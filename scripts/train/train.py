@@ -1,0 +1,189 @@
+#!/usr/bin/python3
+"""Train the onset network on the development corpus, pick thresholds, export the model.
+
+usage: train.py --corpus DIR [--extra DIR] --tool build/bin/vdrum-dsp-features
+                [--val-kit KIT] [--steps N] --out MODEL.txt [--report JSON]
+Trains on the dev-split kits (minus --val-kit, whose songs then choose the thresholds
+and report leave-one-kit-out scores). Deterministic for a given seed and thread count.
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dataset  # noqa: E402
+import evaluate  # noqa: E402
+import export_model  # noqa: E402
+import load_corpus  # noqa: E402
+from model import LOOKAHEAD, OnsetNet  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def soft_targets(y):
+    """Onset frame 1, its neighbours 0.3: near misses cost less than far ones."""
+    s = y.copy()
+    s[1:] = np.maximum(s[1:], 0.3 * y[:-1])
+    s[:-1] = np.maximum(s[:-1], 0.3 * y[1:])
+    return s
+
+
+def batches(items, rng, batch, frames, reach):
+    lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
+    prob = lengths / lengths.sum()
+    while True:
+        xs, ys = [], []
+        for k in rng.choice(len(items), size=batch, p=prob):
+            it = items[k]
+            T = len(it["x"])
+            start = rng.integers(0, max(1, T - frames - reach))
+            x = it["x"][start:start + frames + reach].copy()
+            y = it["ys"][start + reach - LOOKAHEAD:start + reach - LOOKAHEAD + frames]
+            if len(x) < frames + reach or len(y) < frames:
+                continue
+            # Level and colour: any gain, a tilt across the bands.
+            tilt = rng.uniform(-8, 8) * np.linspace(-1, 1, dataset.BANDS, dtype=np.float32)
+            x = np.maximum(x + rng.uniform(-20, 8) + tilt, -120.0)
+            xs.append(x)
+            ys.append(y)
+        yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
+
+
+def group_union_logp(logits):
+    """log of the union probability per group, from per-class logits."""
+    log_not = F.logsigmoid(-logits)
+    out = []
+    for g in dataset.GROUPS:
+        s = log_not[..., g].sum(-1)
+        out.append(torch.log1p(-torch.exp(s).clamp(max=1 - 1e-6)))
+    return torch.stack(out, -1), torch.stack([log_not[..., g].sum(-1) for g in dataset.GROUPS], -1)
+
+
+def activations(net, x):
+    """Full-file activations aligned to frames, as the C++ streaming net gives them."""
+    with torch.no_grad():
+        pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
+        xin = torch.from_numpy(np.concatenate([pad, x]))[None]
+        p = torch.sigmoid(net(xin))[0].numpy()
+    # Output t is about frame t - LOOKAHEAD.
+    return np.concatenate([p[LOOKAHEAD:], np.zeros((LOOKAHEAD, p.shape[1]), dtype=np.float32)])
+
+
+def choose(items, acts, offset_hops, grid=np.arange(0.1, 0.95, 0.05)):
+    """Per group threshold maximising summed F on items."""
+    best = []
+    for g in range(len(dataset.GROUPS)):
+        scores = []
+        for thr in grid:
+            th = [thr] * len(dataset.GROUPS)
+            c = np.zeros(3)
+            for it, p in zip(items, acts):
+                cc, _ = evaluate.counts(it["hits"], evaluate.pick(p, th, offset_hops, only_group=g))
+                c += cc[g]
+            scores.append(evaluate.fscores(c[None])[0])
+        best.append(float(grid[int(np.argmax(scores))]))
+    return best
+
+
+def score(items, acts, thr, offset_hops, window):
+    c = np.zeros((len(dataset.GROUPS), 3))
+    offs = []
+    for it, p in zip(items, acts):
+        cc, o = evaluate.counts(it["hits"], evaluate.pick(p, thr, offset_hops), window)
+        c += cc
+        offs += o
+    f = evaluate.fscores(c)
+    return {"F": dict(zip(evaluate.GROUP_NAMES, map(float, f))), "F3": float(f[:3].mean()), "F5": float(f.mean()),
+            "median_offset_ms": float(np.median(offs) * 1000) if offs else None}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--corpus", required=True)
+    ap.add_argument("--extra", default=None, help="corpus of rendered patterns (all kits are dev kits)")
+    ap.add_argument("--tool", required=True)
+    ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
+    ap.add_argument("--val-kit", default=None)
+    ap.add_argument("--thresholds", default=None, help="JSON report whose thresholds to ship (final run)")
+    ap.add_argument("--steps", type=int, default=3000)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--report", default=None)
+    a = ap.parse_args()
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(a.seed)
+    rng = np.random.default_rng(a.seed)
+    split = json.load(open(os.path.join(HERE, "dev-split.json")))
+    kits = [k for k in split["kits"] if k != a.val_kit]
+    items = load_corpus.load(a.corpus, kits, a.tool, a.cache)
+    if a.extra:
+        items += load_corpus.load(a.extra, kits, a.tool, a.cache)
+    val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache) if a.val_kit else []
+    for it in items + val:
+        it["ys"] = soft_targets(it["y"])
+        it["hits"] = dataset.onsets(it["tsv"])
+    print(f"train {len(items)} files {sum(len(i['x']) for i in items)} frames; val {len(val)}", flush=True)
+
+    net = OnsetNet()
+    allx = np.concatenate([i["x"][::7] for i in items])
+    net.mean.copy_(torch.from_numpy(allx.mean(0)))
+    net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))
+    opt = torch.optim.Adam(net.parameters(), lr=3e-3)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=3e-3, total_steps=a.steps, pct_start=0.1)
+    gen = batches(items, rng, 48, 256, net.reach)
+    t0 = time.time()
+    for step in range(a.steps):
+        x, y = next(gen)
+        logits = net(x)
+        loss_cls = F.binary_cross_entropy_with_logits(logits, y, pos_weight=torch.tensor(4.0))
+        ug, unot = group_union_logp(logits)
+        yg = torch.stack([y[..., g].amax(-1) for g in dataset.GROUPS], -1)
+        loss_grp = -(4.0 * yg * ug + (1 - yg) * unot).mean()
+        loss = loss_cls + loss_grp
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        sched.step()
+        if step % 200 == 0 or step == a.steps - 1:
+            print(f"step {step} loss {loss.item():.4f} {time.time() - t0:.0f}s", flush=True)
+    net.eval()
+    torch.save(net.state_dict(), a.out + ".pt")
+
+    report = {"val_kit": a.val_kit, "steps": a.steps}
+    offset = 0.5
+    if val:
+        acts = [activations(net, it["x"]) for it in val]
+        # Timing: where in the hop the onsets are, from matched hits (drums alone).
+        thr0 = [0.5] * 5
+        offs = []
+        for it, p in zip(val, acts):
+            if it["kind"] == "drums":
+                offs += evaluate.counts(it["hits"], evaluate.pick(p, thr0, 0.0))[1]
+        offset = float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+        for kind in ("drums", "mix"):
+            sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
+            th = choose([s[0] for s in sel], [s[1] for s in sel], offset)
+            report[f"thresholds_{kind}"] = th
+            for w in (0.05, 0.02):
+                report[f"{kind}_{int(w * 1000)}ms"] = score([s[0] for s in sel], [s[1] for s in sel], th, offset, w)
+        report["onset_offset_hops"] = offset
+        print(json.dumps(report, indent=1), flush=True)
+    if a.thresholds:
+        fixed = json.load(open(a.thresholds))
+        report["thresholds_drums"] = fixed["thresholds_drums"]
+        report["thresholds_mix"] = fixed["thresholds_mix"]
+        report["onset_offset_hops"] = offset = fixed["onset_offset_hops"]
+    export_model.export(net, a.out, report.get("thresholds_drums", [0.5] * 5), report.get("thresholds_mix", [0.5] * 5), offset)
+    if a.report:
+        json.dump(report, open(a.report, "w"), indent=1)
+
+
+if __name__ == "__main__":
+    main()
