@@ -179,7 +179,11 @@ LV2_Handle instantiate(const LV2_Descriptor*, double rate, const char* bundle_pa
   lv2_atom_forge_init(&self->forge, map);
   try {
     const std::string model = VDRUM_MODEL_FILE_NAME;
-    if (!model.empty()) self->detector.load_model(std::string(bundle_path) + "/" + model);
+    if (!model.empty()) {
+      std::string dir = bundle_path;  // hosts give it with a trailing slash, or not
+      if (!dir.empty() && dir.back() != '/') dir += '/';
+      self->detector.load_model(dir + model);
+    }
     self->detector.init(rate);
     for (int i = 0; i < vdrum::dsp::kParamCount; ++i) self->detector.set_param(i, self->applied[size_t(i)] = vdrum::dsp::param_info(i).def);
   } catch (const std::exception& e) {
