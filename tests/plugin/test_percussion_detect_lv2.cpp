@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <random>
 
 #include "lv2_test_host.hpp"
@@ -172,6 +173,42 @@ TEST_CASE("notes: each note-on has its note-off note_length later, on the chosen
   CHECK(exact == ons.size());
 }
 
+TEST_CASE("notes: with long notes a retriggered note is ended first; on and off always alternate", "[plugin]") {
+  Lv2TestHost host(kRate);
+  host.set_control("note_length", 500.f);  // longer than the gap between hits of a drum
+  const RunResult r = host.run(pattern(), random_blocks(1500, 5));
+  REQUIRE(r.sequence_ok);
+  std::map<int, bool> sounding;
+  size_t ons = 0, retriggers = 0;
+  for (size_t i = 0; i < r.midi.size(); ++i) {
+    const MidiOut& m = r.midi[i];
+    bool& on = sounding[m.data1];
+    INFO("event " << i << " note " << int(m.data1) << " at frame " << m.frame);
+    if (m.note_on()) {
+      CHECK_FALSE(on);
+      on = true;
+      ++ons;
+    } else {
+      CHECK(on);
+      on = false;
+      retriggers += i + 1 < r.midi.size() && r.midi[i + 1].frame == m.frame && r.midi[i + 1].data1 == m.data1;
+    }
+  }
+  for (const auto& [note, on] : sounding) CHECK_FALSE(on);  // the trailing second of silence ends them all
+  CHECK(ons > 20);
+  CHECK(retriggers > 0);
+}
+
+TEST_CASE("activate: deactivate and activate start afresh, giving the same notes again", "[plugin]") {
+  Lv2TestHost host(kRate);
+  const auto audio = pattern();
+  const RunResult first = host.run(audio, fixed_blocks(256));
+  host.activate();
+  const RunResult second = host.run(audio, fixed_blocks(256));
+  REQUIRE(!first.midi.empty());
+  CHECK(second.midi == first.midi);
+}
+
 TEST_CASE("notes: a disabled class is silent, a note number is followed", "[plugin]") {
   Lv2TestHost host(kRate);
   host.set_control("enable_snare", 0.f);
@@ -196,6 +233,7 @@ TEST_CASE("blocks: sizes 1, 64, 1000 and random give identical MIDI at identical
     BlockSizes blocks;
   };
   for (const Case& c : {Case{"1", fixed_blocks(1)}, Case{"64", fixed_blocks(64)}, Case{"1000", fixed_blocks(1000)},
+                        Case{"8192", fixed_blocks(8192)},
                         Case{"random 1..8192", random_blocks(8192, 1)}, Case{"random 1..300", random_blocks(300, 2)}}) {
     Lv2TestHost host(kRate);
     const RunResult r = host.run(audio, c.blocks);

@@ -105,6 +105,7 @@ TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on
     REQUIRE(r.exit_code == 0);
     const MidiSong song = read_smf(out.string());
     CHECK(song.format == format);
+    CHECK(song.track_count == format + 1);
     REQUIRE(!song.notes.empty());
     for (const NoteEvent& e : song.notes) {
       CHECK(e.channel == kGmDrumChannel);
