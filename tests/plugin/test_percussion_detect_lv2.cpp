@@ -298,27 +298,56 @@ TEST_CASE("input: NaN and Inf produce no notes and do not poison the state", "[p
   CHECK(after.any.n_est > 0);
 }
 
-TEST_CASE("input: white-noise bursts give notes only where a burst starts", "[plugin]") {
-  std::mt19937 rng(11);
-  std::normal_distribution<float> noise(0.f, 0.2f);
-  auto audio = silence(size_t(kRate * 6));
+// Five 300 ms bursts of loud white noise in silence.
+struct NoiseBursts {
+  std::vector<std::vector<float>> audio = silence(size_t(kRate * 6));
   std::vector<size_t> starts;
-  for (size_t b = 0; b < 5; ++b) {
-    const size_t start = size_t(kRate * (0.5 + b * 1.1));
-    starts.push_back(start);
-    for (size_t i = 0; i < size_t(kRate * 0.3); ++i)
-      for (auto& ch : audio) ch[start + i] = noise(rng);
+  size_t length = size_t(kRate * 0.3);
+  NoiseBursts() {
+    std::mt19937 rng(11);
+    std::normal_distribution<float> noise(0.f, 0.2f);
+    for (size_t b = 0; b < 5; ++b) {
+      starts.push_back(size_t(kRate * (0.5 + double(b) * 1.1)));
+      for (size_t i = 0; i < length; ++i)
+        for (auto& ch : audio) ch[starts.back() + i] = noise(rng);
+    }
   }
+};
+
+TEST_CASE("input: white-noise bursts give a bounded number of notes, none outside the bursts", "[plugin]") {
+  const NoiseBursts bursts;
   Lv2TestHost host(kRate);
-  const RunResult r = host.run(audio, fixed_blocks(256));
+  const RunResult r = host.run(bursts.audio, fixed_blocks(256));
+  CHECK(!r.note_ons().empty());  // a burst is an attack
+  std::vector<int> per_burst(bursts.starts.size(), 0);
+  for (const MidiOut& m : r.note_ons()) {
+    const double hit = double(m.frame) - r.latency_frames;
+    bool inside = false;
+    for (size_t b = 0; b < bursts.starts.size(); ++b) {
+      const double s = double(bursts.starts[b]);
+      if (hit >= s - 0.01 * kRate && hit <= s + double(bursts.length) + 0.06 * kRate) {
+        inside = true;
+        ++per_burst[b];
+      }
+    }
+    INFO("note " << int(m.data1) << " at " << hit / kRate << " s");
+    CHECK(inside);
+  }
+  // No runaway retriggering (min_interval alone would allow 10 notes per drum per burst).
+  for (int n : per_burst) CHECK(n <= dsp::kDrumClassCount);
+}
+
+TEST_CASE("input: steady noise inside a burst does not retrigger notes", "[plugin]") {
+  const NoiseBursts bursts;
+  Lv2TestHost host(kRate);
+  const RunResult r = host.run(bursts.audio, fixed_blocks(256));
   for (const MidiOut& m : r.note_ons()) {
     const double hit = double(m.frame) - r.latency_frames;
     bool near_start = false;
-    for (size_t s : starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
-    INFO("note " << int(m.data1) << " at " << hit / kRate << " s");
+    for (size_t s : bursts.starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
+    INFO("note " << int(m.data1) << " at " << hit / kRate << " s, not within 60 ms of a burst's start");
     CHECK(near_start);
   }
-  CHECK(r.note_ons().size() <= starts.size() * 4);
 }
 
 TEST_CASE("output: a small atom buffer is never overrun, and the notes that fit come out", "[plugin]") {
