@@ -63,11 +63,16 @@ TEST_CASE("JACK MIDI notes come out as OSC immediately or timetagged ahead", "[b
       CHECK(got[2 * i].osc.note.channel == 9);
       CHECK(got[2 * i + 1].osc.note_off);
       if (ahead_ms > 0) {
-        // The timetag says: the event's own time plus the agreed delay.
-        const double sound_at = got[2 * i].arrival_s +
-                                osc::timetag_diff_s(osc::timetag_now(), got[2 * i].osc.timetag) +
-                                (now_s() - got[2 * i].arrival_s);
-        CHECK(sound_at == Approx(t0 + i * 0.02 + ahead_ms * 1e-3).margin(0.015));
+        // The timetag says: the event's own time plus the agreed delay, so it lies ahead of
+        // the packet's arrival by at most that delay (plus the JACK period: a cycle's frames
+        // are stamped with the time they will sound), and the notes keep their spacing.
+        const double ahead_of_arrival = osc::timetag_diff_s(osc::timetag_now(), got[2 * i].osc.timetag) +
+                                        (now_s() - got[2 * i].arrival_s);
+        CHECK(ahead_of_arrival > 0.0);
+        CHECK(ahead_of_arrival <= ahead_ms * 1e-3 + 256.0 / 48000 + 0.002);
+        if (i > 0)
+          CHECK(osc::timetag_diff_s(got[2 * i - 2].osc.timetag, got[2 * i].osc.timetag) ==
+                Approx(0.02).margin(0.006));
       } else {
         CHECK(got[2 * i].osc.timetag == osc::kTimetagImmediately);
       }
