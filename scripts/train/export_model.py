@@ -3,7 +3,7 @@
 import numpy as np
 
 import dataset
-from model import LOOKAHEAD
+from model import FLOOR_DB, LOOKAHEAD
 
 # Bands (Hz) whose energy gives each class's velocity.
 VELOCITY_HZ = [(30, 150), (150, 5000), (5000, 16000), (5000, 16000), (5000, 16000),
@@ -33,7 +33,7 @@ def fmt(values):
 
 def export(net, path, thr_drums, thr_mix, offset_hops):
     lines = ["vdrum-onset-net 1", "feature_version 1", f"bands {dataset.BANDS}",
-             f"classes {len(dataset.CLASSES)}", f"lookahead {LOOKAHEAD}", f"onset_offset_hops {offset_hops:.6f}",
+             f"classes {len(dataset.CLASSES)}", f"lookahead {LOOKAHEAD}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
              "norm_mean " + fmt(net.mean.numpy()), "norm_scale " + fmt(net.scale.numpy()),

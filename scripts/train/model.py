@@ -10,6 +10,8 @@ import torch.nn as nn
 import dataset
 
 LOOKAHEAD = 2
+# Band energies below this (dBFS) are all alike: rises out of near-silence mean nothing.
+FLOOR_DB = -80.0
 # (out channels, kernel, dilation); the last layer is 1x1 to the classes.
 ARCH = [(48, 5, 1), (48, 3, 2), (48, 3, 4), (48, 3, 8)]
 
@@ -32,7 +34,7 @@ class OnsetNet(nn.Module):
 
     def forward(self, x):
         """x: [B, T + reach, bands] in dB -> logits [B, T, classes]."""
-        h = ((x - self.mean) * self.scale).transpose(1, 2)
+        h = ((torch.clamp(x, min=FLOOR_DB) - self.mean) * self.scale).transpose(1, 2)
         for i, c in enumerate(self.convs):
             h = c(h)
             if i + 1 < len(self.convs):

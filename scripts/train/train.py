@@ -21,6 +21,7 @@ import dataset  # noqa: E402
 import evaluate  # noqa: E402
 import export_model  # noqa: E402
 import load_corpus  # noqa: E402
+import model  # noqa: E402
 from model import LOOKAHEAD, OnsetNet  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -132,7 +133,7 @@ def main():
     print(f"train {len(items)} files {sum(len(i['x']) for i in items)} frames; val {len(val)}", flush=True)
 
     net = OnsetNet()
-    allx = np.concatenate([i["x"][::7] for i in items])
+    allx = np.maximum(np.concatenate([i["x"][::7] for i in items]), model.FLOOR_DB)
     net.mean.copy_(torch.from_numpy(allx.mean(0)))
     net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
@@ -142,10 +143,13 @@ def main():
     for step in range(a.steps):
         x, y = next(gen)
         logits = net(x)
-        loss_cls = F.binary_cross_entropy_with_logits(logits, y, pos_weight=torch.tensor(4.0))
+        # Frames near any onset weigh most: there the net must tell the drums apart.
+        near = F.max_pool1d(y.amax(-1, keepdim=True).transpose(1, 2), 7, 1, 3).transpose(1, 2)
+        w = 1.0 + 20.0 * (near > 0).float()
+        loss_cls = (F.binary_cross_entropy_with_logits(logits, y, pos_weight=torch.tensor(2.0), reduction="none") * w).mean()
         ug, unot = group_union_logp(logits)
         yg = torch.stack([y[..., g].amax(-1) for g in dataset.GROUPS], -1)
-        loss_grp = -(4.0 * yg * ug + (1 - yg) * unot).mean()
+        loss_grp = -((2.0 * yg * ug + (1 - yg) * unot) * w).mean()
         loss = loss_cls + loss_grp
         opt.zero_grad()
         loss.backward()

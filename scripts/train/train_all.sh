@@ -27,6 +27,6 @@ nice $PY "$T/train.py" $COMMON --out "$WORK/vd-final.txt" &
 wait
 $PY "$T/ship.py" "$WORK/vd-final.txt.pt" "$ROOT/plugins/dsp/model/onset_net.txt" \
   "$WORK/vd-fold-TimGM6mb.json" "$WORK/vd-fold-ColomboAcousticDrumkit.json"
-$TOOL "$T/../../tests/dsp/data/pattern_millo3.flac" "$WORK/vd-example.f32"
+$TOOL "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$WORK/vd-final.txt.pt" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/net_example.txt")
 echo "wrote plugins/dsp/model/onset_net.txt and tests/dsp/data/net_example.txt"

@@ -83,6 +83,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
   t.expect("lookahead");
   const int lookahead = t.integer(0, 2);  // peak picking adds one frame: 2 is the latency budget
+  t.expect("floor_db");
+  const double floor_db = t.number();
+  if (floor_db < BandFrontend::kFloorDb || floor_db > 0.0) t.fail("floor_db must be in -120..0");
   t.expect("onset_offset_hops");
   const double offset = t.number();
   if (offset < 0.0 || offset >= 1.0) t.fail("onset_offset_hops must be in [0, 1)");
@@ -143,6 +146,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   buf_a_.assign(widest, 0.f);
   buf_b_.assign(widest, 0.f);
   lookahead_ = lookahead;
+  floor_db_ = float(floor_db);
   onset_offset_hops_ = offset;
   thresholds_ = thr;
   velocity_bands_ = vb;
@@ -206,7 +210,7 @@ void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
 void OnsetNetwork::step(const float* bands, float* out) {
   float* x = buf_a_.data();
   float* y = buf_b_.data();
-  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (bands[i] - norm_mean_[i]) * norm_scale_[i];
+  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (std::max(bands[i], floor_db_) - norm_mean_[i]) * norm_scale_[i];
   for (auto& l : layers_) {
     std::copy(x, x + l.in, l.history.data() + size_t(l.pos) * l.in);
     causal_conv(l, y);

@@ -54,6 +54,7 @@ class OnsetNetwork {
   std::vector<float> norm_mean_, norm_scale_;
   std::vector<float> buf_a_, buf_b_;
   int lookahead_ = 0;
+  float floor_db_ = -120.f;  // band energies below are raised to it before the net
   double onset_offset_hops_ = 0.5;
   std::array<std::array<float, kGroupCount>, 2> thresholds_{};
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
