@@ -50,3 +50,36 @@ TEST_CASE("C++ inference of the shipped model matches torch on a stored example"
   CHECK(worst < 1e-4f);
   CHECK(peak > 0.5f);  // the example holds real hits, not only silence
 }
+
+#include <random>
+#include <sstream>
+
+TEST_CASE("model parser survives truncated and corrupted files", "[dsp]") {
+  const std::string model = VDRUM_DETECTOR_MODEL_PATH;
+  if (model.empty()) return;
+  std::ifstream f(model, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  const std::string text = s.str();
+  REQUIRE(text.size() > 1000);
+  std::mt19937 rng(11);
+  int rejected = 0;
+  for (int i = 0; i < 60; ++i) {
+    std::string bad = text;
+    if (i % 2 == 0) {
+      bad.resize(std::uniform_int_distribution<size_t>(0, text.size() - 1)(rng));
+    } else {
+      // Corrupt a few bytes of the header and the first weights.
+      for (int k = 0; k < 4; ++k)
+        bad[std::uniform_int_distribution<size_t>(0, 3000)(rng)] = char(std::uniform_int_distribution<int>(0, 255)(rng));
+    }
+    OnsetNetwork net;
+    try {
+      net.parse(bad, "m");
+    } catch (const std::runtime_error& e) {
+      ++rejected;
+      CHECK(std::string(e.what()).rfind("m: line ", 0) == 0);
+    }
+  }
+  CHECK(rejected >= 30);  // every truncation is an error
+}
