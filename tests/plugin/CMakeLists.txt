@@ -43,14 +43,9 @@ vdrum_add_test(plugin_transcribe_cli
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
 add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)
 
-# Catch's discovered tests only exist at ctest time; this include, run after Catch's,
-# makes each of them need the rendered material.
-set(fixture_include ${CMAKE_CURRENT_BINARY_DIR}/require_rendered_pattern.cmake)
-file(WRITE ${fixture_include}
-  "foreach(t IN LISTS plugin_percussion_detect_TESTS plugin_transcribe_cli_TESTS)\n"
-  "  set_tests_properties(\"\${t}\" PROPERTIES FIXTURES_REQUIRED vdrum_rendered_pattern)\n"
-  "endforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${fixture_include})
+# Every test case of both needs the rendered material.
+vdrum_tests_require(plugin_percussion_detect vdrum_rendered_pattern)
+vdrum_tests_require(plugin_transcribe_cli vdrum_rendered_pattern)
 
 if(LV2_VALIDATE_EXE)
   add_test(NAME plugin.lv2_validate
@@ -68,12 +63,3 @@ if(JALV_EXE AND JACKD_EXE)
   set_tests_properties(plugin.jalv_instantiates PROPERTIES LABELS plugin RESOURCE_LOCK jack TIMEOUT 60)
 endif()
 
-# A libFuzzer target for the TSV parser vdrum-transcribe --score uses (clang, -DVDRUM_FUZZ=ON).
-if(VDRUM_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES Clang)
-  add_executable(fuzz_note_tsv fuzz_note_tsv.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/note_tsv.cpp)
-  target_include_directories(fuzz_note_tsv PRIVATE ${PROJECT_SOURCE_DIR}/plugins/transcribe)
-  target_link_libraries(fuzz_note_tsv PRIVATE vdrum::core)
-  target_compile_options(fuzz_note_tsv PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_note_tsv PRIVATE -fsanitize=fuzzer,address,undefined)
-  set_target_properties(fuzz_note_tsv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
-endif()
