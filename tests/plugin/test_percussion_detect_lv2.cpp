@@ -88,6 +88,7 @@ TEST_CASE("pattern: drums alone give notes of the right classes at the right tim
     const RunResult r = host.run(pattern(kit), fixed_blocks(256));
     const TranscriptionScore s = score_at(notes_of(r, kRate));
     INFO(kit << "\n" << s.report());
+    for (const MidiOut& m : r.note_ons()) CHECK(m.status == 0x99);  // note-on, channel 10 by default
     // Floors on this deterministic material, just under what the baseline engine reaches
     // (class-blind onsets F 0.93, F3 0.57): regression guards, to be raised as it improves.
     CHECK(s.any.f() >= 0.90);

@@ -119,6 +119,31 @@ TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on
   }
 }
 
+TEST_CASE("transcribe: a long file shows progress on stderr, and -q silences it", "[transcribe]") {
+  const fs::path long_wav = scratch() / "long.wav", out = scratch() / "long.mid";
+  const auto audio = pattern_audio().channels;  // about 27 s, three times over
+  SF_INFO info{};
+  info.samplerate = 44100;
+  info.channels = 2;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+  SNDFILE* f = sf_open(long_wav.c_str(), SFM_WRITE, &info);
+  REQUIRE(f);
+  std::vector<float> frame(2);
+  for (int copy = 0; copy < 3; ++copy)
+    for (size_t i = 0; i < audio[0].size(); ++i) {
+      frame = {audio[0][i], audio[1][i]};
+      sf_writef_float(f, frame.data(), 1);
+    }
+  sf_close(f);
+  const Run r = run_cli("'" + long_wav.string() + "' -o '" + out.string() + "'");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("100%") != std::string::npos);
+  CHECK(lines(r.err) >= 5);
+  const Run quiet = run_cli("'" + long_wav.string() + "' -q -o '" + out.string() + "'");
+  REQUIRE(quiet.exit_code == 0);
+  CHECK(quiet.err.empty());
+}
+
 TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcribe]") {
   const fs::path out = scratch() / "pattern.tsv";
   const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --tsv --preset full_mix --param note_kick=35 -o '" +
