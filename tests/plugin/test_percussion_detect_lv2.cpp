@@ -251,6 +251,15 @@ TEST_CASE("realtime: run() makes no allocation, free or lock", "[plugin]") {
   CHECK(r.in_run.allocs == 0);
   CHECK(r.in_run.frees == 0);
   CHECK(r.in_run.locks == 0);
+  // Every control changed between blocks: set_param is on the audio thread too.
+  for (int i = 0; i < dsp::kParamCount; ++i) {
+    const auto info = dsp::param_info(i);
+    host.set_control(dsp::param_symbol(i), info.def == info.max ? info.min : info.max);
+  }
+  const RunResult changed = host.run(pattern(), random_blocks(4096, 4));
+  CHECK(changed.in_run.allocs == 0);
+  CHECK(changed.in_run.frees == 0);
+  CHECK(changed.in_run.locks == 0);
 }
 
 TEST_CASE("realtime: the hook counts allocations when there are some", "[plugin]") {
