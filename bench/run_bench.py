@@ -118,12 +118,13 @@ def main():
 
     print(f"\nEvaluation: {len(split['songs'])} songs x {len(split['kits'])} kits ({', '.join(split['kits'])}), "
           f"{stats['files']} files, {stats['audio_s'] / 60:.1f} min of audio; presets: {'Drum bus / Full mix' if a.presets else 'defaults'}")
-    print(f"{'run':<18}" + "".join(f"{c:>7}" for c in CLASSES) + f"{'F3':>7}{'F5':>7}{'F3@20':>7}{'F5@20':>7}{'med ms':>8}{'|med| ms':>9}")
-    for key, sc in results["scores"].items():
-        s50, s20 = sc["50ms"], sc["20ms"]
-        print(f"{key:<18}" + "".join(f"{s50[c]['f']:>7.3f}" for c in CLASSES) +
-              f"{s50['f3']:>7.3f}{s50['f5']:>7.3f}{s20['f3']:>7.3f}{s20['f5']:>7.3f}"
-              f"{s50['median_offset_ms']:>8.2f}{s50['median_abs_offset_ms']:>9.2f}")
+    for window in ("50ms", "20ms"):
+        print(f"\nF per class at {window}")
+        print(f"{'run':<18}" + "".join(f"{c:>7}" for c in CLASSES) + f"{'F3':>7}{'F5':>7}{'onsets':>7}{'med ms':>8}{'|med| ms':>9}")
+        for key, sc in results["scores"].items():
+            s = sc[window]
+            print(f"{key:<18}" + "".join(f"{s[c]['f']:>7.3f}" for c in CLASSES) +
+                  f"{s['f3']:>7.3f}{s['f5']:>7.3f}{s['any_f']:>7.3f}{s['median_offset_ms']:>8.2f}{s['median_abs_offset_ms']:>9.2f}")
     rt = stats["audio_s"] / stats["plugin_cpu_s"] if stats["plugin_cpu_s"] else 0
     rt_cli = stats["audio_s"] / stats["transcribe_cpu_s"] if stats["transcribe_cpu_s"] else 0
     print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; worst block {stats['worst_block_us']:.1f} us, "
