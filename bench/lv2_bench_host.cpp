@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     const auto audio = read_sound(in, rate);
     const uint32_t biggest = max_block ? max_block : block;
     Lv2TestHost host(rate, biggest);
+    host.track_preemption(true);
     if (preset) host.apply_preset(preset);
     for (const auto& [symbol, value] : controls) host.set_control(symbol, value);
     const RunResult r = host.run(audio, max_block ? random_blocks(max_block, seed) : fixed_blocks(block));
@@ -93,13 +94,33 @@ int main(int argc, char** argv) {
     std::vector<float> sorted = r.block_cpu_s;
     std::sort(sorted.begin(), sorted.end());
     const auto quantile_us = [&](double q) { return sorted.empty() ? 0.0 : 1e6 * sorted[size_t(q * double(sorted.size() - 1))]; };
-    std::printf("{\"seconds\": %.3f, \"rate\": %.0f, \"blocks\": %ld, \"cpu_s\": %.6f, \"realtime_x\": %.1f, "
-                "\"p99_block_us\": %.1f, \"p999_block_us\": %.1f, \"worst_block_us\": %.1f, \"worst_block_index\": %ld, \"worst_block_frames\": %u, \"worst_block_budget_us\": %.1f, "
-                "\"allocs_in_run\": %ld, \"frees_in_run\": %ld, \"locks_in_run\": %ld, \"note_ons\": %zu, "
-                "\"latency_frames\": %.0f, \"sequence_ok\": %s}\n",
-                seconds, rate, r.blocks, r.cpu_s, r.cpu_s > 0 ? seconds / r.cpu_s : 0.0, quantile_us(0.99), quantile_us(0.999), r.worst_block_s * 1e6,
-                r.worst_block_index, r.worst_block_frames, 1e6 * r.worst_block_frames / rate, r.in_run.allocs, r.in_run.frees, r.in_run.locks,
-                r.note_ons().size(), double(r.latency_frames), r.sequence_ok ? "true" : "false");
+    // One JSON object; fields one by one so that formats and values cannot drift apart.
+    std::string json = "{";
+    const auto field = [&json](const char* name, double value, int decimals) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s\"%s\": %.*f", json.size() > 1 ? ", " : "", name, decimals, value);
+      json += buf;
+    };
+    field("seconds", seconds, 3);
+    field("rate", rate, 0);
+    field("blocks", double(r.blocks), 0);
+    field("cpu_s", r.cpu_s, 6);
+    field("realtime_x", r.cpu_s > 0 ? seconds / r.cpu_s : 0.0, 1);
+    field("p99_block_us", quantile_us(0.99), 1);
+    field("p999_block_us", quantile_us(0.999), 1);
+    field("worst_block_us", r.worst_block_s * 1e6, 1);
+    field("worst_block_index", double(r.worst_block_index), 0);
+    field("worst_block_frames", r.worst_block_frames, 0);
+    field("worst_block_budget_us", 1e6 * r.worst_block_frames / rate, 1);
+    field("worst_unpreempted_block_us", r.worst_unpreempted_block_s * 1e6, 1);
+    field("preempted_blocks", double(r.preempted_blocks), 0);
+    field("allocs_in_run", double(r.in_run.allocs), 0);
+    field("frees_in_run", double(r.in_run.frees), 0);
+    field("locks_in_run", double(r.in_run.locks), 0);
+    field("note_ons", double(r.note_ons().size()), 0);
+    field("latency_frames", r.latency_frames, 0);
+    json += std::string(", \"sequence_ok\": ") + (r.sequence_ok ? "true" : "false") + "}\n";
+    std::fputs(json.c_str(), stdout);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vdrum-lv2-bench: %s\n", e.what());

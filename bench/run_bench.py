@@ -73,7 +73,7 @@ def main():
     parts = a.parts.split(",")
     pairs = {(tool, part): [] for tool in ("plugin", "transcribe") for part in parts}
     stats = {"audio_s": 0.0, "plugin_cpu_s": 0.0, "worst_block_us": 0.0, "worst_block_budget_us": 0.0,
-             "p999_block_us": 0.0, "allocs": 0, "frees": 0, "locks": 0, "latency_frames": None, "random_block_mismatches": 0,
+             "p999_block_us": 0.0, "worst_unpreempted_block_us": 0.0, "preempted_blocks": 0, "blocks": 0, "allocs": 0, "frees": 0, "locks": 0, "latency_frames": None, "random_block_mismatches": 0,
              "files": 0, "transcribe_cpu_s": 0.0, "sequence_ok": True}
     for kit in split["kits"]:
         kdir = os.path.join(a.corpus, kit.replace(" ", "_"))
@@ -98,6 +98,8 @@ def main():
                 if s["worst_block_us"] > stats["worst_block_us"]:
                     stats["worst_block_us"] = s["worst_block_us"]; stats["worst_block_budget_us"] = s["worst_block_budget_us"]
                 stats["p999_block_us"] = max(stats["p999_block_us"], s["p999_block_us"])
+                stats["worst_unpreempted_block_us"] = max(stats["worst_unpreempted_block_us"], s["worst_unpreempted_block_us"])
+                stats["preempted_blocks"] += s["preempted_blocks"]; stats["blocks"] += s["blocks"]
                 stats["latency_frames"] = s["latency_frames"]
                 cli_preset = (["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else [])
                 c0 = child_cpu()
@@ -127,8 +129,11 @@ def main():
                   f"{s['f3']:>7.3f}{s['f5']:>7.3f}{s['any_f']:>7.3f}{s['median_offset_ms']:>8.2f}{s['median_abs_offset_ms']:>9.2f}")
     rt = stats["audio_s"] / stats["plugin_cpu_s"] if stats["plugin_cpu_s"] else 0
     rt_cli = stats["audio_s"] / stats["transcribe_cpu_s"] if stats["transcribe_cpu_s"] else 0
-    print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; worst block {stats['worst_block_us']:.1f} us, "
-          f"99.9th percentile {stats['p999_block_us']:.1f} us (worst file) (budget {stats['worst_block_budget_us']:.0f} us); latency {stats['latency_frames']} frames")
+    print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; latency {stats['latency_frames']} frames; "
+          f"block budget {stats['worst_block_budget_us']:.0f} us")
+    print(f"  block CPU time: 99.9th percentile {stats['p999_block_us']:.1f} us (worst file); worst block "
+          f"{stats['worst_unpreempted_block_us']:.1f} us among blocks not preempted, {stats['worst_block_us']:.1f} us "
+          f"over all ({stats['preempted_blocks']} of {stats['blocks']} blocks were preempted by other load)")
     print(f"inside run(): {stats['allocs']} allocations, {stats['frees']} frees, {stats['locks']} locks; "
           f"atom output well-formed: {stats['sequence_ok']}; "
           f"random 1..8192 blocks differ from 256 in {stats['random_block_mismatches']} of {stats['files']} files")

@@ -18,6 +18,7 @@
 #include <random>
 #include <stdexcept>
 
+#include <sys/resource.h>
 #include <time.h>
 
 // The tests fix both at build time; the benchmark takes LV2_PATH from the environment.
@@ -120,6 +121,7 @@ struct Lv2TestHost::Impl {
   uint32_t atom_port = UINT32_MAX;  // the MIDI output
   int latency_port = -1;
   std::vector<uint8_t> sequence;  // capacity bytes + guard
+  bool track_preemption = false;
 
   uint32_t index_of(const std::string& symbol) const {
     for (size_t i = 0; i < symbols.size(); ++i)
@@ -186,6 +188,14 @@ float Lv2TestHost::control(const std::string& symbol) const { return impl_->cont
 float Lv2TestHost::port_default(const std::string& symbol) const { return impl_->defaults[impl_->index_of(symbol)]; }
 std::vector<std::string> Lv2TestHost::port_symbols() const { return impl_->symbols; }
 
+void Lv2TestHost::track_preemption(bool on) { impl_->track_preemption = on; }
+
+static long involuntary_switches() {
+  rusage ru;
+  getrusage(RUSAGE_THREAD, &ru);
+  return ru.ru_nivcsw;
+}
+
 void Lv2TestHost::activate() {
   lilv_instance_deactivate(impl_->instance);
   lilv_instance_activate(impl_->instance);
@@ -237,6 +247,7 @@ RunResult Lv2TestHost::run(const std::vector<std::vector<float>>& audio, const B
     seq->atom.size = m.capacity;
     seq->atom.type = 0;
 
+    const long switches_before = m.track_preemption ? involuntary_switches() : 0;
     const double t0 = thread_cpu_s();
     start_counting();
     lilv_instance_run(m.instance, n);
@@ -247,6 +258,10 @@ RunResult Lv2TestHost::run(const std::vector<std::vector<float>>& audio, const B
       result.worst_block_s = dt;
       result.worst_block_frames = n;
       result.worst_block_index = result.blocks;
+    }
+    if (m.track_preemption) {
+      if (involuntary_switches() != switches_before) ++result.preempted_blocks;
+      else result.worst_unpreempted_block_s = std::max(result.worst_unpreempted_block_s, dt);
     }
     ++result.blocks;
     result.block_cpu_s.push_back(float(dt));

@@ -30,6 +30,10 @@ struct RunResult {
   uint32_t worst_block_frames = 0;
   long blocks = 0, worst_block_index = -1;
   std::vector<float> block_cpu_s;  // per run() call
+  // With track_preemption(): blocks during which the thread was switched out (their CPU
+  // time is inflated by cold caches), and the worst block among the others.
+  long preempted_blocks = 0;
+  double worst_unpreempted_block_s = 0;
   std::vector<MidiOut> note_ons() const;
 };
 
@@ -53,6 +57,7 @@ class Lv2TestHost {
   // Applies a preset (by its rdfs:label) through lilv's state API, as a host does.
   void apply_preset(const std::string& label);
   void activate();  // resets the plugin: the next run starts at frame 0
+  void track_preemption(bool on);  // two getrusage() calls around every run() (benchmark)
 
   // audio: 1 channel (right input left unconnected) or 2.
   RunResult run(const std::vector<std::vector<float>>& audio, const BlockSizes& blocks);
