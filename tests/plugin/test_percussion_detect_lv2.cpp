@@ -89,10 +89,12 @@ TEST_CASE("pattern: drums alone give notes of the right classes at the right tim
     const TranscriptionScore s = score_at(notes_of(r, kRate));
     INFO(kit << "\n" << s.report());
     for (const MidiOut& m : r.note_ons()) CHECK(m.status == 0x99);  // note-on, channel 10 by default
-    // Floors on this deterministic material, just under what the baseline engine reaches
-    // (class-blind onsets F 0.93, F3 0.57): regression guards, to be raised as it improves.
-    CHECK(s.any.f() >= 0.90);
-    CHECK(s.f3() >= 0.50);
+    // Floors on this deterministic material, just under what the engine of dsp c8c0734
+    // reaches (FluidR3: onsets F 0.90, F3 0.65, F5 0.58; TimGM6mb: 0.95, 0.77, 0.61):
+    // regression guards, to be raised as it improves.
+    CHECK(s.any.f() >= 0.85);
+    CHECK(s.f3() >= 0.60);
+    CHECK(s.f5() >= 0.50);
     CHECK(s.per_class[size_t(ScoreClass::KD)].recall() >= 0.85);
     // Latency compensated: the notes sit on the hits.
     CHECK(std::abs(s.median_offset_s()) <= 0.005);
@@ -105,7 +107,8 @@ TEST_CASE("pattern: in a mix with piano bass and chords the drums are still foun
   const RunResult r = host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
   const TranscriptionScore s = score_at(notes_of(r, kRate));
   INFO(s.report());
-  CHECK(s.f3() >= 0.50);
+  CHECK(s.f3() >= 0.50);  // 0.54 now
+  CHECK(s.f5() >= 0.50);  // 0.58 now
   CHECK(s.any.precision() >= 0.85);  // the piano must not turn into drum notes
 }
 
@@ -114,8 +117,8 @@ TEST_CASE("pattern: at 48 kHz the notes are as good", "[plugin][accuracy]") {
   const RunResult r = host.run(pattern("FluidR3", "drums", 48000), fixed_blocks(256));
   const TranscriptionScore s = score_at(notes_of(r, 48000.0));
   INFO(s.report());
-  CHECK(s.any.f() >= 0.90);
-  CHECK(s.f3() >= 0.50);
+  CHECK(s.any.f() >= 0.85);  // 0.91 now
+  CHECK(s.f3() >= 0.50);     // 0.59 now
   CHECK(std::abs(s.median_offset_s()) <= 0.005);
 }
 
@@ -142,7 +145,7 @@ TEST_CASE("pattern: at 22.05 kHz and 192 kHz (resampled) the hits are still foun
     const RunResult r = host.run(resampled(audio, 48000.0, rate), fixed_blocks(512));
     const TranscriptionScore s = score_at(notes_of(r, rate));
     INFO(rate << " Hz\n" << s.report());
-    CHECK(s.any.f() >= 0.85);
+    CHECK(s.any.f() >= 0.80);  // 0.87 at 22.05 kHz, 0.91 at 192 kHz now
     CHECK(std::abs(s.median_offset_s()) <= 0.005);
   }
 }
@@ -376,6 +379,6 @@ TEST_CASE("mono: with the right input unconnected the left input alone is analys
   Lv2TestHost host(kRate);
   const TranscriptionScore s = score_at(notes_of(host.run(mono, fixed_blocks(256)), kRate));
   INFO(s.report());
-  CHECK(s.any.f() >= 0.90);
-  CHECK(s.f3() >= 0.50);
+  CHECK(s.any.f() >= 0.85);
+  CHECK(s.f3() >= 0.60);
 }

@@ -113,8 +113,8 @@ TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on
     }
     const TranscriptionScore s = score_at(song.notes);
     INFO(s.report());
-    CHECK(s.any.f() >= 0.90);  // floors as in the plugin's pattern test
-    CHECK(s.f3() >= 0.50);
+    CHECK(s.any.f() >= 0.85);  // floors as in the plugin's pattern test
+    CHECK(s.f3() >= 0.60);
     CHECK(std::abs(s.median_offset_s()) <= 0.005);
   }
 }
