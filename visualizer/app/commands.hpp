@@ -11,6 +11,10 @@
 namespace vdrum::app {
 
 void register_export(CLI::App& app);
+void register_render(CLI::App& app);    // render_command.cpp
+void register_snapshot(CLI::App& app);  // snapshot_command.cpp
+void register_video(CLI::App& app);     // video_command.cpp
+void register_play(CLI::App& app);      // play_command.cpp
 
 // Shared by subcommands: the --kit and --poses options, and loading a song into a plan.
 struct DrummerOptions {

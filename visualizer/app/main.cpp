@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vdrum-visualizer: a 3D drummer that plays MIDI drum tracks"};
   app.require_subcommand(1);
   using Register = void (*)(CLI::App&);
-  constexpr Register kCommands[] = {vdrum::app::register_export};
+  constexpr Register kCommands[] = {vdrum::app::register_export, vdrum::app::register_render, vdrum::app::register_snapshot,
+                                    vdrum::app::register_video, vdrum::app::register_play};
   for (Register r : kCommands) r(app);
   try {
     app.parse(argc, argv);

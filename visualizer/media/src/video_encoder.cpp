@@ -1,0 +1,123 @@
+#include "vdrum/media/video_encoder.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace vdrum::media {
+
+std::string container_for(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".mp4" || ext == ".m4v") return "mp4";
+  if (ext == ".mkv") return "matroska";
+  if (ext == ".mov") return "mov";
+  return "";
+}
+
+VideoEncoder::VideoEncoder(const std::string& path, const std::string& container_path, const VideoOptions& opt)
+    : opt_(opt) {
+  const std::string container = container_for(container_path);
+  if (container.empty()) throw std::runtime_error(container_path + ": unsupported video file type (use .mp4, .mkv or .mov)");
+  std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg must give EPIPE, not kill us
+  std::vector<std::string> args{opt.ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
+                                "-f", "rawvideo", "-pix_fmt", "rgb24",
+                                "-s", std::to_string(opt.width) + "x" + std::to_string(opt.height),
+                                "-framerate", std::to_string(opt.fps), "-i", "pipe:0"};
+  if (!opt.audio_path.empty()) args.insert(args.end(), {"-i", opt.audio_path});
+  args.insert(args.end(), {"-map", "0:v:0"});
+  if (!opt.audio_path.empty()) args.insert(args.end(), {"-map", "1:a:0", "-c:a", "aac", "-b:a", "192k", "-af", "apad"});
+  args.insert(args.end(), {"-c:v", "libx264", "-preset", opt.x264_preset, "-crf", std::to_string(opt.crf),
+                           "-pix_fmt", "yuv420p"});
+  if (opt.duration_s > 0) args.insert(args.end(), {"-t", std::to_string(opt.duration_s)});
+  if (container == "mp4" || container == "mov") args.insert(args.end(), {"-movflags", "+faststart"});
+  args.insert(args.end(), {"-f", container, path});
+
+  int in_pipe[2], err_pipe[2];
+  if (pipe(in_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("cannot start ffmpeg: no pipes");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, in_pipe[0], 0);
+  posix_spawn_file_actions_adddup2(&fa, err_pipe[1], 2);
+  posix_spawn_file_actions_addclose(&fa, in_pipe[1]);
+  posix_spawn_file_actions_addclose(&fa, err_pipe[0]);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = posix_spawnp(&pid_, opt.ffmpeg.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  close(in_pipe[0]);
+  close(err_pipe[1]);
+  if (rc != 0) {
+    close(in_pipe[1]);
+    close(err_pipe[0]);
+    pid_ = -1;
+    throw std::runtime_error("cannot run " + opt.ffmpeg + " (" + std::strerror(rc) + "): install ffmpeg");
+  }
+  in_fd_ = in_pipe[1];
+  err_fd_ = err_pipe[0];
+  err_reader_ = std::thread([this] {
+    char buf[512];
+    ssize_t n;
+    while ((n = read(err_fd_, buf, sizeof buf)) > 0)
+      if (err_.size() < 16384) err_.append(buf, static_cast<size_t>(n));
+  });
+}
+
+std::string VideoEncoder::error_text() const {
+  std::string s = err_;
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  const size_t nl = s.rfind('\n');
+  s = nl == std::string::npos ? s : s.substr(nl + 1);
+  return s.empty() ? "ffmpeg failed" : "ffmpeg: " + s;
+}
+
+void VideoEncoder::write_frame(const uint8_t* rgb) {
+  size_t left = static_cast<size_t>(opt_.width) * opt_.height * 3;
+  while (left > 0) {
+    const ssize_t n = write(in_fd_, rgb, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      finish();  // collects ffmpeg's message, throws
+      throw std::runtime_error("ffmpeg stopped reading frames");
+    }
+    rgb += n;
+    left -= static_cast<size_t>(n);
+  }
+}
+
+void VideoEncoder::finish() {
+  if (pid_ < 0) return;
+  if (in_fd_ >= 0) close(in_fd_);
+  in_fd_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (err_reader_.joinable()) err_reader_.join();
+  close(err_fd_);
+  err_fd_ = -1;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(error_text());
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (pid_ > 0) {
+    if (in_fd_ >= 0) close(in_fd_);
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  if (err_reader_.joinable()) err_reader_.join();
+  if (err_fd_ >= 0) close(err_fd_);
+}
+
+}  // namespace vdrum::media

@@ -1,0 +1,47 @@
+#pragma once
+// OpenGL 3.3 core contexts: offscreen through EGL on Mesa's surfaceless platform (no display
+// server), or a window through GLFW. Both throw GlError with a one-line message when no OpenGL is
+// to be had. GL functions are loaded by libepoxy, which works with both EGL and GLX.
+#include <stdexcept>
+#include <string>
+
+struct GLFWwindow;
+
+namespace vdrum::render {
+
+class GlError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An EGL context with no surface: render into framebuffer objects and read the pixels back.
+class OffscreenContext {
+ public:
+  OffscreenContext();
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+  std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+ private:
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+};
+
+// A window with a multisampled default framebuffer and vsync.
+class WindowContext {
+ public:
+  WindowContext(int width, int height, const std::string& title, int samples = 4);
+  ~WindowContext();
+  WindowContext(const WindowContext&) = delete;
+  WindowContext& operator=(const WindowContext&) = delete;
+  GLFWwindow* window() const { return window_; }
+  bool should_close() const;
+  void swap_and_poll();
+  void framebuffer_size(int& w, int& h) const;
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace vdrum::render

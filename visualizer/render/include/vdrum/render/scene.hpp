@@ -1,0 +1,73 @@
+#pragma once
+// The drummer and the kit as a list of parts, each a mesh hung on something the animation moves
+// (an avatar node, a kit piece's moving body, a pedal, the beater) or fixed in the world.
+// Built once from the kit and the skeleton; per frame `pose` only copies transforms from the
+// sampled Frame into the draw list (no allocation, no planning).
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "vdrum/animation/animation.hpp"
+#include "vdrum/render/geometry.hpp"
+
+namespace vdrum::render {
+
+enum class Material : uint8_t {
+  Floor, Rug, Shell, Head, KickFrontHead, Chrome, DarkMetal, Bronze, Wood, Felt, Leather,
+  Skin, Shirt, Pants, Shoe, Hair, Count
+};
+inline constexpr int kMaterialCount = static_cast<int>(Material::Count);
+
+// What a pixel of the ID buffer shows (tests look for sticks on drum heads with it).
+enum class ObjectId : uint8_t {
+  Background = 0, Floor = 1, Hardware = 2, Body = 3, LeftStick = 4, RightStick = 5, Beater = 6,
+  Shell = 7,
+  SurfaceBase = 16,  // + KitPiece index: the playing surface (drum head, cymbal) of that piece
+};
+inline constexpr uint8_t surface_id(KitPiece p) { return static_cast<uint8_t>(16 + static_cast<int>(p)); }
+
+enum class Attach : uint8_t { World, Node, PieceBody, KickPedal, HiHatPedal, Beater };
+
+struct Part {
+  uint32_t first_index = 0, index_count = 0;
+  Attach attach = Attach::World;
+  uint8_t which = 0;  // node or piece index
+  Material material = Material::Shell;
+  ObjectId id = ObjectId::Hardware;
+  bool casts_shadow = true;
+};
+
+struct DrawItem {
+  uint32_t first_index, index_count;
+  glm::mat4 model;
+  Material material;
+  uint8_t id;
+  bool casts_shadow;
+};
+
+class DrummerScene {
+ public:
+  DrummerScene(const anim::Kit& kit, const anim::Skeleton& skeleton);
+
+  const MeshData& mesh() const { return mesh_; }  // every part, one vertex and index buffer
+  const std::vector<Part>& parts() const { return parts_; }
+  size_t triangle_count() const { return mesh_.triangle_count(); }
+  glm::vec3 kit_centre() const { return centre_; }
+  static glm::vec3 kit_centre_of(const anim::Kit& kit);  // the middle of the pieces' bounding box
+
+  // Fills `out` (resized once) with every part at the frame's pose.
+  void pose(const anim::Frame& frame, std::vector<DrawItem>& out) const;
+
+ private:
+  void add(const MeshData& m, Attach a, int which, Material mat, ObjectId id, bool shadow = true);
+  void add(const MeshData& m, Attach a, int which, Material mat, uint8_t id, bool shadow = true);
+  void build_kit(const anim::Kit& kit);
+  void build_avatar(const anim::Skeleton& sk);
+
+  MeshData mesh_;
+  std::vector<Part> parts_;
+  glm::vec3 centre_{0.0f};
+};
+
+}  // namespace vdrum::render

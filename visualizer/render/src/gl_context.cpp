@@ -1,0 +1,115 @@
+#include "vdrum/render/gl_context.hpp"
+
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace vdrum::render {
+namespace {
+
+const char* egl_error_name(EGLint e) {
+  switch (e) {
+    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
+    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
+    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
+    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
+    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
+    default: return "EGL error";
+  }
+}
+
+[[noreturn]] void egl_fail(const std::string& what) {
+  throw GlError("no OpenGL: " + what + " (" + egl_error_name(eglGetError()) + ")");
+}
+
+void check_version() {
+  if (epoxy_gl_version() < 33) throw GlError("no OpenGL: version 3.3 core needed, the driver offers " +
+                                             std::to_string(epoxy_gl_version() / 10) + "." +
+                                             std::to_string(epoxy_gl_version() % 10));
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext() {
+  if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+    throw GlError("no OpenGL: EGL has no Mesa surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)");
+  EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (dpy == EGL_NO_DISPLAY) egl_fail("no surfaceless EGL display");
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(dpy, &major, &minor)) egl_fail("eglInitialize failed");
+  display_ = dpy;
+  if (!eglBindAPI(EGL_OPENGL_API)) egl_fail("EGL cannot bind desktop OpenGL");
+  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint count = 0;
+  if (!eglChooseConfig(dpy, config_attribs, &config, 1, &count) || count < 1) {
+    // Surfaceless displays may offer configs without pbuffer support: any OpenGL config will do.
+    const EGLint any_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    if (!eglChooseConfig(dpy, any_attribs, &config, 1, &count) || count < 1) egl_fail("no EGL config for OpenGL");
+  }
+  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
+  if (ctx == EGL_NO_CONTEXT) {
+    eglTerminate(dpy);
+    egl_fail("cannot create an OpenGL 3.3 core context");
+  }
+  context_ = ctx;
+  if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
+    eglDestroyContext(dpy, ctx);
+    eglTerminate(dpy);
+    egl_fail("cannot make the context current without a surface");
+  }
+  check_version();
+}
+
+OffscreenContext::~OffscreenContext() {
+  if (!display_) return;
+  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  if (context_) eglDestroyContext(display_, context_);
+  eglTerminate(display_);
+}
+
+std::string OffscreenContext::renderer_name() const {
+  const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return s ? s : "?";
+}
+
+WindowContext::WindowContext(int width, int height, const std::string& title, int samples) {
+  if (!glfwInit()) throw GlError("no OpenGL window: GLFW cannot initialise (no display server? set DISPLAY)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, samples);
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw GlError("no OpenGL window: cannot create a 3.3 core window");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  try {
+    check_version();
+  } catch (...) {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    throw;
+  }
+}
+
+WindowContext::~WindowContext() {
+  if (window_) glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool WindowContext::should_close() const { return glfwWindowShouldClose(window_); }
+void WindowContext::swap_and_poll() {
+  glfwSwapBuffers(window_);
+  glfwPollEvents();
+}
+void WindowContext::framebuffer_size(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
+
+}  // namespace vdrum::render

@@ -1,0 +1,341 @@
+#include "vdrum/render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <string>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shaders.hpp"
+#include "vdrum/render/gl_context.hpp"
+
+namespace vdrum::render {
+namespace {
+
+struct MaterialSpec {
+  glm::vec3 color;  // linear RGB
+  float specular, shininess, metal;
+};
+
+// Linear-space colours: a wine-red sparkle kit, bronze cymbals, a drummer in a grey t-shirt and jeans.
+constexpr std::array<MaterialSpec, kMaterialCount> kMaterials{{
+    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f},  // Floor (stage)
+    {{0.09f, 0.03f, 0.035f}, 0.02f, 4.0f, 0.0f},   // Rug
+    {{0.42f, 0.03f, 0.06f}, 0.9f, 60.0f, 0.0f},    // Shell: lacquered wine red
+    {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f},   // Head: coated white
+    {{0.03f, 0.03f, 0.035f}, 0.4f, 30.0f, 0.0f},   // KickFrontHead: black
+    {{0.75f, 0.76f, 0.78f}, 1.2f, 90.0f, 1.0f},    // Chrome
+    {{0.06f, 0.06f, 0.065f}, 0.5f, 40.0f, 0.3f},   // DarkMetal
+    {{0.62f, 0.40f, 0.12f}, 1.0f, 50.0f, 0.85f},   // Bronze
+    {{0.62f, 0.45f, 0.25f}, 0.3f, 30.0f, 0.0f},    // Wood (sticks)
+    {{0.75f, 0.73f, 0.68f}, 0.05f, 6.0f, 0.0f},    // Felt
+    {{0.04f, 0.035f, 0.035f}, 0.35f, 25.0f, 0.0f}, // Leather
+    {{0.62f, 0.40f, 0.29f}, 0.15f, 14.0f, 0.0f},   // Skin
+    {{0.13f, 0.15f, 0.20f}, 0.04f, 8.0f, 0.0f},    // Shirt: dark slate
+    {{0.06f, 0.09f, 0.18f}, 0.06f, 10.0f, 0.0f},   // Pants: denim
+    {{0.75f, 0.75f, 0.74f}, 0.15f, 12.0f, 0.0f},   // Shoe: white trainers
+    {{0.045f, 0.03f, 0.02f}, 0.2f, 20.0f, 0.0f},   // Hair
+}};
+
+constexpr glm::vec3 kFogColor{0.035f, 0.038f, 0.05f};
+
+unsigned compile(GLenum type, const char* src) {
+  const unsigned s = glCreateShader(type);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    glDeleteShader(s);
+    std::string line(log);
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    throw GlError("shader does not compile: " + line);
+  }
+  return s;
+}
+
+unsigned link(const char* vs, const char* fs) {
+  const unsigned v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+  const unsigned p = glCreateProgram();
+  glAttachShader(p, v);
+  glAttachShader(p, f);
+  glLinkProgram(p);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    glDeleteProgram(p);
+    throw GlError(std::string("shader program does not link: ") + log);
+  }
+  return p;
+}
+
+void draw_item(const DrawItem& it) {
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(it.index_count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(static_cast<uintptr_t>(it.first_index) * sizeof(uint32_t)));
+}
+
+}  // namespace
+
+Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_(scene), opt_(opt) {
+  scene_prog_ = link(shaders::kSceneVertex, shaders::kSceneFragment);
+  shadow_prog_ = link(shaders::kShadowVertex, shaders::kShadowFragment);
+  id_prog_ = link(shaders::kShadowVertex, shaders::kIdFragment);
+  backdrop_prog_ = link(shaders::kBackdropVertex, shaders::kBackdropFragment);
+  auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };
+  u_ = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
+        loc("u_eye"), loc("u_base_color"), loc("u_specular"), loc("u_shininess"), loc("u_metal"),
+        loc("u_key_dir"), loc("u_fill_dir"), loc("u_rim_dir"), loc("u_pool_centre"), loc("u_fog_color"),
+        loc("u_shadow_map"), loc("u_shadow_texel")};
+  shadow_model_ = glGetUniformLocation(shadow_prog_, "u_model");
+  shadow_vp_ = glGetUniformLocation(shadow_prog_, "u_view_projection");
+  id_model_ = glGetUniformLocation(id_prog_, "u_model");
+  id_vp_ = glGetUniformLocation(id_prog_, "u_view_projection");
+  id_value_ = glGetUniformLocation(id_prog_, "u_id");
+  backdrop_fog_ = glGetUniformLocation(backdrop_prog_, "u_fog_color");
+
+  const MeshData& m = scene.mesh();
+  glGenVertexArrays(1, &vao_);
+  glGenVertexArrays(1, &empty_vao_);
+  glBindVertexArray(vao_);
+  glGenBuffers(1, &vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(),
+               GL_STATIC_DRAW);
+  glGenBuffers(1, &ebo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)),
+               m.indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glBindVertexArray(0);
+
+  // Shadow map: depth texture with hardware comparison (bilinear PCF per tap).
+  glGenTextures(1, &shadow_tex_);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, opt_.shadow_size, opt_.shadow_size, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glGenFramebuffers(1, &shadow_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("no OpenGL: shadow framebuffer incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+  // Lights: the key high at the front left (the drummer's left, audience side), fill from the
+  // right, rim from behind. The shadow camera frames the kit.
+  const glm::vec3 c = scene.kit_centre();
+  key_dir_ = glm::normalize(glm::vec3(0.45f, 1.0f, 0.55f));
+  fill_dir_ = glm::normalize(glm::vec3(-0.8f, 0.4f, 0.3f));
+  rim_dir_ = glm::normalize(glm::vec3(-0.2f, 0.6f, -1.0f));
+  const glm::vec3 centre{c.x, 0.6f, c.z};
+  const glm::mat4 light_view = glm::lookAt(centre + key_dir_ * 4.0f, centre, glm::vec3(0, 1, 0));
+  light_vp_ = glm::ortho(-1.7f, 1.7f, -1.7f, 1.7f, 0.5f, 8.0f) * light_view;
+}
+
+Renderer::~Renderer() {
+  release_targets();
+  glDeleteFramebuffers(1, &shadow_fbo_);
+  glDeleteTextures(1, &shadow_tex_);
+  glDeleteBuffers(1, &vbo_);
+  glDeleteBuffers(1, &ebo_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &empty_vao_);
+  for (unsigned p : {scene_prog_, shadow_prog_, id_prog_, backdrop_prog_}) glDeleteProgram(p);
+}
+
+void Renderer::release_targets() {
+  glDeleteFramebuffers(1, &msaa_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(1, &msaa_color_);
+  glDeleteRenderbuffers(1, &msaa_depth_);
+  glDeleteRenderbuffers(1, &resolve_color_);
+  glDeleteRenderbuffers(1, &resolve_depth_);
+  msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_color_ = resolve_depth_ = 0;
+}
+
+void Renderer::set_offscreen_size(int w, int h) {
+  if (w == width_ && h == height_ && resolve_fbo_) return;
+  release_targets();
+  width_ = w;
+  height_ = h;
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::clamp(opt_.samples, 0, static_cast<int>(max_samples));
+  auto make_fbo = [&](unsigned& fbo, unsigned& color, unsigned& depth, int samples) {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("no OpenGL: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
+  };
+  if (samples_ > 1) make_fbo(msaa_fbo_, msaa_color_, msaa_depth_, samples_);
+  make_fbo(resolve_fbo_, resolve_color_, resolve_depth_, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  row_.resize(static_cast<size_t>(w) * 3);
+}
+
+void Renderer::shadow_pass(const std::vector<DrawItem>& items) {
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glViewport(0, 0, opt_.shadow_size, opt_.shadow_size);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 3.0f);
+  glUseProgram(shadow_prog_);
+  glUniformMatrix4fv(shadow_vp_, 1, GL_FALSE, glm::value_ptr(light_vp_));
+  for (const DrawItem& it : items) {
+    if (!it.casts_shadow || it.index_count == 0) continue;
+    glUniformMatrix4fv(shadow_model_, 1, GL_FALSE, glm::value_ptr(it.model));
+    draw_item(it);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
+  glViewport(0, 0, w, h);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  // Backdrop first, with no depth writes.
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glUseProgram(backdrop_prog_);
+  glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_DEPTH_TEST);
+  glBindVertexArray(vao_);
+
+  glUseProgram(scene_prog_);
+  const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
+  glUniformMatrix4fv(u_.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
+  glUniformMatrix4fv(u_.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_vp_));
+  glUniform3fv(u_.eye, 1, glm::value_ptr(cam.eye));
+  glUniform3fv(u_.key_dir, 1, glm::value_ptr(key_dir_));
+  glUniform3fv(u_.fill_dir, 1, glm::value_ptr(fill_dir_));
+  glUniform3fv(u_.rim_dir, 1, glm::value_ptr(rim_dir_));
+  const glm::vec3 pool = scene_.kit_centre();
+  glUniform3fv(u_.pool_centre, 1, glm::value_ptr(pool));
+  glUniform3fv(u_.fog_color, 1, glm::value_ptr(kFogColor));
+  glUniform1f(u_.shadow_texel, 1.0f / static_cast<float>(opt_.shadow_size));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
+  glUniform1i(u_.shadow_map, 0);
+  int last_material = -1;
+  for (const DrawItem& it : items) {
+    if (it.index_count == 0) continue;
+    const int mi = static_cast<int>(it.material);
+    if (mi != last_material) {
+      const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
+      glUniform3fv(u_.base_color, 1, glm::value_ptr(ms.color));
+      glUniform1f(u_.specular, ms.specular);
+      glUniform1f(u_.shininess, ms.shininess);
+      glUniform1f(u_.metal, ms.metal);
+      last_material = mi;
+    }
+    const glm::mat3 nm = glm::inverseTranspose(glm::mat3(it.model));
+    glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glUniformMatrix3fv(u_.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    draw_item(it);
+  }
+}
+
+void Renderer::draw_to_window(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
+  glBindVertexArray(vao_);
+  shadow_pass(items);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glEnable(GL_MULTISAMPLE);
+  scene_pass(items, cam, w, h);
+}
+
+void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& cam) {
+  if (!resolve_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
+  glBindVertexArray(vao_);
+  shadow_pass(items);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : resolve_fbo_);
+  scene_pass(items, cam, width_, height_);
+  if (samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+}
+
+void Renderer::read_rgb(uint8_t* dst) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, dst);
+  // OpenGL's rows go bottom up; pictures go top down.
+  const size_t stride = static_cast<size_t>(width_) * 3;
+  for (int y = 0; y < height_ / 2; ++y) {
+    uint8_t* a = dst + static_cast<size_t>(y) * stride;
+    uint8_t* b = dst + static_cast<size_t>(height_ - 1 - y) * stride;
+    std::memcpy(row_.data(), a, stride);
+    std::memcpy(a, b, stride);
+    std::memcpy(b, row_.data(), stride);
+  }
+}
+
+void Renderer::draw_ids(const std::vector<DrawItem>& items, const Camera& cam) {
+  if (!resolve_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glBindVertexArray(vao_);
+  glUseProgram(id_prog_);
+  const glm::mat4 vp = cam.view_projection(static_cast<float>(width_) / static_cast<float>(height_));
+  glUniformMatrix4fv(id_vp_, 1, GL_FALSE, glm::value_ptr(vp));
+  for (const DrawItem& it : items) {
+    if (it.index_count == 0) continue;
+    glUniform1f(id_value_, static_cast<float>(it.id));
+    glUniformMatrix4fv(id_model_, 1, GL_FALSE, glm::value_ptr(it.model));
+    draw_item(it);
+  }
+}
+
+void Renderer::read_ids(std::vector<uint8_t>& ids, std::vector<float>& depth) {
+  const size_t n = static_cast<size_t>(width_) * height_;
+  std::vector<uint8_t> rgba(n * 4);
+  depth.resize(n);
+  ids.resize(n);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  std::vector<float> d(n);
+  glReadPixels(0, 0, width_, height_, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const size_t src = static_cast<size_t>(height_ - 1 - y) * width_ + x, dst = static_cast<size_t>(y) * width_ + x;
+      ids[dst] = rgba[src * 4];
+      depth[dst] = d[src];
+    }
+}
+
+}  // namespace vdrum::render

@@ -1,0 +1,11 @@
+#pragma once
+// GLSL 330 core sources of the renderer's passes.
+namespace vdrum::render::shaders {
+extern const char* const kSceneVertex;
+extern const char* const kSceneFragment;
+extern const char* const kShadowVertex;
+extern const char* const kShadowFragment;
+extern const char* const kIdFragment;
+extern const char* const kBackdropVertex;
+extern const char* const kBackdropFragment;
+}  // namespace vdrum::render::shaders
