@@ -26,6 +26,7 @@ void register_render(CLI::App& app) {
   a->drummer.add_to(*cmd);
   cmd->callback([a] {
     a->job.picture.resolve();
+    check_video_job(a->job);
     const anim::Animation anim = plan_song(a->input, a->drummer, a->job.quiet);
     render_video(anim, a->job);
   });

@@ -84,12 +84,18 @@ class Progress {
 
 }  // namespace
 
-void render_video(const anim::Animation& a, const VideoJob& job) {
-  namespace fs = std::filesystem;
+void check_video_job(const VideoJob& job) {
   if (job.output.empty() == job.png_dir.empty()) throw std::runtime_error("give either -o OUT.mp4 or --png-dir DIR");
   if (job.fps < 1 || job.fps > 240) throw std::runtime_error("--fps " + std::to_string(job.fps) + ": expected 1 to 240");
   if (!job.output.empty() && media::container_for(job.output).empty())
     throw std::runtime_error(job.output + ": unsupported video file type (use .mp4, .mkv or .mov)");
+  if (!job.audio.empty()) media::probe_audio(job.audio);
+  if (!job.output.empty()) media::AtomicOutput probe(job.output);
+}
+
+void render_video(const anim::Animation& a, const VideoJob& job) {
+  namespace fs = std::filesystem;
+  check_video_job(job);
   const double duration = video_duration_s(a, job.audio, job.max_duration_s);  // checks the audio
   const long frames = std::max(1L, std::lround(duration * job.fps));
 

@@ -33,6 +33,10 @@ struct VideoJob {
   bool quiet = false;
 };
 
+// The checks render_video starts with (outputs writable, file type known, audio readable), to run
+// before planning so that a bad command line fails at once with one line.
+void check_video_job(const VideoJob& job);
+
 // Checks the outputs and the audio before any work, renders offscreen with EGL, encodes with
 // ffmpeg; the video appears under its name only when complete.
 void render_video(const anim::Animation& a, const VideoJob& job);

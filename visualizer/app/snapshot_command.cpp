@@ -31,8 +31,8 @@ void register_snapshot(CLI::App& app) {
   a->drummer.add_to(*cmd);
   cmd->callback([a] {
     a->picture.resolve();
+    { media::AtomicOutput probe(a->output); }  // an unwritable path fails before any work
     const anim::Animation anim = plan_song(a->input, a->drummer, a->quiet);
-    { media::AtomicOutput probe(a->output); }  // an unwritable path fails before rendering
     render::OffscreenContext ctx;
     const render::DrummerScene scene(anim.kit(), anim.poses().skeleton);
     render::RenderOptions ro;

@@ -85,6 +85,7 @@ void register_video(CLI::App& app) {
   cmd->callback([a] {
     a->job.picture.resolve();
     media::probe_audio(a->input);  // missing or unreadable audio: one line, before anything runs
+    check_video_job(a->job);
     const fs::path exe = transcriber_path();
     if (access(exe.c_str(), X_OK) != 0)
       throw std::runtime_error(exe.string() + " not found: build the recogniser (VDRUM_BUILD_PLUGINS=ON) or set VDRUM_TRANSCRIBE");

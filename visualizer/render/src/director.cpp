@@ -37,25 +37,33 @@ Camera framing(CameraPreset p, int variant, glm::vec3 centre) {
 
 }  // namespace
 
-double CameraDirector::estimate_beat_s(const std::vector<double>& onsets) {
+double CameraDirector::estimate_beat_s(const std::vector<double>& onsets, const std::vector<double>& accents) {
   if (onsets.size() < 8) return 0.5;
   constexpr double kBin_s = 0.01;
   const double t0 = onsets.front(), span = onsets.back() - t0;
   const auto bins = static_cast<size_t>(span / kBin_s) + 2;
-  std::vector<float> train(bins, 0.0f);
-  for (double t : onsets) {
-    const auto b = static_cast<size_t>((t - t0) / kBin_s);
-    train[b] = 1.0f;  // smear by one bin: onsets jitter
-    if (b + 1 < bins) train[b + 1] = std::max(train[b + 1], 0.5f);
-  }
-  double best = 0.5, best_score = -1.0;
-  for (int lag = 25; lag <= 100; ++lag) {
+  auto make_train = [&](const std::vector<double>& times) {
+    std::vector<float> train(bins, 0.0f);
+    for (double t : times) {
+      if (t < t0) continue;
+      const auto b = std::min(static_cast<size_t>((t - t0) / kBin_s), bins - 1);
+      train[b] = 1.0f;  // smeared by one bin: onsets jitter
+      if (b + 1 < bins) train[b + 1] = std::max(train[b + 1], 0.5f);
+    }
+    return train;
+  };
+  const std::vector<float> all = make_train(onsets), acc = make_train(accents);
+  auto autocorr = [&](const std::vector<float>& x, size_t lag) {
     double sum = 0.0;
-    for (size_t i = 0; i + lag < bins; ++i) sum += train[i] * train[i + lag];
+    for (size_t i = 0; i + lag < bins; ++i) sum += x[i] * x[i + lag];
+    return sum / static_cast<double>(bins - lag);
+  };
+  double best = 0.5, best_score = -1.0;
+  for (size_t lag = 25; lag <= 100 && lag < bins; ++lag) {
     // Octave errors: prefer periods near 0.5 s (120 bpm) a little.
-    const double period = lag * kBin_s;
+    const double period = static_cast<double>(lag) * kBin_s;
     const double prior = std::exp(-0.5 * std::pow(std::log2(period / 0.5) / 0.9, 2.0));
-    const double score = sum / static_cast<double>(bins - lag) * (0.5 + prior);
+    const double score = (autocorr(all, lag) + 2.0 * autocorr(acc, lag)) * (0.5 + prior);
     if (score > best_score) {
       best_score = score;
       best = period;
@@ -66,12 +74,15 @@ double CameraDirector::estimate_beat_s(const std::vector<double>& onsets) {
 
 CameraDirector::CameraDirector(const std::vector<anim::PlannedHit>& hits, glm::vec3 centre, double duration_s)
     : centre_(centre) {
-  std::vector<double> onsets, crashes;
+  std::vector<double> onsets, crashes, accents;
   for (const anim::PlannedHit& h : hits) {  // in time order
     if (onsets.empty() || h.time_s - onsets.back() > 0.03) onsets.push_back(h.time_s);
     if (h.event == DrumEvent::Crash) crashes.push_back(h.time_s);
+    if (h.event == DrumEvent::Bass || h.event == DrumEvent::Snare || h.event == DrumEvent::SnareRimShot ||
+        h.event == DrumEvent::Crash)
+      accents.push_back(h.time_s);
   }
-  beat_s_ = estimate_beat_s(onsets);
+  beat_s_ = estimate_beat_s(onsets, accents);
   const double bar_s = 4.0 * beat_s_;
   phrase_s_ = 4.0 * bar_s <= 12.0 ? 4.0 * bar_s : 2.0 * bar_s;
   auto snap = [&](double t) {

@@ -117,7 +117,7 @@ MeshData capsule(glm::vec3 a, glm::vec3 b, float ra, float rb, int segments, int
 
 MeshData rod(glm::vec3 a, glm::vec3 b, float r, int segments) {
   MeshData m;
-  m.append(cylinder(r, r, glm::length(b - a), segments, true), align_y(a, b));
+  m.append(cylinder(r, r, glm::length(b - a), segments, false), align_y(a, b));  // ends are hidden in joints
   return m;
 }
 

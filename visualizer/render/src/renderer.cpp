@@ -220,15 +220,8 @@ void Renderer::shadow_pass(const std::vector<DrawItem>& items) {
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
   glViewport(0, 0, w, h);
   glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
-  // Backdrop first, with no depth writes.
-  glDisable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glUseProgram(backdrop_prog_);
-  glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
-  glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
 
   glUseProgram(scene_prog_);
@@ -246,8 +239,11 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
   glUniform1i(u_.shadow_map, 0);
+  // Back to front of the part list: the avatar, then the kit, then the floor, so that early depth
+  // tests spare llvmpipe most of the floor's shading; the backdrop last, only where nothing is.
   int last_material = -1;
-  for (const DrawItem& it : items) {
+  for (auto rit = items.rbegin(); rit != items.rend(); ++rit) {
+    const DrawItem& it = *rit;
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
     if (mi != last_material) {
@@ -263,6 +259,15 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     glUniformMatrix3fv(u_.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
     draw_item(it);
   }
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glUseProgram(backdrop_prog_);
+  glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glBindVertexArray(vao_);
 }
 
 void Renderer::draw_to_window(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {

@@ -2,6 +2,9 @@
 
 namespace vdrum::render::shaders {
 
+// Lighting is split for llvmpipe's sake: everything smooth (hemisphere ambient, fill and rim
+// lights, the stage pool, fog) per vertex; per fragment only the key light with its shadow, the
+// specular highlight, the metals' reflection and the tone map.
 const char* const kSceneVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -9,47 +12,65 @@ uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 uniform mat4 u_light_view_projection;
+uniform vec3 u_eye;
+uniform vec3 u_fill_dir;
+uniform vec3 u_rim_dir;
+uniform vec3 u_pool_centre;
 out vec3 v_world;
 out vec3 v_normal;
 out vec4 v_light;
+out vec3 v_soft;    // ambient + fill + rim, before the base colour
+out float v_pool;   // key light strength: 1 in the stage pool, dim outside
+out float v_fog;
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   v_world = world.xyz;
-  v_normal = u_normal_matrix * a_normal;
+  vec3 n = normalize(u_normal_matrix * a_normal);
+  v_normal = n;
   v_light = u_light_view_projection * world;
+  vec3 v = normalize(u_eye - world.xyz);
+  float r = length(world.xz - u_pool_centre.xz);
+  v_pool = mix(0.06, 1.0, 1.0 - smoothstep(0.9, 3.2, r));
+  vec3 ns = dot(n, v) < 0.0 ? -n : n;
+  float hemi = 0.5 + 0.5 * ns.y;
+  vec3 ambient = mix(vec3(0.10, 0.08, 0.07), vec3(0.20, 0.22, 0.28), hemi) * mix(0.55, 1.0, v_pool);
+  ambient *= mix(0.55, 1.0, smoothstep(0.0, 0.35, world.y));  // creases near the floor get less sky
+  vec3 fill = vec3(0.55, 0.65, 0.85) * 0.35 * max(dot(ns, u_fill_dir), 0.0);
+  vec3 rim = vec3(0.9, 0.8, 1.0) * 0.35 * pow(max(dot(ns, u_rim_dir), 0.0), 2.0);
+  float fres = pow(1.0 - max(dot(ns, v), 0.0), 3.0);
+  rim += vec3(0.9, 0.8, 1.0) * 0.25 * fres * max(dot(ns, u_rim_dir) + 0.3, 0.0);
+  v_soft = ambient + fill + rim;
+  v_fog = clamp(1.0 - exp(-max(length(u_eye - world.xyz) - 4.0, 0.0) * 0.18), 0.0, 1.0);
   gl_Position = u_view_projection * world;
 }
 )";
 
-// Key light with a PCF-filtered shadow map, a fill light, a rim light from behind, hemisphere
-// ambient, a fake environment reflection for metals, a pool of stage light and fog into the backdrop.
 const char* const kSceneFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_light;
+in vec3 v_soft;
+in float v_pool;
+in float v_fog;
 uniform vec3 u_eye;
 uniform vec3 u_base_color;
 uniform float u_specular;
 uniform float u_shininess;
 uniform float u_metal;
 uniform vec3 u_key_dir;     // towards the key light
-uniform vec3 u_fill_dir;
-uniform vec3 u_rim_dir;
-uniform vec3 u_pool_centre;
 uniform vec3 u_fog_color;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
 out vec4 frag_color;
 
-float shadow_factor(vec3 n) {
+float shadow_factor(float ndl) {
   vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
-  float bias = 0.0008 + 0.0015 * (1.0 - clamp(dot(n, u_key_dir), 0.0, 1.0));
-  float sum = 0.0;
-  for (int y = -2; y <= 2; ++y)
-    for (int x = -2; x <= 2; ++x)
-      sum += texture(u_shadow_map, vec3(p.xy + vec2(x, y) * u_shadow_texel * 1.2, p.z - bias));
-  return sum / 25.0;
+  float z = p.z - (0.0008 + 0.0015 * (1.0 - ndl));
+  // Four bilinear-filtered comparisons in a rotated square: a soft 4x4-texel penumbra for 4 taps.
+  vec2 o1 = vec2(0.6, 1.6) * u_shadow_texel, o2 = vec2(1.6, -0.6) * u_shadow_texel;
+  return 0.25 * (texture(u_shadow_map, vec3(p.xy + o1, z)) + texture(u_shadow_map, vec3(p.xy - o1, z)) +
+                 texture(u_shadow_map, vec3(p.xy + o2, z)) + texture(u_shadow_map, vec3(p.xy - o2, z)));
 }
 
 void main() {
@@ -57,39 +78,26 @@ void main() {
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // thin parts seen from behind
   vec3 base = u_base_color;
-  float key_ndl = max(dot(n, u_key_dir), 0.0);
-  float shadow = key_ndl > 0.0 ? shadow_factor(n) : 0.0;
-  // The stage pool: full light near the kit, fading into the dark.
-  float r = length(v_world.xz - u_pool_centre.xz);
-  float pool = mix(0.06, 1.0, 1.0 - smoothstep(0.9, 3.2, r));
-  vec3 key = vec3(1.0, 0.94, 0.84) * 2.3 * pool;
-  vec3 fill = vec3(0.55, 0.65, 0.85) * 0.35;
-  vec3 rim = vec3(0.9, 0.8, 1.0) * 0.7;
-  float hemi = 0.5 + 0.5 * n.y;
-  vec3 ambient = mix(vec3(0.10, 0.08, 0.07), vec3(0.20, 0.22, 0.28), hemi) * mix(0.55, 1.0, pool);
-  // Cheap occlusion: creases near the floor get less sky.
-  ambient *= mix(0.55, 1.0, smoothstep(0.0, 0.35, v_world.y));
-  vec3 diffuse = base * (ambient + key * key_ndl * shadow + fill * max(dot(n, u_fill_dir), 0.0)
-                         + rim * pow(max(dot(n, u_rim_dir), 0.0), 2.0) * 0.5);
-  vec3 h = normalize(u_key_dir + v);
-  float spec = pow(max(dot(n, h), 0.0), u_shininess) * u_specular * shadow;
-  vec3 spec_color = mix(vec3(1.0), base, u_metal);
-  vec3 color = diffuse * (1.0 - 0.6 * u_metal) + key * spec * spec_color;
-  // Metals mirror a soft studio: bright above, dark below, a band of light at the horizon.
-  vec3 refl = reflect(-v, n);
-  vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, refl.y))
-             + vec3(1.2) * exp(-abs(refl.y - 0.15) * 18.0);
-  color += u_metal * env * base * 0.55 * mix(0.4, 1.0, pool);
-  // Rim (back light) edge highlight.
-  float fres = pow(1.0 - max(dot(n, v), 0.0), 3.0);
-  color += rim * fres * max(dot(n, u_rim_dir) + 0.3, 0.0) * 0.35;
-  // Distance fog into the backdrop.
-  float fog = 1.0 - exp(-max(length(u_eye - v_world) - 4.0, 0.0) * 0.18);
-  color = mix(color, u_fog_color, clamp(fog, 0.0, 1.0));
-  // Filmic tone map (ACES fit), then sRGB.
+  float ndl = dot(n, u_key_dir);
+  vec3 key = vec3(1.0, 0.94, 0.84) * 2.3 * v_pool;
+  vec3 color = base * v_soft * (1.0 - 0.6 * u_metal);
+  if (ndl > 0.0) {
+    float shadow = shadow_factor(ndl);
+    vec3 h = normalize(u_key_dir + v);
+    float spec = pow(max(dot(n, h), 0.0), u_shininess) * u_specular;
+    color += key * shadow * (base * ndl * (1.0 - 0.6 * u_metal) + spec * mix(vec3(1.0), base, u_metal));
+  }
+  if (u_metal > 0.0) {  // metals mirror a soft studio: bright above, dark below, a band of light
+    vec3 refl = reflect(-v, n);
+    vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, refl.y))
+               + vec3(1.2) * exp(-abs(refl.y - 0.15) * 18.0);
+    color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
+  }
+  color = mix(color, u_fog_color, v_fog);
+  // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(pow(clamp(color, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  frag_color = vec4(sqrt(color), 1.0);
 }
 )";
 
@@ -133,7 +141,7 @@ void main() {
   c *= mix(0.55, 1.0, vig);
   c *= 0.75;
   c = clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  frag_color = vec4(sqrt(c), 1.0);
 }
 )";
 

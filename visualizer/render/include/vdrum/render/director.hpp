@@ -30,8 +30,9 @@ class CameraDirector {
   double phrase_s() const { return phrase_s_; }
 
   // The beat period of a list of onset times (seconds), between 0.25 s and 1.0 s; 0.5 s when there
-  // are too few onsets to tell.
-  static double estimate_beat_s(const std::vector<double>& onsets_s);
+  // are too few onsets to tell. `accents_s` (kicks, snares: the backbeat) count extra, which keeps
+  // a train of even 8th notes from being read at one and a half beats.
+  static double estimate_beat_s(const std::vector<double>& onsets_s, const std::vector<double>& accents_s = {});
 
  private:
   glm::vec3 centre_;

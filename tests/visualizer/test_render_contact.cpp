@@ -1,0 +1,136 @@
+// A rendered frame at a note's time shows the stick on the drum head (the beater on the kick),
+// and a frame between notes does not. Checked in the ID and depth buffers of the real renderer
+// under Mesa (EGL surfaceless), against the animation's own strike points.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+
+#include "render_fixture.hpp"
+
+using namespace vdrum;
+using vdrum::render::ObjectId;
+using vdrum::test::drum_note;
+
+namespace {
+
+const std::set<uint8_t> kSticks{static_cast<uint8_t>(ObjectId::LeftStick), static_cast<uint8_t>(ObjectId::RightStick)};
+
+// A close camera looking down at p from above and in front-right, where no other piece is in the way.
+render::Camera look_at(glm::vec3 p, glm::vec3 from_offset) {
+  render::Camera c;
+  c.target = p;
+  c.eye = p + from_offset;
+  c.fov_y_deg = 24.0f;
+  c.near_m = 0.05f;
+  c.far_m = 10.0f;
+  return c;
+}
+
+struct Case {
+  const char* name;
+  int note;
+  KitPiece piece;
+  glm::vec3 offset;  // camera position relative to the strike point
+};
+
+}  // namespace
+
+TEST_CASE("at a hand note's time the stick tip is on the playing surface; between notes it is up", "[render][contact]") {
+  const Case cases[] = {
+      {"snare", 38, KitPiece::Snare, {-0.30f, 0.85f, 0.50f}},
+      {"closed hi-hat", 42, KitPiece::HiHat, {0.45f, 0.85f, 0.45f}},
+      {"high tom", 48, KitPiece::TomHigh, {0.10f, 0.85f, 0.55f}},
+      {"floor tom", 41, KitPiece::TomFloor, {-0.50f, 0.60f, -0.35f}},
+      {"crash", 49, KitPiece::Crash, {0.45f, 0.85f, 0.35f}},
+      {"ride", 51, KitPiece::Ride, {-0.55f, 0.85f, 0.30f}},
+  };
+  for (const Case& c : cases) {
+    SECTION(c.name) {
+      const std::vector<NoteEvent> notes{drum_note(1.0, c.note), drum_note(2.0, c.note)};
+      const anim::Animation a = anim::Animation::plan(test::drummer(), notes);
+      REQUIRE(a.hits().size() == 2);
+      const anim::PlannedHit& hit = a.hits()[0];
+      REQUIRE(hit.limb >= 0);
+      const auto limb = static_cast<anim::Limb>(hit.limb);
+      const glm::vec3 p = a.strike_point(limb, hit.event);
+      test::IdRenderer r(a, 480, 360);
+      const render::Camera cam = look_at(p, c.offset);
+      const uint8_t surface = render::surface_id(c.piece);
+
+      const test::IdPicture before = r.at(0.3, cam);
+      const test::IdPicture on = r.at(hit.time_s, cam);
+      const test::IdPicture off = r.at(1.5, cam);
+      if (std::getenv("VDRUM_TEST_DUMP")) {
+        on.dump(std::string("/tmp/contact_") + c.name + "_on.pgm");
+        off.dump(std::string("/tmp/contact_") + c.name + "_off.pgm");
+      }
+      // The playing surface is visible around the strike point (else the test would prove
+      // nothing); seen before the first hit, when cymbals are still.
+      INFO(c.name);
+      CHECK(before.nearest(p, {surface}, 6) < 0.01f);
+      // At the note: a stick pixel within 1.5 cm of the strike point, in 3D.
+      CHECK(on.nearest(p, kSticks, 12) < 0.015f);
+      // Between the notes: no stick anywhere near it.
+      CHECK(off.nearest(p, kSticks, 40) > 0.06f);
+    }
+  }
+}
+
+TEST_CASE("at a kick note's time the beater is on the kick's head; between kicks it is back", "[render][contact]") {
+  const std::vector<NoteEvent> notes{drum_note(1.0, 36), drum_note(2.0, 36)};
+  const anim::Animation a = anim::Animation::plan(test::drummer(), notes);
+  const glm::vec3 head = a.kit().event(DrumEvent::Bass).hit_world;
+  test::IdRenderer r(a, 480, 360);
+  // From low on the drummer's right, under the floor tom, looking across the batter head.
+  const render::Camera cam = look_at(head + glm::vec3(0, 0.0f, -0.03f), {-0.40f, -0.16f, -0.55f});
+  const std::set<uint8_t> beater{static_cast<uint8_t>(ObjectId::Beater)};
+  const test::IdPicture on = r.at(1.0, cam);
+  const test::IdPicture off = r.at(1.5, cam);
+  if (std::getenv("VDRUM_TEST_DUMP")) {
+    on.dump("/tmp/contact_kick_on.pgm");
+    off.dump("/tmp/contact_kick_off.pgm");
+  }
+  CHECK(on.nearest(head, beater, 30) < 0.015f);
+  CHECK(off.nearest(head, beater, 30) > 0.06f);
+}
+
+TEST_CASE("the scene stays within the triangle budget and every part is drawn", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  CHECK(scene.triangle_count() < 13500);  // llvmpipe draws ~10k triangles at 60 fps at 720p
+  CHECK(scene.triangle_count() > 3000);
+  // From the front, the picture shows the avatar, both sticks, the kit's shells and heads.
+  test::IdRenderer r(a, 640, 360);
+  const test::IdPicture pic = r.at(0.5, render::preset_camera(render::CameraPreset::Front, scene.kit_centre()));
+  CHECK(pic.count(static_cast<uint8_t>(ObjectId::Body)) > 2000);
+  CHECK(pic.count(static_cast<uint8_t>(ObjectId::Shell)) > 2000);
+  CHECK(pic.count(render::surface_id(KitPiece::Crash)) > 200);
+  CHECK(pic.count(render::surface_id(KitPiece::Ride)) > 200);
+  CHECK(pic.count(static_cast<uint8_t>(ObjectId::LeftStick)) + pic.count(static_cast<uint8_t>(ObjectId::RightStick)) > 30);
+}
+
+TEST_CASE("the lit picture is a picture: a dark backdrop, a lit drummer, anti-aliased edges", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  test::IdRenderer r(a, 320, 180);
+  const render::Camera cam = render::preset_camera(render::CameraPreset::Front, r.scene().kit_centre());
+  anim::Frame f;
+  a.sample(0.5, f);
+  std::vector<render::DrawItem> items;
+  r.scene().pose(f, items);
+  r.renderer().draw_offscreen(items, cam);
+  std::vector<uint8_t> rgb(320 * 180 * 3);
+  r.renderer().read_rgb(rgb.data());
+  auto lum = [&](int x, int y) { const uint8_t* p = &rgb[(y * 320 + x) * 3]; return (p[0] + p[1] + p[2]) / 3; };
+  CHECK(lum(5, 5) < 40);  // top corner: the dark backdrop
+  int bright = 0, mid = 0;
+  for (int y = 0; y < 180; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const int l = lum(x, y);
+      bright += l > 120;
+      mid += l > 40 && l < 120;
+    }
+  CHECK(bright > 500);  // lit parts
+  CHECK(mid > 2000);    // shading and edges, not flat colours
+}
