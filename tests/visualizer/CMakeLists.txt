@@ -7,3 +7,7 @@ vdrum_add_test(test_visualizer_cli SOURCES test_visualizer_cli.cpp LIBS vdrum::c
   DEFINITIONS VDRUM_VISUALIZER="$<TARGET_FILE:vdrum-visualizer>" VDRUM_EXAMPLE_MIDI="${PROJECT_SOURCE_DIR}/examples/groove.drums.mid"
   LABELS render)
 add_dependencies(test_visualizer_cli vdrum-visualizer)
+# The play path's audio on a real JACK server (dummy driver), started by the `jackd` fixture.
+pkg_check_modules(VDRUM_TEST_JACK REQUIRED IMPORTED_TARGET jack)
+vdrum_add_test(test_jack_playback SOURCES test_jack_playback.cpp LIBS vdrum::media PkgConfig::VDRUM_TEST_JACK LABELS jack)
+vdrum_tests_require(test_jack_playback jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1 VDRUM_TEST_JACK_SERVER_NAME=${VDRUM_TEST_JACK_SERVER})

@@ -99,9 +99,14 @@ class JackOutput final : public AudioOutput {
   double latency_frames_ = 0.0;
 };
 
+void quiet(const char*) {}
+
 }  // namespace
 
 std::unique_ptr<AudioOutput> open_jack_output(const std::string& audio_path, bool follow_transport, std::string& why) {
+  // libjack prints several lines when no server runs; the caller reports it in one.
+  jack_set_error_function(quiet);
+  jack_set_info_function(quiet);
   jack_status_t status{};
   jack_client_t* c = jack_client_open("vdrum-visualizer", JackNoStartServer, &status);
   if (!c) {

@@ -13,7 +13,7 @@ namespace vdrum::render {
 
 struct RenderOptions {
   int samples = 4;         // MSAA samples of the offscreen target (clamped to what the driver offers)
-  int shadow_size = 1536;  // shadow map texels per side
+  int shadow_size = 1024;  // shadow map texels per side
 };
 
 class Renderer {

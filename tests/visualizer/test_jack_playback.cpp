@@ -1,0 +1,117 @@
+// The play path's audio on a real JACK server (jackd -d dummy, the `jackd` CTest fixture): the
+// clip reaches the output ports, the reported position follows the server's clock, and with
+// --transport the position follows JACK transport (locate, start, stop).
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include <jack/jack.h>
+#include <jack/transport.h>
+
+#include "vdrum/media/audio_output.hpp"
+#include "vdrum/media/playback_sync.hpp"
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string make_wav(double seconds) {
+  const std::string path = (fs::temp_directory_path() / ("vdrum-jack-test-" + std::to_string(getpid()) + ".wav")).string();
+  const std::string cmd = "ffmpeg -loglevel error -y -f lavfi -i sine=frequency=440:duration=" + std::to_string(seconds) +
+                          " -ac 2 -ar 44100 '" + path + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return path;
+}
+
+// A client of our own: listens to the visualizer's left output and controls the transport.
+struct Listener {
+  jack_client_t* client = nullptr;
+  jack_port_t* in = nullptr;
+  std::atomic<float> peak{0.0f};
+  Listener() {
+    client = jack_client_open("vdrum-test-listener", JackNoStartServer, nullptr);
+    REQUIRE(client);
+    in = jack_port_register(client, "in", JACK_DEFAULT_AUDIO_TYPE, JackPortIsInput, 0);
+    jack_set_process_callback(client, [](jack_nframes_t n, void* arg) {
+      auto* self = static_cast<Listener*>(arg);
+      const auto* buf = static_cast<const float*>(jack_port_get_buffer(self->in, n));
+      float p = self->peak.load();
+      for (jack_nframes_t i = 0; i < n; ++i) p = std::max(p, std::abs(buf[i]));
+      self->peak.store(p);
+      return 0;
+    }, this);
+    REQUIRE(jack_activate(client) == 0);
+  }
+  ~Listener() {
+    jack_deactivate(client);
+    jack_client_close(client);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("JACK: the clip plays and the position follows the server's clock", "[jack][play]") {
+  const std::string wav = make_wav(5.0);
+  Listener listener;
+  std::string why;
+  auto out = vdrum::media::open_jack_output(wav, false, why);
+  REQUIRE(out);
+  CHECK(out->name() == "JACK");
+  REQUIRE(jack_connect(listener.client, "vdrum-visualizer:out_l", "vdrum-test-listener:in") == 0);
+  CHECK_FALSE(out->rolling());
+  vdrum::media::PlaybackSync sync;
+  const double t0 = vdrum::media::monotonic_s();
+  out->start();
+  {
+    vdrum::media::SyncThread feeder(sync, *out);
+    std::this_thread::sleep_for(1500ms);
+    const double now = vdrum::media::monotonic_s();
+    CHECK(out->rolling());
+    // The dummy driver keeps time with the system clock: the position is the elapsed time (less
+    // a period or two of latency).
+    CHECK(out->position_s() == Approx(now - t0).margin(0.06));
+    CHECK(std::abs(sync.anim_time(now) - out->position_s()) < 1.0 / 60);
+  }
+  CHECK(listener.peak.load() > 0.05f);  // the sine (ffmpeg makes it at 1/8 full scale) came out of the port
+  std::remove(wav.c_str());
+}
+
+TEST_CASE("JACK --transport: the position follows locate, start and stop", "[jack][play]") {
+  Listener control;
+  std::string why;
+  auto out = vdrum::media::open_jack_output("", true, why);
+  REQUIRE(out);
+  out->start();
+  jack_transport_stop(control.client);
+  jack_transport_locate(control.client, 48000 * 10);
+  std::this_thread::sleep_for(200ms);
+  CHECK_FALSE(out->rolling());
+  CHECK(out->position_s() == Approx(10.0).margin(0.01));
+  jack_transport_start(control.client);
+  std::this_thread::sleep_for(700ms);
+  CHECK(out->rolling());
+  CHECK(out->position_s() == Approx(10.7).margin(0.1));
+  jack_transport_locate(control.client, 48000 * 30);  // relocate while rolling
+  std::this_thread::sleep_for(200ms);
+  CHECK(out->position_s() == Approx(30.2).margin(0.1));
+  jack_transport_stop(control.client);
+  std::this_thread::sleep_for(200ms);
+  CHECK_FALSE(out->rolling());
+}
+
+TEST_CASE("no JACK server: open_jack_output says so and returns nothing", "[jack]") {
+  setenv("JACK_DEFAULT_SERVER", "vdrum-no-such-server", 1);
+  std::string why;
+  auto out = vdrum::media::open_jack_output("", false, why);
+  CHECK_FALSE(out);
+  CHECK(why == "no JACK server running");
+  const char* srv = std::getenv("VDRUM_TEST_JACK_SERVER_NAME");
+  setenv("JACK_DEFAULT_SERVER", srv ? srv : "vdrum-ctest", 1);
+}
