@@ -95,7 +95,8 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
 }
 
 std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPositionTable& table,
-                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w) {
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w,
+                                 const std::vector<std::array<float, 2>>* penalty) {
   std::vector<int8_t> limb(events.size(), kNoLimb);
   std::vector<int> hand;  // indices of hand events
   hand.reserve(events.size());
@@ -142,6 +143,13 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
 
   const int home[2] = {static_cast<int>(kit.home[0]), static_cast<int>(kit.home[1])};
 
+  // Index into `kept` of the event an arm plays under an option (in a pair, the matching one).
+  auto played_by = [&](const Group& g, const Option& op, int arm) {
+    int k = g.first;
+    if (g.count == 2 && static_cast<int>(events[kept[k]].event) != op.ev[arm]) ++k;
+    return k;
+  };
+
   // Options of a group: which arm plays which of its (one or two) events.
   auto options = [&](const Group& g, std::array<Option, 2>& out) {
     int n = 0;
@@ -187,6 +195,13 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
     const int n_opts = options(g, opts);
     const double gap = g.t - t_prev;
     const float pref_scale = static_cast<float>(std::min(1.0, gap / w.preference_full_gap_s));
+    std::array<float, 2> option_penalty{0.0f, 0.0f};
+    if (penalty)
+      for (int o = 0; o < n_opts; ++o)
+        for (int arm = 0; arm < 2; ++arm) {
+          if (opts[o].ev[arm] < 0) continue;
+          option_penalty[o] += (*penalty)[static_cast<size_t>(kept[played_by(g, opts[o], arm)])][arm];
+        }
     std::optional<DrumEvent> pair_left;
     if (g.count == 2) pair_left = kit.pair_left(events[kept[g.first]].event, events[kept[g.first + 1]].event);
     for (Cell& c : next) c.cost = kInf;
@@ -214,6 +229,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
             cost += w.alternation * static_cast<float>(1.0 - gap / w.alternation_gap_s);
         }
         if (pair_left && static_cast<int>(*pair_left) != op.ev[0]) cost += w.pair;
+        if (penalty) cost += option_penalty[o];
         cost += table.cost[np[0]][np[1]];
         const int nlast = g.count == 2 ? 2 : (op.ev[0] >= 0 ? 0 : 1);
         const int ns = state_of(np[0], np[1], nlast);
@@ -252,11 +268,7 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
       if (g.t - last_t[arm] > ps.data.timing.idle_home_s) pos[arm] = home[arm];
       bool impossible = false;
       move_cost(arm, pos[arm], op.ev[arm], g.t - last_t[arm], &impossible);
-      // The event this arm plays: in a pair, the matching one of the two.
-      int k = g.first;
-      if (g.count == 2 && static_cast<int>(events[kept[k]].event) != op.ev[arm]) ++k;
-      if (g.count == 2 && events[kept[g.first]].event == events[kept[g.first + 1]].event) k = g.first + arm;
-      limb[static_cast<size_t>(kept[k])] = static_cast<int8_t>(arm);
+      limb[static_cast<size_t>(kept[played_by(g, op, arm)])] = static_cast<int8_t>(arm);
       if (impossible) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "%s moves %.2f m in %.0f ms", arm ? "right hand" : "left hand",

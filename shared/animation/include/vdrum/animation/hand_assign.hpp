@@ -10,8 +10,9 @@
 // An arm idle for `idle_home_s` returns above its home drum.
 //
 // Impossible passages, resolved by a documented rule and reported in PlanReport:
-//  - more than two hand events at one time stamp: the two with the highest chord_priority (then
-//    velocity, then the earlier in the file) are played; the others are reported in chord_dropped;
+//  - more than two hand events at one time stamp (within chord_window_s), or two on one piece: the
+//    event with the highest chord_priority (then velocity, then file order) is played, and with it
+//    the highest-ranked event on another piece; the others are reported in chord_dropped;
 //  - a hand that must move faster than kMaxHandSpeed or repeat within kMinRepeat: the cheapest
 //    assignment is still played (the stroke happens, faster than human) and reported in too_fast.
 #include <cstdint>
@@ -41,9 +42,12 @@ struct AssignWeights {
 inline constexpr int8_t kNoLimb = -1;
 
 struct HandPositionTable;
+// `penalty` (optional, per event): extra cost of playing it with the left/right arm; planning
+// uses it to steer the search away from assignments whose motion was found to collide.
 // The limb of each event (kNoLimb: dropped from a chord of three or more; see the report).
 std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& poses, const HandPositionTable& table,
-                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w = {});
+                                 const std::vector<AnimEvent>& events, PlanReport& report, const AssignWeights& w = {},
+                                 const std::vector<std::array<float, 2>>* penalty = nullptr);
 
 // What hand positions cost, from the solved poses (computed once per kit and pose set).
 struct HandPositionTable {
