@@ -1,5 +1,7 @@
 #include "vdrum/render/gl_context.hpp"
 
+#include <cstdlib>
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -33,6 +35,7 @@ void check_version() {
 }  // namespace
 
 OffscreenContext::OffscreenContext() {
+  setenv("EGL_LOG_LEVEL", "fatal", 0);  // our one-line error says it; Mesa need not add its own lines
   if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
     throw GlError("no OpenGL: EGL has no Mesa surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)");
   EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
