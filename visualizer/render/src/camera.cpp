@@ -41,10 +41,10 @@ Camera preset_camera(CameraPreset p, glm::vec3 c) {
       cam.target = {c.x, 0.78f, c.z - 0.1f};
       cam.fov_y_deg = 38.0f;
       break;
-    case CameraPreset::Drummer:  // over the drummer's right shoulder, looking at the kit
-      cam.eye = {-0.55f, 1.85f, -0.75f};
-      cam.target = {c.x + 0.1f, 0.7f, c.z + 0.15f};
-      cam.fov_y_deg = 48.0f;
+    case CameraPreset::Drummer:  // over the drummer's left shoulder, onto the snare and the hi-hat
+      cam.eye = {0.42f, 1.72f, -0.32f};
+      cam.target = {-0.02f, 0.68f, 0.48f};
+      cam.fov_y_deg = 55.0f;
       break;
     case CameraPreset::Overhead:  // straight down, the audience at the top of the picture
       cam.eye = {c.x, 3.3f, c.z - 0.25f};
