@@ -188,6 +188,11 @@ TEST_CASE("bad input: one line, non-zero exit, no output file", "[cli]") {
   SECTION("a video type ffmpeg is not asked to write") {
     expect_clean_failure(vis("render " + quote(kMidi) + " -o " + quote((s / "out.avi").string()), s), s, inputs);
   }
+  SECTION("no OpenGL (Mesa's drivers not found)") {
+    const Result r = run("LIBGL_DRIVERS_PATH=/nonexistent " + quote(kExe) + " render " + quote(kMidi) + " -o " + out + " -q", s.dir);
+    expect_clean_failure(r, s, inputs);
+    CHECK(r.err.find("no OpenGL") != std::string::npos);
+  }
   SECTION("a bad size") {
     expect_clean_failure(vis("render " + quote(kMidi) + " -o " + out + " --size 12x", s), s, inputs);
   }
