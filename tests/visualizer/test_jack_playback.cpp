@@ -67,16 +67,20 @@ TEST_CASE("JACK: the clip plays and the position follows the server's clock", "[
   REQUIRE(jack_connect(listener.client, "vdrum-visualizer:out_l", "vdrum-test-listener:in") == 0);
   CHECK_FALSE(out->rolling());
   vdrum::media::PlaybackSync sync;
-  const double t0 = vdrum::media::monotonic_s();
+  const double rate = jack_get_sample_rate(listener.client);
+  const jack_nframes_t f0 = jack_frame_time(listener.client);
   out->start();
   {
     vdrum::media::SyncThread feeder(sync, *out);
     std::this_thread::sleep_for(1500ms);
     const double now = vdrum::media::monotonic_s();
+    const double server_s = static_cast<double>(jack_frame_time(listener.client) - f0) / rate;
     CHECK(out->rolling());
-    // The dummy driver keeps time with the system clock: the position is the elapsed time (less
-    // a period or two of latency).
-    CHECK(out->position_s() == Approx(now - t0).margin(0.06));
+    // The position is the time the server has played since start() (less a period or two of
+    // latency). On a loaded machine the dummy driver runs late, so the server's clock, not the
+    // wall clock, is the reference: that is the clock the picture must follow.
+    CHECK(out->position_s() == Approx(server_s).margin(0.03));
+    CHECK(server_s > 0.5);
     CHECK(std::abs(sync.anim_time(now) - out->position_s()) < 1.0 / 60);
   }
   CHECK(listener.peak.load() > 0.05f);  // the sine (ffmpeg makes it at 1/8 full scale) came out of the port
