@@ -7,7 +7,7 @@ packages=(
   # build
   cmake g++ make pkg-config clang libclang-rt-14-dev
   lv2-dev liblilv-dev libsndfile1-dev libfftw3-dev liblo-dev libjack-jackd2-dev
-  libglm-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libglm-dev libglfw3-dev libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev libasound2-dev
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libtinygltf-dev libstb-dev catch2
   # tests and the example
   lilv-utils sordi serdi jalv jackd2 liblo-tools xvfb ffmpeg ardour
