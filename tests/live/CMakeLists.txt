@@ -13,3 +13,8 @@ if(TARGET vdrum-bridge)
     DEFINITIONS VDRUM_BRIDGE="$<TARGET_FILE:vdrum-bridge>")
   vdrum_tests_require(test_bridge jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
 endif()
+
+# The live drummer (vdrum-visualizer live): its planner, and the running program over OSC and JACK.
+if(TARGET vdrum::live)
+  vdrum_add_test(test_live_planner SOURCES test_live_planner.cpp LIBS vdrum::live)
+endif()

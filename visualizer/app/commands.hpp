@@ -15,6 +15,7 @@ void register_render(CLI::App& app);    // render_command.cpp
 void register_snapshot(CLI::App& app);  // snapshot_command.cpp
 void register_video(CLI::App& app);     // video_command.cpp
 void register_play(CLI::App& app);      // play_command.cpp
+void register_live(CLI::App& app);      // live_command.cpp
 
 // Shared by subcommands: the --kit and --poses options, and loading a song into a plan.
 struct DrummerOptions {

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   using Register = void (*)(CLI::App&);
   constexpr Register kCommands[] = {vdrum::app::register_export, vdrum::app::register_render, vdrum::app::register_snapshot,
-                                    vdrum::app::register_video, vdrum::app::register_play};
+                                    vdrum::app::register_video, vdrum::app::register_play, vdrum::app::register_live};
   for (Register r : kCommands) r(app);
   try {
     app.parse(argc, argv);

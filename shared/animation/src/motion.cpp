@@ -221,7 +221,10 @@ void find_collisions(const ArmChecker& chk, double t0, double t1, std::vector<st
 
 }  // namespace
 
-Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes) {
+Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes) { return plan(d, notes, {}); }
+
+Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
+                          const std::vector<std::array<float, 2>>& arm_cost) {
   Animation a;
   a.kit_ = d.kit;
   a.poses_ = d.poses;
@@ -232,13 +235,15 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes)
   const float min_lift = poses.data.timing.min_lift;
   const Limb hihat_leg = kit.event(DrumEvent::HiHatPedal).limbs[2] ? Limb::LeftLeg : Limb::RightLeg;
   std::vector<std::array<float, 2>> penalty(events.size(), {0.0f, 0.0f});
+  const bool pinned = arm_cost.size() == events.size() && !events.empty();
+  if (pinned) penalty = arm_cost;
   std::vector<int8_t> previous;
   std::vector<std::pair<double, double>> windows{{0.0, 1e12}};
   constexpr int kMaxRepairs = 5;
   constexpr float kPenalty = 40.0f;
   for (int round = 0;; ++round) {
     PlanReport report = events_report;
-    const std::vector<int8_t> limbs = assign_limbs(kit, poses, d.hands, events, report, d.weights, round ? &penalty : nullptr);
+    const std::vector<int8_t> limbs = assign_limbs(kit, poses, d.hands, events, report, d.weights, round || pinned ? &penalty : nullptr);
     a.hits_.clear();
     a.hits_.reserve(events.size());
     for (auto& h : a.piece_hits_) h.clear();

@@ -68,6 +68,10 @@ Drummer load_drummer(const std::string& kit_path = {}, const std::string& poses_
 class Animation {
  public:
   static Animation plan(const Drummer& drummer, const std::vector<NoteEvent>& notes);
+  // As plan(), with an extra cost per event (in the order make_events returns them) of playing it
+  // with the left or the right arm: live planning pins strokes already under way to their arm.
+  static Animation plan(const Drummer& drummer, const std::vector<NoteEvent>& notes,
+                        const std::vector<std::array<float, 2>>& arm_cost);
 
   // Everything at time t (seconds; clamped to the song). Allocation-free.
   void sample(double t, Frame& out) const;
