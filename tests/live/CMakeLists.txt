@@ -18,3 +18,11 @@ endif()
 if(TARGET vdrum::live)
   vdrum_add_test(test_live_planner SOURCES test_live_planner.cpp LIBS vdrum::live)
 endif()
+if(TARGET vdrum::live AND TARGET vdrum-visualizer)
+  find_package(nlohmann_json REQUIRED)
+  vdrum_add_test(test_live_osc SOURCES test_live_osc.cpp
+    LIBS vdrum::osc nlohmann_json::nlohmann_json
+    DEFINITIONS OSCSEND="${OSCSEND}" VDRUM_VISUALIZER="$<TARGET_FILE:vdrum-visualizer>"
+                VDRUM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(test_live_osc vdrum-visualizer)
+endif()

@@ -6,6 +6,8 @@
 #include <memory>
 #include <thread>
 
+#include <unistd.h>
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -75,7 +77,7 @@ void register_live(CLI::App& app) {
     live::LiveSession session(drummer, a->session);
     if (!session.warning().empty()) std::fprintf(stderr, "vdrum-visualizer: warning: %s\n", session.warning().c_str());
     // One line on stdout when ready, for scripts: where to send notes.
-    std::printf("ready osc_port=%d jack_port=%s lookahead_ms=%g\n", session.osc_port(),
+    std::printf("ready pid=%d osc_port=%d jack_port=%s lookahead_ms=%g\n", int(getpid()), session.osc_port(),
                 session.has_jack() ? session.jack_port().c_str() : "none", a->lookahead_ms);
     std::fflush(stdout);
     const double started = osc::steady_now_s();
