@@ -26,3 +26,24 @@ if(TARGET vdrum::live AND TARGET vdrum-visualizer)
                 VDRUM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_live_osc vdrum-visualizer)
 endif()
+
+# End to end through JACK: fluidsynth audio -> jalv hosting percussion-detect.lv2 -> vdrum-visualizer live.
+find_program(JALV_EXE jalv)
+find_program(FLUIDSYNTH_EXE fluidsynth)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
+pkg_check_modules(JACK IMPORTED_TARGET jack)
+if(TARGET vdrum::live AND TARGET vdrum-visualizer AND TARGET percussion_detect AND JALV_EXE AND FLUIDSYNTH_EXE
+   AND SNDFILE_FOUND AND JACK_FOUND)
+  add_executable(jack_file_player jack_file_player.cpp)
+  target_link_libraries(jack_file_player PRIVATE PkgConfig::SNDFILE PkgConfig::JACK)
+  set_target_properties(jack_file_player PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  vdrum_warnings(jack_file_player)
+  vdrum_add_test(test_live_e2e SOURCES test_live_e2e.cpp
+    LIBS vdrum::core vdrum::jack nlohmann_json::nlohmann_json
+    DEFINITIONS VDRUM_VISUALIZER="$<TARGET_FILE:vdrum-visualizer>" JALV="${JALV_EXE}" FLUIDSYNTH="${FLUIDSYNTH_EXE}"
+                JACK_FILE_PLAYER="$<TARGET_FILE:jack_file_player>" VDRUM_LV2_DIR="${VDRUM_LV2_BUILD_DIR}"
+                VDRUM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  add_dependencies(test_live_e2e vdrum-visualizer percussion_detect jack_file_player)
+  vdrum_tests_require(test_live_e2e jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
+endif()
