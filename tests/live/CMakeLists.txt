@@ -25,6 +25,10 @@ if(TARGET vdrum::live AND TARGET vdrum-visualizer)
     DEFINITIONS OSCSEND="${OSCSEND}" VDRUM_VISUALIZER="$<TARGET_FILE:vdrum-visualizer>"
                 VDRUM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_live_osc vdrum-visualizer)
+  find_program(XVFB_RUN_EXE xvfb-run)
+  if(XVFB_RUN_EXE)
+    target_compile_definitions(test_live_osc PRIVATE XVFB_RUN="${XVFB_RUN_EXE}")
+  endif()
 endif()
 
 # End to end through JACK: fluidsynth audio -> jalv hosting percussion-detect.lv2 -> vdrum-visualizer live.

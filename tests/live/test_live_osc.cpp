@@ -175,3 +175,26 @@ TEST_CASE("OSC flood: 10,000 notes a second for ten seconds, every note accounte
   CHECK(rss_max < rss_after_1s + 16 * 1024);
   CHECK(rss_max < 256 * 1024);
 }
+
+#ifdef XVFB_RUN
+TEST_CASE("with a window (GLFW under Xvfb): draws frames while notes are played", "[live][osc][window]") {
+  const std::string log = log_path("live_window");
+  const int port = 40000 + int(getpid() % 20000);
+  Subprocess app({XVFB_RUN, "-a", "-s", "-screen 0 1280x720x24", VDRUM_VISUALIZER, "live", "--no-jack", "--osc-port",
+                  std::to_string(port), "--seconds", "4", "--size", "640x360", "--log-events", log});
+  REQUIRE(app.read_line(20.0).rfind("ready", 0) == 0);
+  const live_app::UdpSender udp(port);
+  for (int i = 0; i < 10; ++i) {
+    REQUIRE(udp.send(osc_packets::note(10, i % 2 ? 38 : 42, 100)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  }
+  app.read_line(20.0);  // end of its output: it stopped after --seconds
+  const auto lines = live_app::read_log(log);
+  const auto s = live_app::summary_of(lines);
+  REQUIRE(s.is_object());
+  CHECK(s["played"] == 10);
+  // llvmpipe draws this scene at 640x360 far faster on an idle machine; shared CI cores may not.
+  CHECK(s["frames_drawn"].get<long>() >= 4);
+  std::fprintf(stderr, "window: %ld frames drawn in 4 s\n", s["frames_drawn"].get<long>());
+}
+#endif

@@ -98,6 +98,7 @@ void register_live(CLI::App& app) {
         win->framebuffer_size(w, h);
         if (w > 0 && h > 0) renderer.draw_to_window(items, camera, w, h);
         win->swap_and_poll();
+        session.count_frame();
       }
     }
     const live::SessionSummary s = session.stop();

@@ -142,6 +142,7 @@ SessionSummary LiveSession::stop() {
   s.jack_other = jack_other_;
   s.dropped_jack = jack_ ? jack_->dropped_input() : 0;
   s.planner = planner_.counters();
+  s.frames_drawn = frames_drawn_.load();
   if (log_) {
     for (const NoteOutcome& o : outcomes) log_->note(o);
     log_->line(summary_json(s));
@@ -166,6 +167,7 @@ std::string LiveSession::summary_json(const SessionSummary& s) {
   j["not_played"] = why;
   j["late"] = s.planner.late;
   j["plans"] = s.planner.plans;
+  j["frames_drawn"] = s.frames_drawn;
   return j.dump();
 }
 

@@ -39,6 +39,7 @@ struct SessionSummary {
   uint64_t osc_packets = 0;
   uint64_t dropped_kernel = 0, dropped_queue_full = 0, dropped_jack = 0;
   PlannerCounters planner;
+  uint64_t frames_drawn = 0;
 };
 
 class LiveSession {
@@ -54,6 +55,8 @@ class LiveSession {
   bool has_jack() const { return jack_ != nullptr; }
   std::string jack_port() const;  // "client:midi_in", or empty
   const std::string& warning() const { return warning_; }
+  // The render loop counts the frames it drew (reported in the summary).
+  void count_frame() { frames_drawn_.fetch_add(1, std::memory_order_relaxed); }
   // Stops the thread, decides every waiting note (Exit), writes the summary line; idempotent.
   SessionSummary stop();
   static std::string summary_json(const SessionSummary& s);
@@ -73,6 +76,7 @@ class LiveSession {
   mutable std::mutex picture_mutex_;
   std::shared_ptr<const LivePicture> picture_;
   std::atomic<bool> stop_{false};
+  std::atomic<uint64_t> frames_drawn_{0};
   bool stopped_ = false;
   SessionSummary summary_;
   std::thread thread_;
