@@ -267,16 +267,24 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
     if (round > 0) {
       windows.clear();
       for (size_t i = 0; i < limbs.size(); ++i)
-        if (limbs[i] != previous[i]) windows.push_back({events[i].time_s - 3.0, events[i].time_s + 3.0});
+        if (limbs[i] != previous[i]) {
+          const double t0 = events[i].time_s - 3.0, t1 = events[i].time_s + 3.0;
+          if (!windows.empty() && t0 <= windows.back().second) windows.back().second = t1;  // events are in time order
+          else windows.push_back({t0, t1});
+        }
     }
     std::vector<std::pair<double, float>> hits;
     const ArmChecker chk(a);
     for (const auto& [t0, t1] : windows) find_collisions(chk, t0, std::min(t1, a.duration_s_), hits);
+    // A changed arm may also move differently far from the change (long idle travels): before
+    // accepting a re-planned song, sweep all of it.
+    if (hits.empty() && round > 0) find_collisions(chk, 0.0, a.duration_s_, hits);
     std::sort(hits.begin(), hits.end());
     hits.erase(std::unique(hits.begin(), hits.end(), [](auto& x, auto& y) { return y.first - x.first < 0.1; }), hits.end());
     report.repairs = round;
     if (hits.empty() || round == kMaxRepairs) {
       for (const auto& [t, g] : hits) {
+        if (g >= 0.0f) continue;  // closer than the margin the repair aims for, but clear
         char buf[96];
         std::snprintf(buf, sizeof buf, "%.1f mm overlap", -g * 1000.0f);
         report.collisions.push_back({t, DrumEvent::Snare, buf});
