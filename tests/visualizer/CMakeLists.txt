@@ -1,0 +1,13 @@
+# The visualizer's tests: rendering offscreen under Mesa (EGL surfaceless), the video path through
+# ffmpeg/ffprobe, playback sync against a simulated audio clock, and the command line's errors.
+vdrum_add_test(test_render_contact SOURCES test_render_contact.cpp LIBS vdrum::render vdrum::animation LABELS render)
+vdrum_add_test(test_playback_sync SOURCES test_playback_sync.cpp LIBS vdrum::media)
+vdrum_add_test(test_director SOURCES test_director.cpp LIBS vdrum::render)
+vdrum_add_test(test_visualizer_cli SOURCES test_visualizer_cli.cpp LIBS vdrum::core vdrum::media
+  DEFINITIONS VDRUM_VISUALIZER="$<TARGET_FILE:vdrum-visualizer>" VDRUM_EXAMPLE_MIDI="${PROJECT_SOURCE_DIR}/examples/groove.drums.mid"
+  LABELS render)
+add_dependencies(test_visualizer_cli vdrum-visualizer)
+# The play path's audio on a real JACK server (dummy driver), started by the `jackd` fixture.
+pkg_check_modules(VDRUM_TEST_JACK REQUIRED IMPORTED_TARGET jack)
+vdrum_add_test(test_jack_playback SOURCES test_jack_playback.cpp LIBS vdrum::media PkgConfig::VDRUM_TEST_JACK LABELS jack)
+vdrum_tests_require(test_jack_playback jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1 VDRUM_TEST_JACK_SERVER_NAME=${VDRUM_TEST_JACK_SERVER})
