@@ -144,6 +144,8 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   spy_cfg.client_name = "vdrum-e2e-spy";
   vdrum::jack::JackMidiClient spy(spy_cfg);
   REQUIRE(spy.connect("vdrum-detect-e2e:midi_out", spy.input_port_name()));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const double spy_from = live_app::steady_s();  // what the plugin sends from here on, both see
 
   const std::string timing_path = dir + "/e2e_player_timing.tsv";
   Subprocess player({JACK_FILE_PLAYER, wav, "vdrum-detect-e2e:in_left", "vdrum-detect-e2e:in_right", "--wait-s", "0.5",
@@ -206,11 +208,13 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   using Key = std::tuple<double, int, int, int>;  // time, note, velocity, channel
   std::vector<Key> logged_keys, sent_keys;
   for (const auto& j : all_jack)
-    logged_keys.emplace_back(j["arrival_s"].get<double>(), j["note"].get<int>(), j["velocity"].get<int>(), j["channel"].get<int>());
+    if (j["arrival_s"].get<double>() >= spy_from) logged_keys.emplace_back(j["arrival_s"].get<double>(), j["note"].get<int>(), j["velocity"].get<int>(), j["channel"].get<int>());
   for (const auto& m : sent)
-    sent_keys.emplace_back(m.time_s, m.bytes[1], (m.bytes[0] & 0xF0) == 0x80 ? 0 : m.bytes[2], (m.bytes[0] & 0x0F) + 1);
+    if (m.time_s >= spy_from) sent_keys.emplace_back(m.time_s, m.bytes[1], (m.bytes[0] & 0xF0) == 0x80 ? 0 : m.bytes[2], (m.bytes[0] & 0x0F) + 1);
   std::sort(logged_keys.begin(), logged_keys.end());
   std::sort(sent_keys.begin(), sent_keys.end());
+  std::fprintf(stderr, "e2e: the plugin sent %zu MIDI notes while observed, the visualizer logged %zu\n", sent_keys.size(),
+               logged_keys.size());
   REQUIRE(logged_keys.size() == sent_keys.size());
   int same = 0;
   for (size_t i = 0; i < sent_keys.size(); ++i)

@@ -22,7 +22,7 @@ bool oscsend(int port, const std::string& args) {
 
 }  // namespace
 
-TEST_CASE("OSC: /note, /midi and timetagged bundles are played; malformed packets are counted; it keeps serving",
+TEST_CASE("OSC: /note, /midi and timetagged bundles are played, malformed packets counted, and it keeps serving",
           "[live][osc]") {
   const std::string log = log_path("live_osc");
   live_app::Running app = live_app::start(log, {"--no-jack", "--osc-port", "0", "--lookahead", "40"});
