@@ -5,7 +5,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <random>
+
+#include <sys/wait.h>
 
 #include "live_app.hpp"
 #include "osc_packets.hpp"
@@ -198,3 +202,28 @@ TEST_CASE("with a window (GLFW under Xvfb): draws frames while notes are played"
   std::fprintf(stderr, "window: %ld frames drawn in 4 s\n", s["frames_drawn"].get<long>());
 }
 #endif
+
+TEST_CASE("bad options and unusable outputs: a one-line error and a non-zero exit; no JACK: a warning, OSC only",
+          "[live][cli]") {
+  const std::string err = std::string(VDRUM_TEST_OUT_DIR) + "/live_cli_err.txt";
+  auto run = [&](const std::string& args) {
+    const std::string cmd = std::string(VDRUM_VISUALIZER) + " live --headless " + args + " >/dev/null 2>" + err;
+    const int rc = std::system(cmd.c_str());
+    std::ifstream f(err);
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    return std::make_pair(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, text);
+  };
+  for (const std::string bad : {"--lookahead -3", "--osc-port 70000", "--no-jack --osc-listen 1.2.3.4 --osc-port 0",
+                                "--no-jack --osc-port 0 --log-events /nonexistent-dir/x.jsonl", "--frobnicate"}) {
+    const auto [rc, text] = run(bad);
+    INFO(bad << ": " << text);
+    CHECK(rc != 0);
+    CHECK(text.rfind("vdrum-visualizer: error: ", 0) == 0);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+  }
+  setenv("JACK_DEFAULT_SERVER", "vdrum-no-such-server", 1);  // (this test case runs in a process of its own)
+  setenv("JACK_NO_START_SERVER", "1", 1);
+  const auto [rc, text] = run("--osc-port 0 --seconds 0.5 -q");
+  CHECK(rc == 0);
+  CHECK(text.find("vdrum-visualizer: warning: no JACK") != std::string::npos);
+}
