@@ -51,3 +51,11 @@ if(TARGET vdrum::live AND TARGET vdrum-visualizer AND TARGET percussion_detect A
   add_dependencies(test_live_e2e vdrum-visualizer percussion_detect jack_file_player)
   vdrum_tests_require(test_live_e2e jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
 endif()
+
+# Live planning cost: a benchmark target, not a test (run build/bin/live_plan_bench).
+if(TARGET vdrum::live)
+  add_executable(live_plan_bench ${PROJECT_SOURCE_DIR}/bench/live_plan_bench.cpp)
+  target_link_libraries(live_plan_bench PRIVATE vdrum::live)
+  set_target_properties(live_plan_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  vdrum_warnings(live_plan_bench)
+endif()
