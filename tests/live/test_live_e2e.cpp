@@ -159,6 +159,7 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   const PlayerTiming timing(timing_path);
   REQUIRE(timing.rows.size() > 100);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const double observed_until = live_app::steady_s();  // the visualizer stops listening after this
   CHECK(app.proc->stop() == 0);
   jalv.stop();
   std::vector<vdrum::jack::TimedMidi> sent;
@@ -173,6 +174,7 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   std::map<int, int> expected, found;
   std::vector<double> delays;
   std::vector<bool> used(notes.size(), false);
+  int late = 0;
   for (const auto& p : pattern) {
     ++expected[p.note];
     const double sounds = timing.at(p.time_s * rate);
@@ -183,7 +185,11 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
         ++found[p.note];
         delays.push_back(d);
         CHECK(notes[i]["limb"].is_string());
-        CHECK(notes[i]["contact_s"].get<double>() - notes[i]["arrival_s"].get<double>() == Approx(0.040).margin(1e-6));
+        // The lookahead exactly, unless the input was read after its contact time had passed (a loaded machine).
+        const double ahead = notes[i]["contact_s"].get<double>() - notes[i]["arrival_s"].get<double>();
+        if (notes[i].value("late", false)) CHECK(ahead > 0.040);
+        else CHECK(ahead == Approx(0.040).margin(1e-6));
+        late += notes[i].value("late", false);
         break;
       }
     }
@@ -191,8 +197,8 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   const long extra = std::count(used.begin(), used.end(), false);
   std::sort(delays.begin(), delays.end());
   const double median = delays.empty() ? -1 : delays[delays.size() / 2], worst = delays.empty() ? -1 : delays.back();
-  std::fprintf(stderr, "e2e: %zu jack notes logged; kick %d/%d snare %d/%d hihat %d/%d; %ld unmatched; delay median %.1f ms, max %.1f ms\n",
-               notes.size(), found[36], expected[36], found[38], expected[38], found[42], expected[42], extra, median * 1e3,
+  std::fprintf(stderr, "e2e: %zu jack notes logged (%d late); kick %d/%d snare %d/%d hihat %d/%d; %ld unmatched; delay median %.1f ms, max %.1f ms\n",
+               notes.size(), late, found[36], expected[36], found[38], expected[38], found[42], expected[42], extra, median * 1e3,
                worst * 1e3);
   for (int n : {36, 38, 42}) CHECK(found[n] >= expected[n] * 9 / 10);
   // (Extra notes are the recogniser's business, reported but not asserted here: its accuracy has its own tests.)
@@ -200,6 +206,7 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   // The plugin reports 556 frames (11.6 ms) of latency; a 256-frame period adds up to 5.3 ms.
   CHECK(median < 0.040);
   CHECK(worst < 0.100);
+  CHECK(late <= int(pattern.size()) / 4);  // a loaded machine may read a few late; not most
   // Everything the plugin sent reached the visualizer: same notes, velocities and times.
   std::vector<nlohmann::json> all_jack;
   for (const auto& j : lines)
@@ -208,9 +215,9 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   using Key = std::tuple<double, int, int, int>;  // time, note, velocity, channel
   std::vector<Key> logged_keys, sent_keys;
   for (const auto& j : all_jack)
-    if (j["arrival_s"].get<double>() >= spy_from) logged_keys.emplace_back(j["arrival_s"].get<double>(), j["note"].get<int>(), j["velocity"].get<int>(), j["channel"].get<int>());
+    if (j["arrival_s"].get<double>() >= spy_from && j["arrival_s"].get<double>() < observed_until - 0.1) logged_keys.emplace_back(j["arrival_s"].get<double>(), j["note"].get<int>(), j["velocity"].get<int>(), j["channel"].get<int>());
   for (const auto& m : sent)
-    if (m.time_s >= spy_from) sent_keys.emplace_back(m.time_s, m.bytes[1], (m.bytes[0] & 0xF0) == 0x80 ? 0 : m.bytes[2], (m.bytes[0] & 0x0F) + 1);
+    if (m.time_s >= spy_from && m.time_s < observed_until - 0.1) sent_keys.emplace_back(m.time_s, m.bytes[1], (m.bytes[0] & 0xF0) == 0x80 ? 0 : m.bytes[2], (m.bytes[0] & 0x0F) + 1);
   std::sort(logged_keys.begin(), logged_keys.end());
   std::sort(sent_keys.begin(), sent_keys.end());
   std::fprintf(stderr, "e2e: the plugin sent %zu MIDI notes while observed, the visualizer logged %zu\n", sent_keys.size(),

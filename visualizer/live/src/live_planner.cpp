@@ -96,7 +96,7 @@ void LivePlanner::add(const LiveNote& n, double now_s) {
   double contact = n.due_s + config_.lookahead_s;
   bool late = false;
   if (contact < now_s) {  // not before it is known: a timetag already past is late
-    late = n.timetagged && contact < now_s - 1e-3;
+    late = contact < now_s - 1e-3;  // e.g. a past timetag, or input read late on a loaded machine
     contact = now_s;
   }
   // Offline rules first: the same event twice within the dedupe window is one stroke.

@@ -60,7 +60,7 @@ struct NoteOutcome {
   DrumEvent event = DrumEvent::Snare;
   int8_t limb = anim::kNoLimb;  // anim::Limb when played
   double contact_s = 0.0;       // planned contact (steady clock); 0 when rejected at once
-  bool late = false;            // a timetag already past on arrival: played as soon as possible
+  bool late = false;            // its contact time had passed when it was planned: played at once
 };
 
 struct LiveConfig {
