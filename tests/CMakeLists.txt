@@ -35,7 +35,10 @@ function(vdrum_tests_require target fixture)
 endfunction()
 
 # A JACK server with the dummy driver, for the tests of the live path.
-set(VDRUM_TEST_JACK_SERVER vdrum-ctest)
+# Named after the build directory, so two checkouts testing at once do not share a server.
+string(MD5 _build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${_build_hash}" 0 8 _build_hash)
+set(VDRUM_TEST_JACK_SERVER vdrum-ctest-${_build_hash})
 add_test(NAME jackd_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jackd_fixture.sh start ${VDRUM_TEST_JACK_SERVER} ${CMAKE_BINARY_DIR}/jackd)
 add_test(NAME jackd_stop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jackd_fixture.sh stop ${VDRUM_TEST_JACK_SERVER} ${CMAKE_BINARY_DIR}/jackd)
 set_tests_properties(jackd_start PROPERTIES FIXTURES_SETUP jackd)

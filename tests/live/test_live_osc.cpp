@@ -203,7 +203,7 @@ TEST_CASE("with a window (GLFW under Xvfb): draws frames while notes are played"
 }
 #endif
 
-TEST_CASE("bad options and unusable outputs: a one-line error and a non-zero exit; no JACK: a warning, OSC only",
+TEST_CASE("bad options and unusable outputs: a one-line error and a non-zero exit, and without JACK a warning and OSC only",
           "[live][cli]") {
   const std::string err = std::string(VDRUM_TEST_OUT_DIR) + "/live_cli_err.txt";
   auto run = [&](const std::string& args) {

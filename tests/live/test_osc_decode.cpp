@@ -25,7 +25,7 @@ Decoded decode(const pk::Bytes& b) {
 
 }  // namespace
 
-TEST_CASE("/note ,iii: channel 1..16, note, velocity; velocity 0 is a note-off", "[osc]") {
+TEST_CASE("/note ,iii: channel 1..16, note, velocity - velocity 0 is a note-off", "[osc]") {
   Decoded d = decode(pk::note(10, 38, 101));
   REQUIRE(d.notes.size() == 1);
   CHECK(d.notes[0].note.channel == 9);

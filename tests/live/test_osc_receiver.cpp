@@ -40,7 +40,7 @@ void send_raw(int port, const std::vector<uint8_t>& bytes) {
 
 }  // namespace
 
-TEST_CASE("notes from liblo and from oscsend arrive; garbage between them is counted", "[osc][udp]") {
+TEST_CASE("notes from liblo and from oscsend arrive - garbage between them is counted", "[osc][udp]") {
   OscReceiverConfig cfg;
   cfg.port = 0;
   OscNoteReceiver rx(cfg);

@@ -177,7 +177,7 @@ TEST_CASE("notes: each note-on has its note-off note_length later, on the chosen
   CHECK(exact == ons.size());
 }
 
-TEST_CASE("notes: with long notes a retriggered note is ended first; on and off always alternate", "[plugin]") {
+TEST_CASE("notes: with long notes a retriggered note is ended first - on and off always alternate", "[plugin]") {
   Lv2TestHost host(kRate);
   host.set_control("note_length", 500.f);  // longer than the gap between hits of a drum
   const RunResult r = host.run(pattern(), random_blocks(1500, 5));

@@ -116,7 +116,7 @@ TEST_CASE("an audio stall (xrun) is caught up and playback goes on in sync", "[s
   CHECK(sync.jumps() >= 1);
 }
 
-TEST_CASE("transport stop freezes the picture where the audio stopped; start resumes in sync", "[sync]") {
+TEST_CASE("transport stop freezes the picture where the audio stopped - start resumes in sync", "[sync]") {
   PlaybackSync sync;
   SimulatedAudio audio;
   double stopped_at = -1.0;

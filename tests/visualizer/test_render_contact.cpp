@@ -35,7 +35,7 @@ struct Case {
 
 }  // namespace
 
-TEST_CASE("at a hand note's time the stick tip is on the playing surface; between notes it is up", "[render][contact]") {
+TEST_CASE("at a hand note's time the stick tip is on the playing surface - between notes it is up", "[render][contact]") {
   const Case cases[] = {
       {"snare", 38, KitPiece::Snare, {-0.30f, 0.85f, 0.50f}},
       {"closed hi-hat", 42, KitPiece::HiHat, {0.45f, 0.85f, 0.45f}},
@@ -76,7 +76,7 @@ TEST_CASE("at a hand note's time the stick tip is on the playing surface; betwee
   }
 }
 
-TEST_CASE("at a kick note's time the beater is on the kick's head; between kicks it is back", "[render][contact]") {
+TEST_CASE("at a kick note's time the beater is on the kick's head - between kicks it is back", "[render][contact]") {
   const std::vector<NoteEvent> notes{drum_note(1.0, 36), drum_note(2.0, 36)};
   const anim::Animation a = anim::Animation::plan(test::drummer(), notes);
   const glm::vec3 head = a.kit().event(DrumEvent::Bass).hit_world;
