@@ -26,6 +26,11 @@ print("plugin: " .. plugin:name() .. ", " .. plugin:parameter_count() .. " param
 check(plugin:parameter_count() >= 30, "all control ports are parameters")
 local latency = insert:signal_latency()
 check(latency > 0 and latency <= max_latency, "Ardour sees the plugin's latency: " .. latency .. " frames, at most " .. max_latency)
+-- Ardour recomputes route latencies on its own thread: give it a moment.
+for _ = 1, 40 do
+  if track:signal_latency() == latency then break end
+  ARDOUR.LuaAPI.usleep(50000)
+end
 check(track:signal_latency() == latency, "the route's latency is the plugin's (Ardour compensates it)")
 check(track:output():n_ports():n_midi() == 1, "the track now carries the plugin's MIDI out")
 
