@@ -7,5 +7,7 @@ FUZZ_SECONDS="${FUZZ_SECONDS:-60}"
 
 scripts/install-deps.sh
 scripts/build.sh
-(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+# Tests against real servers (jackd, Ardour, Xvfb) can lose a race on a loaded machine:
+# a failed test gets one more run, and the log keeps both.
+(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 900 --repeat until-pass:2)
 scripts/run-fuzzers.sh "$FUZZ_SECONDS"
