@@ -6,12 +6,6 @@ pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
 set(bundle_dir ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2)
 set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percussion-detect bundle")
 
-# Parameter names by index, shared with vdrum-transcribe.
-add_library(vdrum_param_symbols INTERFACE)
-add_library(vdrum::param_symbols ALIAS vdrum_param_symbols)
-target_include_directories(vdrum_param_symbols INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vdrum_param_symbols INTERFACE vdrum::dsp)
-
 # The model file, if the engine has one, ships inside the bundle under its own name.
 set(model_file_name "")
 if(VDRUM_DETECTOR_MODEL)
@@ -26,7 +20,7 @@ endif()
 set(PERCUSSION_DETECT_MODEL_FILE_NAME "${model_file_name}" CACHE INTERNAL "The model's name inside the bundle")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
-target_link_libraries(percussion_detect PRIVATE vdrum::dsp vdrum::param_symbols PkgConfig::LV2)
+target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)
 target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}")
 set_target_properties(percussion_detect PROPERTIES
   PREFIX ""
@@ -38,7 +32,7 @@ vdrum_warnings(percussion_detect)
 
 # The TTL generator is a build-time tool: it never ships.
 add_executable(vdrum_generate_ttl ttl/generate_ttl.cpp)
-target_link_libraries(vdrum_generate_ttl PRIVATE vdrum::param_symbols)
+target_link_libraries(vdrum_generate_ttl PRIVATE vdrum::dsp)
 target_compile_definitions(vdrum_generate_ttl PRIVATE
   VDRUM_VERSION_MINOR=${PROJECT_VERSION_MINOR} VDRUM_VERSION_PATCH=${PROJECT_VERSION_PATCH})
 set_target_properties(vdrum_generate_ttl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

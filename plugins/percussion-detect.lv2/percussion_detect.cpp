@@ -17,12 +17,9 @@
 #include <new>
 #include <string>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
-
 #include "note_off_queue.hpp"
 #include "port_layout.hpp"
+#include "vdrum/dsp/denormal_guard.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
 
 #ifndef VDRUM_MODEL_FILE_NAME
@@ -44,18 +41,6 @@ constexpr int kMaxPendingNoteOffs = 128;
 struct Urids {
   LV2_URID atom_sequence;
   LV2_URID midi_event;
-};
-
-// Flush denormals to zero for the duration of run(), restoring the host's mode after.
-class DenormalGuard {
- public:
-#if defined(__SSE__)
-  DenormalGuard() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }  // FTZ | DAZ
-  ~DenormalGuard() { _mm_setcsr(saved_); }
-
- private:
-  unsigned saved_;
-#endif
 };
 
 float param_value(const float* port, int index) {
@@ -119,7 +104,7 @@ struct Plugin {
   }
 
   void run(uint32_t n_frames) {
-    const DenormalGuard denormal_guard;
+    const vdrum::dsp::DenormalGuard denormal_guard;
     for (int i = 0; i < vdrum::dsp::kParamCount; ++i) {
       const float v = param_value(param_ports[size_t(i)], i);
       if (v != applied[size_t(i)]) detector.set_param(i, applied[size_t(i)] = v);

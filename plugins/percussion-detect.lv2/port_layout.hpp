@@ -4,7 +4,7 @@
 // in its order: global parameters, then enable_<class>, then note_<class>.
 #include <cstdint>
 
-#include "param_symbols.hpp"
+#include "vdrum/dsp/parameters.hpp"
 
 namespace vdrum::lv2 {
 

@@ -1,10 +1,9 @@
 # vdrum-transcribe: the plugin's detector, offline, sound file in, MIDI or TSV out; and a scorer.
 find_package(CLI11 REQUIRED)
-pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 
-add_library(vdrum_transcribe_lib STATIC audio_file.cpp note_tsv.cpp transcriber.cpp)
+add_library(vdrum_transcribe_lib STATIC note_tsv.cpp transcriber.cpp)
 target_include_directories(vdrum_transcribe_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vdrum_transcribe_lib PUBLIC vdrum::dsp vdrum::param_symbols vdrum::core PkgConfig::SNDFILE)
+target_link_libraries(vdrum_transcribe_lib PUBLIC vdrum::dsp vdrum_dsp_audio_file vdrum::core)
 vdrum_warnings(vdrum_transcribe_lib)
 
 add_executable(vdrum-transcribe main.cpp)

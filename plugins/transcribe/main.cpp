@@ -16,7 +16,7 @@
 
 #include "audio_file.hpp"
 #include "note_tsv.hpp"
-#include "param_symbols.hpp"
+#include "vdrum/dsp/parameters.hpp"
 #include "transcriber.hpp"
 #include "vdrum/onset_score.hpp"
 #include "vdrum/smf.hpp"
@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
     for (const std::string& p : params) apply_param(p, options.params);
     options.model_path = model_path(model);
 
-    const transcribe::Audio audio = transcribe::read_audio(input);
+    const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
     const double seconds = double(audio.frames()) / audio.sample_rate;
     const bool tty = isatty(STDERR_FILENO);
     if (!quiet && seconds > 60)

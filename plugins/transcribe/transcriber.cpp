@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "param_symbols.hpp"
+#include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
 
 namespace vdrum::transcribe {
@@ -14,7 +14,7 @@ std::array<float, dsp::kParamCount> default_params() {
   return p;
 }
 
-Transcription transcribe(const Audio& audio, const TranscribeOptions& options) {
+Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options) {
   constexpr uint32_t kBlockFrames = 4096;
   constexpr uint32_t kMaxHits = 1024;
 

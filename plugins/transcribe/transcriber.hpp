@@ -24,7 +24,7 @@ struct Transcription {
   uint64_t dropped_hits = 0;
 };
 
-Transcription transcribe(const Audio& audio, const TranscribeOptions& options);
+Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options);
 
 // The table's defaults.
 std::array<float, dsp::kParamCount> default_params();

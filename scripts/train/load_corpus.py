@@ -1,5 +1,6 @@
 """Load a rendered corpus (KIT/SONG.{drums,mix}.flac + SONG.tsv) as feature/label arrays."""
 import glob
+import json
 import os
 
 import numpy as np
@@ -21,3 +22,14 @@ def load(corpus_dir, kits, tool, cache_dir, kinds=("drums", "mix")):
                 items.append({"kit": kit, "song": song, "kind": kind, "x": x,
                               "y": dataset.labels(hits, len(x)), "tsv": tsv, "audio": audio})
     return items
+
+
+def augmented_kits(aug_dir, without=None):
+    """Kits of a render_kits.py corpus that never use the development kit `without`."""
+    recipes = json.load(open(os.path.join(aug_dir, "kits.json")))
+    out = []
+    for name, r in sorted(recipes.items()):
+        sources = {v["source"] for v in r.values() if isinstance(v, dict) and "source" in v}
+        if without not in sources:
+            out.append(name)
+    return out

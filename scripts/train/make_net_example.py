@@ -12,13 +12,11 @@ import numpy as np
 import torch
 
 import dataset
-from model import OnsetNet
+import model
 
 
 def main():
-    net = OnsetNet()
-    net.load_state_dict(torch.load(sys.argv[1]))
-    net.eval()
+    net = model.load(sys.argv[1])
     x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, dataset.BANDS)
     # A stretch with hits in it, from the start of the file (silence before, as after reset()).
     x = x[:160]

@@ -19,6 +19,7 @@ ARCH = [(48, 5, 1), (48, 3, 2), (48, 3, 4), (48, 3, 8)]
 class OnsetNet(nn.Module):
     def __init__(self, arch=ARCH, bands=dataset.BANDS, classes=len(dataset.CLASSES)):
         super().__init__()
+        self.arch = [tuple(a) for a in arch]
         self.register_buffer("mean", torch.zeros(bands))
         self.register_buffer("scale", torch.ones(bands))
         layers, width = [], bands
@@ -40,3 +41,22 @@ class OnsetNet(nn.Module):
             if i + 1 < len(self.convs):
                 h = torch.relu(h)
         return h.transpose(1, 2)
+
+
+def parse_arch(text):
+    """"64x5x1,64x3x2" -> [(64, 5, 1), (64, 3, 2)] (channels x kernel x dilation)."""
+    return [tuple(int(v) for v in layer.split("x")) for layer in text.split(",")]
+
+
+def save(net, path):
+    torch.save({"arch": net.arch, "state": net.state_dict()}, path)
+
+
+def load(path):
+    """A network saved by save() (or a bare state dict of the default ARCH)."""
+    blob = torch.load(path)
+    arch, state = (blob["arch"], blob["state"]) if "arch" in blob else (ARCH, blob)
+    net = OnsetNet(arch)
+    net.load_state_dict(state)
+    net.eval()
+    return net

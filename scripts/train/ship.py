@@ -14,13 +14,11 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import export_model  # noqa: E402
-from model import OnsetNet  # noqa: E402
+import model  # noqa: E402
 
 
 def main():
-    net = OnsetNet()
-    net.load_state_dict(torch.load(sys.argv[1]))
-    net.eval()
+    net = model.load(sys.argv[1])
     reports = [json.load(open(p)) for p in sys.argv[3:]]
     mean = lambda key: [float(v) for v in np.mean([r[key] for r in reports], axis=0)]
     offset = float(np.mean([r["onset_offset_hops"] for r in reports]))

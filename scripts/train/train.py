@@ -108,13 +108,18 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--corpus", required=True)
     ap.add_argument("--extra", default=None, help="corpus of rendered patterns (all kits are dev kits)")
+    ap.add_argument("--aug", action="append", default=[],
+                    help="corpus of augmented kits (render_kits.py); repeatable")
     ap.add_argument("--tool", required=True)
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
     ap.add_argument("--val-kit", default=None)
     ap.add_argument("--thresholds", default=None, help="JSON report whose thresholds to ship (final run)")
     ap.add_argument("--steps", type=int, default=3000)
+    ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--rare-boost", type=float, default=0.0,
+                    help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--out", required=True)
     ap.add_argument("--report", default=None)
     a = ap.parse_args()
@@ -126,18 +131,23 @@ def main():
     items = load_corpus.load(a.corpus, kits, a.tool, a.cache)
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
+    for d in a.aug:
+        items += load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit), a.tool, a.cache)
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache) if a.val_kit else []
     for it in items + val:
         it["ys"] = soft_targets(it["y"])
         it["hits"] = dataset.onsets(it["tsv"])
     print(f"train {len(items)} files {sum(len(i['x']) for i in items)} frames; val {len(val)}", flush=True)
 
-    net = OnsetNet()
+    net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH)
     allx = np.maximum(np.concatenate([i["x"][::7] for i in items]), model.FLOOR_DB)
     net.mean.copy_(torch.from_numpy(allx.mean(0)))
     net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=3e-3, total_steps=a.steps, pct_start=0.1)
+    counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
+    pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
+    print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
     gen = batches(items, rng, 48, 256, net.reach)
     t0 = time.time()
     for step in range(a.steps):
@@ -146,7 +156,7 @@ def main():
         # Frames near any onset weigh most: there the net must tell the drums apart.
         near = F.max_pool1d(y.amax(-1, keepdim=True).transpose(1, 2), 7, 1, 3).transpose(1, 2)
         w = 1.0 + 20.0 * (near > 0).float()
-        loss_cls = (F.binary_cross_entropy_with_logits(logits, y, pos_weight=torch.tensor(2.0), reduction="none") * w).mean()
+        loss_cls = (F.binary_cross_entropy_with_logits(logits, y, pos_weight=pos_weight, reduction="none") * w).mean()
         ug, unot = group_union_logp(logits)
         yg = torch.stack([y[..., g].amax(-1) for g in dataset.GROUPS], -1)
         loss_grp = -((2.0 * yg * ug + (1 - yg) * unot) * w).mean()
@@ -158,7 +168,7 @@ def main():
         if step % 200 == 0 or step == a.steps - 1:
             print(f"step {step} loss {loss.item():.4f} {time.time() - t0:.0f}s", flush=True)
     net.eval()
-    torch.save(net.state_dict(), a.out + ".pt")
+    model.save(net, a.out + ".pt")
 
     report = {"val_kit": a.val_kit, "steps": a.steps}
     offset = 0.5

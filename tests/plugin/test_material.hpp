@@ -18,9 +18,9 @@ namespace vdrum::test {
 inline std::string material(const std::string& name) { return std::string(VDRUM_TEST_MATERIAL_DIR) + "/" + name; }
 
 // kit: FluidR3 or TimGM6mb; part: drums or mix; rate: 44100 or 48000.
-inline transcribe::Audio pattern_audio(const std::string& kit = "FluidR3", const std::string& part = "drums",
+inline dsp::tools::AudioFile pattern_audio(const std::string& kit = "FluidR3", const std::string& part = "drums",
                                        int rate = 44100) {
-  return transcribe::read_audio(material(kit + "_" + part + "_" + std::to_string(rate) + ".wav"));
+  return dsp::tools::read_audio_file(material(kit + "_" + part + "_" + std::to_string(rate) + ".wav"));
 }
 inline std::vector<NoteEvent> pattern_truth() { return transcribe::read_drum_notes(material("pattern.tsv")); }
 

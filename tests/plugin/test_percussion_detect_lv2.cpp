@@ -9,7 +9,7 @@
 #include <random>
 
 #include "lv2_test_host.hpp"
-#include "param_symbols.hpp"
+#include "vdrum/dsp/parameters.hpp"
 #include "test_material.hpp"
 
 using namespace vdrum;

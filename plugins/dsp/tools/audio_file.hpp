@@ -1,5 +1,6 @@
 #pragma once
-// Reads a whole sound file (anything libsndfile reads) as planar float channels.
+// Reading a sound file (anything libsndfile reads) into planar float channels.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -7,11 +8,12 @@ namespace vdrum::dsp::tools {
 
 struct AudioFile {
   double sample_rate = 0.0;
-  std::vector<std::vector<float>> channels;
+  std::vector<std::vector<float>> channels;  // 1 or 2, each the same length
   size_t frames() const { return channels.empty() ? 0 : channels[0].size(); }
 };
 
-// Throws std::runtime_error with a one-line message.
+// Throws std::runtime_error with a one-line reason: missing file, not audio, no frames,
+// a channel count other than 1 or 2, a sample rate outside 22050..192000.
 AudioFile read_audio_file(const std::string& path);
 
 }  // namespace vdrum::dsp::tools

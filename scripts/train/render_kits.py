@@ -1,0 +1,425 @@
+#!/usr/bin/python3
+"""Render training material with many drum kits made from the seven development kits.
+
+Seven kits are too few for a network to learn what a kick is rather than what these seven
+kicks sound like. Each kit rendered here is new: every piece (kick, snare, hi-hat, toms,
+crash, ride) comes from a random development kit or from a small synthesiser, and is
+re-pitched, equalised, shortened and re-levelled at random; the whole kit may get a room
+and some saturation. It plays our own patterns (render_patterns.pattern) and stretches of
+the development songs' drum parts, alone and over the songs' accompaniment.
+
+Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.json
+with each kit's recipe (source kit per piece, and the one development kit it never uses).
+
+usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills]
+--fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
+--exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
+Only dev-split kits and songs are used.
+"""
+import json
+import os
+import pickle
+import sys
+import tempfile
+
+import mido
+import numpy as np
+import scipy.signal as sig
+import soundfile as sf
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import render_corpus as rc  # noqa: E402
+import render_patterns as rp  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SR = rc.SR
+ROLES = {"kick": [35, 36], "snare": [37, 38, 40], "hihat": [42, 44, 46],
+         "toms": [41, 43, 45, 47, 48, 50], "crash": [49, 52, 55, 57], "ride": [51, 53, 59]}
+NOTES = sorted(n for ns in ROLES.values() for n in ns)
+SF2_VELS = [35, 70, 100, 127]
+
+
+def trim(x, floor_db=-70.0):
+    """Cut the silent tail of a one-shot (and keep it short: 4 s at most)."""
+    a = np.abs(x).max(1)
+    thr = a.max() * 10 ** (floor_db / 20)
+    idx = np.nonzero(a > thr)[0]
+    end = min(len(x), (idx[-1] + 1 if len(idx) else 1), 4 * SR)
+    return np.ascontiguousarray(x[:end], dtype=np.float32)
+
+
+def sf2_bank(sf2):
+    """{note: [(vel_lo, vel_hi, audio)]}: one-shots rendered by fluidsynth, 4 velocities."""
+    mid = mido.MidiFile(ticks_per_beat=960)
+    tr = mido.MidiTrack()
+    mid.tracks.append(tr)
+    tr.append(mido.MetaMessage("set_tempo", tempo=500000, time=0))
+    slots = [(n, v) for n in NOTES for v in SF2_VELS]
+    now = 0
+    for k, (n, v) in enumerate(slots):
+        on = k * 4 * 1920
+        tr.append(mido.Message("note_on", channel=9, note=n, velocity=v, time=on - now))
+        tr.append(mido.Message("note_off", channel=9, note=n, velocity=0, time=192))
+        now = on + 192
+    with tempfile.TemporaryDirectory() as tmp:
+        mid.save(os.path.join(tmp, "s.mid"))
+        x = rc.fluid(sf2, os.path.join(tmp, "s.mid"), os.path.join(tmp, "s.wav"))
+    bank = {}
+    for k, (n, v) in enumerate(slots):
+        seg = x[k * 4 * SR:(k + 1) * 4 * SR]
+        if len(seg) == 0 or np.abs(seg).max() < 1e-4:
+            continue
+        lo = 0.0 if v == SF2_VELS[0] else (SF2_VELS[SF2_VELS.index(v) - 1] + 1) / 127
+        # fluidsynth already scaled the level by velocity: undo it, the renderer applies it.
+        bank.setdefault(n, []).append((lo, v / 127, trim(seg) / (v / 127)))
+    return bank
+
+
+def h2_bank(name, rng, max_layers=4):
+    kit = rc.H2Kit(name)
+    bank = {}
+    for n in NOTES:
+        v = kit.inst.get(n)
+        if v is None:
+            continue
+        layers, pan, vol = v
+        if len(layers) > max_layers:  # keep a spread of velocity layers
+            idx = np.linspace(0, len(layers) - 1, max_layers).round().astype(int)
+            layers = [layers[i] for i in idx]
+            edges = [0.0] + [(layers[i][1] + layers[i + 1][0]) / 2 for i in range(len(layers) - 1)] + [1.0]
+            layers = [(edges[i], edges[i + 1], l[2], l[3]) for i, l in enumerate(layers)]
+        bank[n] = [(lo, hi, trim(x * (g * vol) * pan)) for lo, hi, g, x in layers]
+    return bank
+
+
+def banks(dev_kits, cache):
+    path = os.path.join(cache, "banks.pkl")
+    if os.path.exists(path):
+        return pickle.load(open(path, "rb"))
+    rng = np.random.default_rng(0)
+    out = {k: (sf2_bank(rc.SF2[k]) if k in rc.SF2 else h2_bank(k, rng)) for k in dev_kits}
+    pickle.dump(out, open(path, "wb"))
+    return out
+
+
+# --- a small synthesiser: one more "kit" with endless variety -----------------------------
+
+def _env(t, tau):
+    return np.exp(-t / tau)
+
+
+def _noise(rng, n):
+    return rng.standard_normal(n).astype(np.float32)
+
+
+def _band(x, lo, hi):
+    sos = sig.butter(2, [lo / (SR / 2), min(hi, SR * 0.45) / (SR / 2)], "bandpass", output="sos")
+    return sig.sosfilt(sos, x).astype(np.float32)
+
+
+def synth_piece(role, note, rng, p):
+    """One mono one-shot for note, from the role's random parameters p."""
+    if role == "kick":
+        t = np.arange(int(0.8 * SR)) / SR
+        f = p["f1"] + (p["f0"] - p["f1"]) * _env(t, p["tf"])
+        x = np.sin(2 * np.pi * np.cumsum(f) / SR) * _env(t, p["ta"])
+        x += p["click"] * _band(_noise(rng, len(t)), 1500, 9000) * _env(t, 0.004)
+    elif role == "toms":
+        t = np.arange(int(1.2 * SR)) / SR
+        k = ROLES["toms"].index(note)
+        f0 = p["f"] * 2 ** (k * p["step"] / 12)
+        f = f0 * (1 + 0.5 * _env(t, 0.03))
+        x = np.sin(2 * np.pi * np.cumsum(f) / SR) * _env(t, p["ta"])
+        x += 0.2 * _band(_noise(rng, len(t)), 300, 5000) * _env(t, 0.01)
+    elif role == "snare":
+        t = np.arange(int(0.7 * SR)) / SR
+        tone = np.sin(2 * np.pi * p["f"] * t) * _env(t, p["tt"])
+        noise = _band(_noise(rng, len(t)), p["lo"], p["hi"]) * _env(t, p["tn"])
+        x = tone + p["mix"] * noise / (np.abs(noise).max() + 1e-9)
+        if note == 37:  # side stick: a short knock
+            x = _band(_noise(rng, len(t)), 800, 6000) * _env(t, 0.008) + 0.5 * np.sin(2 * np.pi * 2 * p["f"] * t) * _env(t, 0.02)
+    elif role == "hihat":
+        tau = {42: p["tc"], 44: p["tc"] * 0.7, 46: p["to"]}[note]
+        t = np.arange(int(min(2.5, 6 * tau + 0.05) * SR)) / SR
+        metal = sum(np.sign(np.sin(2 * np.pi * f * t)) for f in p["partials"])
+        x = _band(metal + 3 * _noise(rng, len(t)), p["lo"], 16000) * _env(t, tau)
+        if note == 44:
+            x *= 0.5
+    else:  # crash / ride: inharmonic partials and noise
+        t = np.arange(int(3.0 * SR)) / SR
+        parts = sum(np.sin(2 * np.pi * f * t + rng.uniform(0, 6.3)) * _env(t, p["tp"] * rng.uniform(0.5, 1.5))
+                    for f in p["partials"])
+        noise = _band(_noise(rng, len(t)), p["lo"], 16000) * _env(t, p["tn"])
+        bell = 2.0 if note in (53,) else 1.0
+        x = bell * p["pmix"] * parts / len(p["partials"]) + noise
+        x *= 1 - _env(t, 0.002)
+    x = x.astype(np.float32)
+    return x / (np.abs(x).max() + 1e-9)
+
+
+def synth_params(role, rng):
+    u = rng.uniform
+    if role == "kick":
+        return {"f0": u(90, 260), "f1": u(38, 70), "tf": u(0.01, 0.06), "ta": u(0.08, 0.5), "click": u(0, 0.6)}
+    if role == "toms":
+        return {"f": u(70, 140), "step": u(2, 6), "ta": u(0.15, 0.6)}
+    if role == "snare":
+        return {"f": u(150, 300), "tt": u(0.03, 0.15), "tn": u(0.06, 0.3), "lo": u(800, 3000), "hi": u(6000, 14000), "mix": u(0.5, 3)}
+    if role == "hihat":
+        return {"tc": u(0.015, 0.07), "to": u(0.25, 0.9), "lo": u(4000, 9000), "partials": list(u(300, 900, 6) * 1.0)}
+    if role == "crash":
+        return {"tp": u(0.6, 2.0), "tn": u(0.5, 1.8), "lo": u(2000, 6000), "pmix": u(0.2, 1.5), "partials": list(u(400, 9000, 12))}
+    return {"tp": u(1.0, 3.0), "tn": u(0.05, 0.4), "lo": u(3000, 8000), "pmix": u(1.0, 3.0), "partials": list(u(500, 7000, 10))}
+
+
+def synth_bank(role, rng):
+    p = synth_params(role, rng)
+    bank = {}
+    for n in ROLES[role]:
+        x = synth_piece(role, n, rng, p)
+        layers = []
+        for lo, hi, bright in ((0.0, 0.45, 0.35), (0.45, 0.8, 0.7), (0.8, 1.0, 1.0)):
+            # Softer hits are darker: a gentler lowpass the harder the hit.
+            sos = sig.butter(1, min(0.95, 0.08 + bright * 0.8), output="sos")
+            y = sig.sosfilt(sos, x).astype(np.float32)
+            layers.append((lo, hi, np.stack([y, y], 1) * 0.5))
+        bank[n] = layers
+    return bank
+
+
+# --- random kits ----------------------------------------------------------------------------
+
+def transform(x, rng, semitones, eq, decay_s, gain):
+    """Re-pitch (by resampling), equalise, shorten and re-level one stereo one-shot."""
+    r = 2 ** (semitones / 12)
+    if abs(r - 1) > 1e-3:
+        idx = np.arange(0, len(x) - 1, r)
+        x = np.stack([np.interp(idx, np.arange(len(x)), x[:, c]) for c in range(2)], 1)
+    for f, g_db, q in eq:
+        b, a = peaking(f, g_db, q)
+        x = sig.lfilter(b, a, x, axis=0)
+    if decay_s:
+        x = x * np.exp(-np.arange(len(x)) / SR / decay_s)[:, None]
+    return trim(x * gain)
+
+
+def peaking(f, g_db, q):
+    """RBJ peaking-EQ biquad."""
+    A = 10 ** (g_db / 40)
+    w = 2 * np.pi * f / SR
+    al = np.sin(w) / (2 * q)
+    b = np.array([1 + al * A, -2 * np.cos(w), 1 - al * A])
+    a = np.array([1 + al / A, -2 * np.cos(w), 1 - al / A])
+    return b / a[0], a / a[0]
+
+
+def make_kit(rng, src_banks, allowed):
+    """A new kit {note: [(lo, hi, audio)]} and its recipe."""
+    kit, recipe = {}, {}
+    for role, notes in ROLES.items():
+        if rng.random() < 0.2:
+            bank, src = synth_bank(role, rng), "synth"
+        else:
+            src = str(rng.choice(allowed))
+            bank = src_banks[src]
+        semis = rng.uniform(-4, 4) if rng.random() < 0.8 else 0.0
+        eq = [(float(np.exp(rng.uniform(np.log(60), np.log(12000)))), rng.uniform(-10, 10), rng.uniform(0.5, 2.0))
+              for _ in range(rng.integers(0, 4))]
+        decay = rng.uniform(0.08, 0.6) * (4 if role in ("crash", "ride") else 1) if rng.random() < 0.3 else None
+        gain = 10 ** (rng.uniform(-6, 6) / 20)
+        side = rng.uniform(-0.4, 0.4)
+        pan = np.array([1 - max(0.0, side), 1 + min(0.0, side)], dtype=np.float32)
+        for n in notes:
+            m = n
+            while m not in bank and m in rc.FALLBACK:
+                m = rc.FALLBACK[m]
+            if m not in bank:
+                continue
+            kit[n] = [(lo, hi, transform(x * pan, rng, semis, eq, decay, gain)) for lo, hi, x in bank[m]]
+        recipe[role] = {"source": src, "semitones": round(float(semis), 2), "eq": len(eq),
+                        "decay_s": decay and round(float(decay), 3), "gain_db": round(float(20 * np.log10(gain)), 1)}
+    room = rng.random() < 0.5
+    recipe["room"] = {"tau_s": round(float(rng.uniform(0.08, 0.6)), 3), "wet_db": round(float(rng.uniform(-22, -8)), 1)} if room else None
+    recipe["drive"] = round(float(rng.uniform(1.5, 6)), 2) if rng.random() < 0.3 else None
+    return kit, recipe
+
+
+def render(kit, recipe, notes, length, rng):
+    n = int(length * SR) + SR * 3
+    out = np.zeros((n, 2), dtype=np.float32)
+    ohat = np.zeros((n, 2), dtype=np.float32)
+    for t, note, vel in notes:
+        layers = kit.get(note)
+        if not layers:
+            continue
+        vv = vel / 127.0
+        cand = [l for l in layers if l[0] <= vv <= l[1]] or [min(layers, key=lambda l: abs((l[0] + l[1]) / 2 - vv))]
+        x = cand[int(rng.integers(len(cand)))][2]
+        s = int(round(t * SR))
+        if s >= n:
+            continue
+        if note in (42, 44):  # a closed or pedal hit chokes the open hi-hat
+            e = min(n, s + 441)
+            ohat[s:e] *= np.linspace(1, 0, e - s, dtype=np.float32)[:, None]
+            ohat[e:] = 0
+        e = min(n, s + len(x))
+        (ohat if note == 46 else out)[s:e] += x[: e - s] * (vv ** 1.3)
+    y = out + ohat
+    if recipe["room"]:
+        tau = recipe["room"]["tau_s"]
+        ir_t = np.arange(int(tau * 5 * SR)) / SR
+        ir = rng.standard_normal((len(ir_t), 2)).astype(np.float32) * np.exp(-ir_t / tau)[:, None]
+        ir /= np.sqrt((ir ** 2).sum(0, keepdims=True))
+        wet = np.stack([sig.fftconvolve(y[:, c], ir[:, c])[:n] for c in range(2)], 1)
+        y = y + wet * 10 ** (recipe["room"]["wet_db"] / 20)
+    if recipe["drive"]:
+        d = recipe["drive"]
+        pk = np.abs(y).max() + 1e-9
+        y = np.tanh(d * y / pk) / np.tanh(d) * pk
+    return y.astype(np.float32)
+
+
+def noise_bursts(n, level, rng):
+    """Steady white or pink noise bursts, which are no drum: the network must stay quiet in them."""
+    out = np.zeros((n, 2), dtype=np.float32)
+    for _ in range(rng.integers(2, 9)):
+        d = int(rng.uniform(0.1, 2.0) * SR)
+        s = int(rng.integers(0, max(1, n - d)))
+        x = rng.standard_normal((d, 2)).astype(np.float32)
+        if rng.random() < 0.5:  # pink: Kellet's economy filter
+            x = sig.lfilter([0.049922035, -0.095993537, 0.050612699, -0.004408786],
+                            [1, -2.494956002, 2.017265875, -0.522189400], x, axis=0).astype(np.float32) * 8
+        a = max(1, int(rng.uniform(0.001, 0.03) * SR))
+        r = max(1, int(rng.uniform(0.005, 0.1) * SR))
+        env = np.ones(d, dtype=np.float32)
+        env[:a] = np.linspace(0, 1, a)
+        env[-r:] = np.minimum(env[-r:], np.linspace(1, 0, r))
+        out[s:s + d] += x * env[:, None] * level * 10 ** (rng.uniform(-24, 0) / 20)
+    return out
+
+
+def fill_pattern(rng):
+    """[(time_s, note, velocity)], about 25 s of what songs have little of: tom grooves, long
+    fills over every tom, crash and ride accents, cymbal chokes against kicks."""
+    bpm = rng.uniform(70, 180)
+    six = 60.0 / bpm / 4
+    bars = int(np.clip(25.0 / (16 * six), 4, 20))
+    toms = [n for n in ROLES["toms"] if rng.random() < 0.8] or [45]
+    toms.sort(reverse=True)  # high to low
+    notes = []
+    for bar in range(bars):
+        mode = rng.choice(["tomgroove", "fill", "ride", "crashes"], p=[0.3, 0.3, 0.2, 0.2])
+        for s in range(16):
+            pos = bar * 16 + s
+            if s in (0, 8) or rng.random() < 0.15:
+                notes.append((pos, 36, rng.integers(60, 128)))
+            if mode == "tomgroove":
+                if s % 2 == 0 or rng.random() < 0.4:
+                    notes.append((pos, int(rng.choice(toms)), rng.integers(50, 128)))
+                if s in (4, 12) and rng.random() < 0.5:
+                    notes.append((pos, 38, rng.integers(70, 128)))
+            elif mode == "fill":
+                k = min(len(toms) - 1, s * len(toms) // 16 + int(rng.integers(-1, 2)))
+                if rng.random() < 0.85:
+                    notes.append((pos, toms[max(0, k)], rng.integers(50, 128)))
+                if rng.random() < 0.15:
+                    notes.append((pos, 38, rng.integers(50, 128)))
+            elif mode == "ride":
+                if s % 2 == 0:
+                    notes.append((pos, int(rng.choice([51, 51, 51, 53, 59])), rng.integers(50, 120)))
+                if s in (4, 12):
+                    notes.append((pos, 38, rng.integers(70, 128)))
+                if s % 4 == 2 and rng.random() < 0.5:
+                    notes.append((pos, 44, rng.integers(40, 100)))
+            else:
+                if s % 4 == 0:
+                    notes.append((pos, int(rng.choice([49, 57, 55, 52], p=[0.55, 0.25, 0.1, 0.1])), rng.integers(80, 128)))
+                if s in (4, 12):
+                    notes.append((pos, 38, rng.integers(70, 128)))
+                if rng.random() < 0.2:
+                    notes.append((pos, int(rng.choice(toms)), rng.integers(60, 128)))
+        if rng.random() < 0.6:
+            notes.append((bar * 16 + 16, int(rng.choice([49, 57])), rng.integers(90, 128)))
+    out = []
+    for pos, note, vel in notes:
+        t = pos * six + rng.normal(0, 0.004)
+        out.append((max(0.0, float(t) + 0.2), int(note), int(vel)))
+    out.sort()
+    return out
+
+
+def song_excerpt(song, rng, seconds=30.0):
+    """(notes, accompaniment) of a random stretch of a dev song, times from 0.2 s."""
+    m = mido.MidiFile(os.path.join(rc.SONGS, song + ".mid"))
+    notes = rc.drum_notes(m)
+    if not notes:
+        return None
+    start = rng.uniform(0, max(0.0, notes[-1][0] - seconds))
+    sel = [(t - start + 0.2, n, v) for t, n, v in notes if start <= t < start + seconds]
+    return sel, start - 0.2
+
+
+def main():
+    out = sys.argv[1]
+    arg = lambda k, d: sys.argv[sys.argv.index(k) + 1] if k in sys.argv else d  # noqa: E731
+    count = int(arg("--kits", "100"))
+    first = int(arg("--first", "0"))
+    seed = int(arg("--seed", "11"))
+    exclude = arg("--exclude", None)
+    with_fills = "--fills" in sys.argv
+    split = json.load(open(os.path.join(HERE, "dev-split.json")))
+    allowed = [k for k in split["kits"] if k != exclude]
+    os.makedirs(out, exist_ok=True)
+    src_banks = banks(split["kits"], out)
+    accs = rp.accompaniments(split["songs"], out)
+    manifest_path = os.path.join(out, "kits.json")
+    manifest = json.load(open(manifest_path)) if os.path.exists(manifest_path) else {}
+    for i in range(first, first + count):
+        name = f"aug_{i:04d}"
+        d = os.path.join(out, name)
+        if os.path.exists(os.path.join(d, "song.tsv")):
+            continue
+        rng = np.random.default_rng(seed * 1000003 + i)
+        kit, recipe = make_kit(rng, src_banks, allowed)
+        recipe["excludes"] = exclude
+        os.makedirs(d, exist_ok=True)
+        si = int(rng.integers(len(split["songs"])))
+        ex = song_excerpt(split["songs"][si], rng)
+        clips = [("pat", rp.pattern(rng), None)]
+        if ex:
+            clips.append(("song", ex[0], (si, ex[1])))
+        if with_fills:
+            clips.append(("fill", fill_pattern(rng), None))
+        for clip, notes, acc_at in clips:
+            if not notes:
+                continue
+            length = notes[-1][0] + 1.0
+            drums = render(kit, recipe, notes, length, rng)[: int((length + 1.0) * SR)]
+            if clip == "pat" and rng.random() < 0.35:
+                drums += noise_bursts(len(drums), np.sqrt(np.mean(drums ** 2) + 1e-12), rng)
+            if acc_at is None:
+                acc = accs[int(rng.integers(len(accs)))]
+                a0 = int(rng.integers(0, max(1, len(acc) - len(drums))))
+            else:
+                acc = accs[acc_at[0]]
+                a0 = max(0, int(acc_at[1] * SR))
+            a = np.array(acc[a0:a0 + len(drums)], dtype=np.float32)
+            a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
+            rd = np.sqrt(np.mean(drums ** 2) + 1e-12)
+            ra = np.sqrt(np.mean(a ** 2) + 1e-12)
+            mix = drums + a * (rd / ra) * 10 ** (rng.uniform(-6, 8) / 20)
+            g = 0.89 / max(np.abs(mix).max(), np.abs(drums).max(), 1e-6) * 10 ** (rng.uniform(-12, 0) / 20)
+            sf.write(os.path.join(d, clip + ".drums.flac"), drums * g, SR, subtype="PCM_16")
+            sf.write(os.path.join(d, clip + ".mix.flac"), mix * g, SR, subtype="PCM_16")
+            with open(os.path.join(d, clip + ".tsv"), "w") as f:
+                for t, note, vel in notes:
+                    f.write(f"{t:.6f}\t{note}\t{vel}\t{rc.CLASS.get(note, 'other')}\n")
+        manifest[name] = recipe
+        print(name, json.dumps({k: v["source"] for k, v in recipe.items() if isinstance(v, dict) and "source" in v}), flush=True)
+        if i % 10 == 0:
+            json.dump(manifest, open(manifest_path, "w"), indent=0)
+    json.dump(manifest, open(manifest_path, "w"), indent=0)
+
+
+if __name__ == "__main__":
+    main()
