@@ -34,15 +34,16 @@ def features(tool, audio_path, cache_dir):
     return np.fromfile(out, dtype=np.float32).reshape(-1, BANDS)
 
 
-def onsets(tsv_path):
-    """[(time_s, class_index, velocity)] of the hits the detector should name."""
+def onsets(tsv_path, playable=None):
+    """[(time_s, class_index, velocity)] of the hits the detector should name; with
+    `playable` (a set of notes) only the hits the kit really sounded."""
     rows = []
     for line in open(tsv_path):
         p = line.split("\t")
         if len(p) < 3:
             continue
         note = int(float(p[1]))
-        if note in NOTE_CLASS:
+        if note in NOTE_CLASS and (playable is None or note in playable):
             rows.append((float(p[0]), NOTE_CLASS[note], int(float(p[2]))))
     return rows
 

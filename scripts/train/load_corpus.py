@@ -6,20 +6,26 @@ import os
 import numpy as np
 
 import dataset
+import kit_playable
 
 
 def load(corpus_dir, kits, tool, cache_dir, kinds=("drums", "mix")):
-    items = []  # dicts: kit, song, kind, x [T, BANDS], y [T, C], tsv
+    """Items of the corpus; a hit the kit has no sound for (ElectricEmpireKit has no toms
+    and no cymbals) is no label: the network cannot hear it."""
+    items = []  # dicts: kit, song, kind, x [T, BANDS], y [T, C], tsv, playable
+    recipes_path = os.path.join(corpus_dir, "kits.json")
+    recipes = json.load(open(recipes_path)) if os.path.exists(recipes_path) else {}
     for kit in kits:
+        playable = kit_playable.recipe_notes(recipes[kit]) if kit in recipes else kit_playable.kit_notes(kit)
         for tsv in sorted(glob.glob(os.path.join(corpus_dir, kit, "*.tsv"))):
             song = os.path.basename(tsv)[:-4]
-            hits = dataset.onsets(tsv)
+            hits = dataset.onsets(tsv, playable)
             for kind in kinds:
                 audio = os.path.join(corpus_dir, kit, f"{song}.{kind}.flac")
                 if not os.path.exists(audio):
                     continue
                 x = dataset.features(tool, audio, cache_dir)
-                items.append({"kit": kit, "song": song, "kind": kind, "x": x,
+                items.append({"kit": kit, "song": song, "kind": kind, "x": x, "playable": playable,
                               "y": dataset.labels(hits, len(x)), "tsv": tsv, "audio": audio})
     return items
 

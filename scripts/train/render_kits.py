@@ -13,6 +13,7 @@ with each kit's recipe (source kit per piece, and the one development kit it nev
 
 usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
+--no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -367,6 +368,7 @@ def main():
     seed = int(arg("--seed", "11"))
     exclude = arg("--exclude", None)
     with_fills = "--fills" in sys.argv
+    with_noise = "--no-noise" not in sys.argv
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
@@ -395,7 +397,7 @@ def main():
                 continue
             length = notes[-1][0] + 1.0
             drums = render(kit, recipe, notes, length, rng)[: int((length + 1.0) * SR)]
-            if clip == "pat" and rng.random() < 0.35:
+            if clip == "pat" and with_noise and rng.random() < 0.35:
                 drums += noise_bursts(len(drums), np.sqrt(np.mean(drums ** 2) + 1e-12), rng)
             if acc_at is None:
                 acc = accs[int(rng.integers(len(accs)))]

@@ -1,29 +1,62 @@
 #!/usr/bin/python3
-"""Export a trained network with thresholds and timing chosen on held-out kits.
+"""Export the final network with thresholds and timing chosen on kits it was not trained on.
 
-usage: ship.py FINAL.pt OUT.txt FOLD_REPORT.json...
-The final network is trained on every dev kit, so it has no held-out data of its own;
-its thresholds and onset offset are the means of those the leave-one-kit-out folds chose.
+usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] FOLD.pt:KIT...
+The final network is trained on every dev kit, so it has no held-out data of its own.
+Each leave-one-kit-out fold network is run on its left-out kit's songs; the activations of
+all folds are pooled, and one threshold per group (drums alone, full mix) is chosen to
+maximise F on the pool, as is the onset offset. Pooling weighs every hit alike, where
+averaging each fold's own choice let one odd kit pull a group's threshold far off.
 """
-import json
+import argparse
 import os
 import sys
 
 import numpy as np
-import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dataset  # noqa: E402
+import evaluate  # noqa: E402
 import export_model  # noqa: E402
+import load_corpus  # noqa: E402
 import model  # noqa: E402
+import train  # noqa: E402
 
 
 def main():
-    net = model.load(sys.argv[1])
-    reports = [json.load(open(p)) for p in sys.argv[3:]]
-    mean = lambda key: [float(v) for v in np.mean([r[key] for r in reports], axis=0)]
-    offset = float(np.mean([r["onset_offset_hops"] for r in reports]))
-    export_model.export(net, sys.argv[2], mean("thresholds_drums"), mean("thresholds_mix"), offset)
-    print("thresholds drums", mean("thresholds_drums"), "mix", mean("thresholds_mix"), "offset", offset)
+    ap = argparse.ArgumentParser()
+    ap.add_argument("final")
+    ap.add_argument("out")
+    ap.add_argument("folds", nargs="+", help="FOLD.pt:KIT")
+    ap.add_argument("--corpus", required=True)
+    ap.add_argument("--tool", required=True)
+    ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
+    a = ap.parse_args()
+    val, acts = [], []
+    for spec in a.folds:
+        path, kit = spec.rsplit(":", 1)
+        net = model.load(path)
+        items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
+        for it in items:
+            it["hits"] = dataset.onsets(it["tsv"], it["playable"])
+            val.append(it)
+            acts.append(train.activations(net, it["x"]))
+    # Timing first (drums alone, matched at a neutral threshold), then the thresholds.
+    offs = []
+    for it, p in zip(val, acts):
+        if it["kind"] == "drums":
+            offs += evaluate.counts(it["hits"], evaluate.pick(p, [0.5] * 5, 0.0))[1]
+    offset = float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+    thr = {}
+    for kind in ("drums", "mix"):
+        sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
+        thr[kind] = train.choose([s[0] for s in sel], [s[1] for s in sel], offset)
+        r = train.score([s[0] for s in sel], [s[1] for s in sel], thr[kind], offset, 0.05)
+        print(kind, "pooled folds:", {k: round(v, 3) for k, v in r["F"].items()}, "F3", round(r["F3"], 3),
+              "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
+    final = model.load(a.final)
+    export_model.export(final, a.out, thr["drums"], thr["mix"], offset)
+    print("offset", round(offset, 3), "hops; wrote", a.out)
 
 
 if __name__ == "__main__":
