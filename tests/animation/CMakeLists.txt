@@ -52,3 +52,9 @@ endforeach()
 add_executable(animation_plan_bench ${PROJECT_SOURCE_DIR}/bench/animation_plan_bench.cpp)
 target_link_libraries(animation_plan_bench PRIVATE vdrum::animation)
 vdrum_warnings(animation_plan_bench)
+
+# How the hands share fast passages (same-hand strokes under 80 ms) on given songs: a statistic,
+# not a test (run build/bin/animation_hand_stats [--kit FILE] /usr/share/games/openttd/baseset/openmsx/*.mid).
+add_executable(animation_hand_stats ${PROJECT_SOURCE_DIR}/bench/animation_hand_stats.cpp)
+target_link_libraries(animation_hand_stats PRIVATE vdrum::animation)
+vdrum_warnings(animation_hand_stats)

@@ -106,16 +106,95 @@ TEST_CASE("slow notes go to the preferred hand, fast runs between drums alternat
   CHECK(r.report().too_fast.empty());
 }
 
-// Known limitation (reported, not hidden): with both tips within 1 cm of one strike point, two
-// sticks alternating on the same drum would touch mid-stroke, so the planner keeps one hand on it
-// (down to the 60 ms repeat limit, then reports the roll as too fast).
-TEST_CASE("fast single-drum rolls alternate hands", "[!mayfail]") {
-  std::vector<NoteEvent> roll;
-  for (int i = 0; i < 32; ++i) roll.push_back(note(1.0 + i * 0.07, DrumEvent::Snare));
-  const Animation fast = Animation::plan(test::drummer(), roll);
-  int changes = 0;
-  for (size_t i = 1; i < fast.hits().size(); ++i) changes += fast.hits()[i].limb != fast.hits()[i - 1].limb;
-  CHECK(changes >= 28);
+namespace {
+
+// The minimum gap between the two sticks, and between the two arms, sampled at 1 kHz.
+float min_clearance(const Animation& a, double t0, double t1) {
+  Frame f;
+  float gap = 1.0f;
+  for (double t = t0; t <= t1; t += 0.001) {
+    a.sample(t, f);
+    const Clearance c = clearance(f.nodes, a.poses().skeleton.dims);
+    gap = std::min({gap, c.stick_stick_m, c.arm_arm_m});
+  }
+  return gap;
+}
+
+std::string hands(const Animation& a) {
+  std::string s;
+  for (const PlannedHit& h : a.hits()) s += h.limb == 0 ? 'L' : h.limb == 1 ? 'R' : '-';
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("fast single-drum rolls alternate hands, strictly") {
+  // 32nd notes at 120 BPM (62.5 ms, 16 a second: faster than one hand's single strokes) and a
+  // 40 ms buzz on the snare and the toms: R L R L ..., every stroke on its strike point, the
+  // sticks never touch (both hands rise along their roll UP poses, apart).
+  // (The floor tom roll starts after one floor tom note: from rest, the right hand comes back
+  // across from the crossed hi-hat while the left sets off from the snare, and the two moves,
+  // planned one after the other, can meet on the way; see the README's known limits.)
+  for (double ioi : {0.0625, 0.04})
+    for (DrumEvent e : {DrumEvent::Snare, DrumEvent::TomHigh, DrumEvent::TomMid, DrumEvent::TomFloor}) {
+      std::vector<NoteEvent> roll;
+      const bool lead_in = e == DrumEvent::TomFloor;
+      if (lead_in) roll.push_back(note(0.5, e));
+      for (int i = 0; i < 32; ++i) roll.push_back(note(1.0 + i * ioi, e, static_cast<uint8_t>(70 + (i * 29) % 58)));
+      const Animation a = Animation::plan(test::drummer(), roll);
+      INFO(drum_event_name(e) << " every " << ioi * 1000 << " ms: " << hands(a));
+      REQUIRE(a.hits().size() == roll.size());
+      for (size_t i = lead_in ? 2 : 1; i < a.hits().size(); ++i) {
+        INFO(i);
+        CHECK(a.hits()[i].limb != a.hits()[i - 1].limb);
+      }
+      for (const PlannedHit& h : a.hits()) CHECK(tip_distance(a, h) < 0.01f);
+      CHECK(a.report().too_fast.empty());
+      CHECK(a.report().collisions.empty());
+      CHECK(min_clearance(a, 0.0, a.duration_s()) > 0.0f);
+    }
+  // The same on the left-handed and the open-handed kits.
+  for (const char* kit : {"left_handed", "open_handed"}) {
+    std::vector<NoteEvent> roll;
+    for (int i = 0; i < 32; ++i) roll.push_back(note(1.0 + i * 0.0625, DrumEvent::Snare));
+    const Animation a = Animation::plan(test::drummer(kit), roll);
+    INFO(kit << ": " << hands(a));
+    for (size_t i = 1; i < a.hits().size(); ++i) CHECK(a.hits()[i].limb != a.hits()[i - 1].limb);
+    CHECK(min_clearance(a, 0.0, a.duration_s()) > 0.0f);
+  }
+}
+
+TEST_CASE("slow passages keep the preferred hand, a hi-hat groove stays natural") {
+  // Quarter notes at 120 BPM and 16th notes at 100 BPM (150 ms) on the snare: all left hand.
+  for (double ioi : {0.5, 0.15}) {
+    std::vector<NoteEvent> n;
+    for (int i = 0; i < 16; ++i) n.push_back(note(1.0 + i * ioi, DrumEvent::Snare));
+    const Animation a = Animation::plan(test::drummer(), n);
+    INFO(ioi << ": " << hands(a));
+    for (const PlannedHit& h : a.hits()) CHECK(h.limb == static_cast<int8_t>(Limb::LeftArm));
+  }
+  // Hi-hat eighths (and sixteenths at 100 BPM), snare on 2 and 4, kick on 1 and 3: the right
+  // hand plays every hi-hat note, the left every snare note.
+  for (int per_beat : {2, 4}) {
+    std::vector<NoteEvent> n;
+    const double beat = per_beat == 2 ? 0.5 : 0.6;
+    for (int b = 0; b < 32; ++b)
+      for (int s = 0; s < per_beat; ++s) {
+        const double t = 1.0 + b * beat + s * beat / per_beat;
+        n.push_back(note(t, DrumEvent::HiHatClosed, 80));
+        if (s == 0 && b % 2 == 1) n.push_back(note(t, DrumEvent::Snare, 110));
+        if (s == 0 && b % 2 == 0) n.push_back(note(t, DrumEvent::Bass, 110));
+      }
+    const Animation a = Animation::plan(test::drummer(), n);
+    INFO(per_beat << " per beat: " << hands(a));
+    int hh = 0, sn = 0;
+    for (const PlannedHit& h : a.hits()) {
+      if (h.event == DrumEvent::HiHatClosed) hh += h.limb == static_cast<int8_t>(Limb::RightArm);
+      if (h.event == DrumEvent::Snare) sn += h.limb == static_cast<int8_t>(Limb::LeftArm);
+    }
+    CHECK(hh == 32 * per_beat);
+    CHECK(sn == 16);
+  }
 }
 
 TEST_CASE("pairwise preference: hi-hat with snare is right hand hi-hat, left hand snare (crossed)") {

@@ -52,8 +52,9 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
         for (float ur : {0.0f, 0.5f, 1.0f}) {
           if (l == r && ul == 0.0f && ur == 0.0f) continue;  // one event never has both hands down at once
           JointAngles a = ps.base;
-          set_limb(a, Limb::LeftArm, mix(ps.down[0][l], ps.up[0][l], ul));
-          set_limb(a, Limb::RightArm, mix(ps.down[1][r], ps.up[1][r], ur));
+          // Both hands on one drum take turns: their strokes rise along the roll UP poses.
+          set_limb(a, Limb::LeftArm, mix(ps.down[0][l], l == r ? ps.up_roll[0][l] : ps.up[0][l], ul));
+          set_limb(a, Limb::RightArm, mix(ps.down[1][r], l == r ? ps.up_roll[1][r] : ps.up[1][r], ur));
           ps.skeleton.forward(a, world);
           const Clearance cl = clearance(world, ps.skeleton.dims);
           gap = std::min({gap, cl.arm_arm_m, cl.stick_stick_m});
@@ -77,12 +78,15 @@ HandPositionTable hand_position_table(const Kit& kit, const PoseSet& ps, const A
           for (float u : {0.2f, 0.4f, 0.6f, 0.8f})
             for (float uo : {0.5f, 1.0f}) {
               LimbPose p;
-              const LimbPose &pa = ps.up[arm][a], &pb = ps.up[arm][b];
+              // Joining or leaving the drum the other hand plays: both are in a roll there.
+              const LimbPose& pa = a == c ? ps.up_roll[arm][a] : ps.up[arm][a];
+              const LimbPose& pb = b == c ? ps.up_roll[arm][b] : ps.up[arm][b];
+              const LimbPose& po = a == c || b == c ? ps.up_roll[other][c] : ps.up[other][c];
               constexpr int dof_joint[kLimbDof] = {0, 0, 0, 1, 1, 2, 2};
               for (int i = 0; i < kLimbDof; ++i) p.q[i] = pa.q[i] + (pb.q[i] - pa.q[i]) * sc[dof_joint[i]](u);
               JointAngles ang = ps.base;
               set_limb(ang, static_cast<Limb>(arm), p);
-              set_limb(ang, static_cast<Limb>(other), mix(ps.down[other][c], ps.up[other][c], uo));
+              set_limb(ang, static_cast<Limb>(other), mix(ps.down[other][c], po, uo));
               ps.skeleton.forward(ang, world);
               const Clearance cl = clearance(world, ps.skeleton.dims);
               gap = std::min({gap, cl.arm_arm_m, cl.stick_stick_m});
@@ -225,8 +229,13 @@ std::vector<int8_t> assign_limbs(const Kit& kit, const PoseSet& ps, const HandPo
           const EventSpec& spec = kit.events[e];
           if (static_cast<int>(spec.preferred) != arm && !pair_left)
             cost += w.preference * spec.preference_weight * pref_scale;
-          if (g.count == 1 && last == arm && gap < w.alternation_gap_s)
-            cost += w.alternation * static_cast<float>(1.0 - gap / w.alternation_gap_s);
+          if (g.count == 1 && last == arm && gap < w.alternation_gap_s) {
+            const double u = 1.0 - gap / w.alternation_gap_s;
+            cost += w.alternation * static_cast<float>(u * u);
+          }
+          const double own_gap = g.t - c.t[arm];
+          if (own_gap < w.single_hand_min_gap_s)
+            cost += w.over_rate * static_cast<float>(w.single_hand_min_gap_s / std::max(own_gap, 1e-3) - 1.0);
         }
         if (pair_left && static_cast<int>(*pair_left) != op.ev[0]) cost += w.pair;
         if (penalty) cost += option_penalty[o];

@@ -27,9 +27,14 @@ struct Stroke {
   double t;
   DrumEvent event;
   float vel;  // stroke height factor
+  bool roll = false;  // the other hand plays the same piece close by: rise along the roll UP pose
 };
 
+// A stroke is part of a two-hand roll when the other arm strikes the same piece this close to it.
+constexpr double kRollWindow_s = 0.25;
+
 constexpr double kMinKeyGap_s = 1e-4;
+constexpr double kMinTravel_s = 0.1;
 
 void push(std::vector<KeyFrame>& k, double t, const LimbPose& p, KeyKind kind) {
   if (!k.empty() && t < k.back().time_s + kMinKeyGap_s) {
@@ -56,11 +61,25 @@ struct MotionBuilder {
     for (const Stroke& s : strokes) {
       const size_t e = static_cast<size_t>(s.event);
       const LimbPose& D = ps.down[li][e];
-      const LimbPose& U = ps.up[li][e];
+      const LimbPose& U = s.roll && li < 2 ? ps.up_roll[li][e] : ps.up[li][e];
       const float el = a.kit_.events[e].elasticity;
       const LimbPose before = toward_up(D, U, s.vel), after = toward_up(D, U, s.vel * el);
-      const double tb = s.t - tm.before_s;
-      if (prev && tb <= prev->t + tm.after_s) {
+      double tb = s.t - tm.before_s;
+      double after_at = prev ? prev->t + tm.after_s : t0;
+      // A move to another piece needs time between `after` and `before`: with less than
+      // kMinTravel_s there, both come closer to their contacts (quicker strokes) to make room.
+      const bool other_piece = prev && a.kit_.event(prev->event).piece != a.kit_.event(s.event).piece;
+      if (other_piece && tb > after_at && tb < after_at + kMinTravel_s) {
+        const double shrink = (s.t - prev->t - kMinTravel_s) / (tm.before_s + tm.after_s);
+        if (shrink > 0.3 && k.back().kind == KeyKind::After && std::abs(k.back().time_s - after_at) < 1e-9) {
+          const KeyFrame f = k.back();
+          k.pop_back();
+          after_at = prev->t + tm.after_s * shrink;
+          push(k, after_at, f.pose, KeyKind::After);
+          tb = s.t - tm.before_s * shrink;
+        }
+      }
+      if (prev && tb <= after_at) {
         // Overlap: the previous `after` and this `before` become one key frame between the contacts.
         const KeyFrame prev_after = k.back();
         if (prev_after.kind == KeyKind::After) k.pop_back();
@@ -76,7 +95,7 @@ struct MotionBuilder {
                                            : lerp(ps.up[li][static_cast<size_t>(prev->event)], U, 0.5f);
         push(k, prev->t + gap * frac, merged, KeyKind::After);
       } else {
-        const double free_from = prev ? prev->t + tm.after_s : t0;
+        const double free_from = after_at;
         const bool idle = !prev || s.t - prev->t > tm.idle_home_s;
         if (idle && prev) {
           const double home_at = free_from + tm.travel_max_s, leave_at = tb - tm.travel_max_s;
@@ -175,6 +194,19 @@ Drummer load_drummer(const std::string& kit_path, const std::string& poses_path)
 
 namespace {
 
+void mark_rolls(const Kit& kit, std::vector<Stroke>& left, std::vector<Stroke>& right) {
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Stroke>& mine = pass ? right : left;
+    const std::vector<Stroke>& other = pass ? left : right;
+    size_t j = 0;
+    for (Stroke& s : mine) {
+      while (j < other.size() && other[j].t < s.t - kRollWindow_s) ++j;
+      for (size_t k = j; k < other.size() && other[k].t <= s.t + kRollWindow_s; ++k)
+        if (kit.event(other[k].event).piece == kit.event(s.event).piece) s.roll = true;
+    }
+  }
+}
+
 // The two arms' capsules at time t, by a short forward chain (the torso does not move).
 struct ArmChecker {
   const Animation& a;
@@ -263,6 +295,7 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
       if (ev.event == DrumEvent::HiHatPedal) continue;
       strokes[static_cast<size_t>(limbs[i])].push_back({ev.time_s, ev.event, min_lift + (1.0f - min_lift) * ev.velocity});
     }
+    mark_rolls(kit, strokes[0], strokes[1]);
     a.duration_s_ = 0.0;
     for (int l = 0; l < kLimbCount; ++l) {
       const Limb limb = static_cast<Limb>(l);

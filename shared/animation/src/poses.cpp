@@ -30,10 +30,12 @@ StrokeShape parse_shape(const toml::table& t, StrokeShape s, const Ctx& c, const
   s.grip_lift_m = static_cast<float>(tomlu::number_or(t, "grip_lift_m", s.grip_lift_m, c, key));
   s.pitch_deg = static_cast<float>(tomlu::number_or(t, "pitch_deg", s.pitch_deg, c, key));
   s.inward_deg = static_cast<float>(tomlu::number_or(t, "inward_deg", s.inward_deg, c, key));
+  s.roll_spread_m = static_cast<float>(tomlu::number_or(t, "roll_spread_m", s.roll_spread_m, c, key));
   if (s.lift_m < 0.0f || s.lift_m > 0.6f) c.fail(key + ".lift_m", "must be 0 to 0.6 m");
   if (s.grip_lift_m < 0.0f || s.grip_lift_m > 0.3f) c.fail(key + ".grip_lift_m", "must be 0 to 0.3 m");
   if (s.pitch_deg < -30.0f || s.pitch_deg > 60.0f) c.fail(key + ".pitch_deg", "must be -30 to 60 degrees");
   if (s.inward_deg < -45.0f || s.inward_deg > 45.0f) c.fail(key + ".inward_deg", "must be -45 to 45 degrees");
+  if (s.roll_spread_m < 0.0f || s.roll_spread_m > 0.3f) c.fail(key + ".roll_spread_m", "must be 0 to 0.3 m");
   return s;
 }
 
@@ -128,7 +130,7 @@ PoseData parse_poses(std::string_view text, const std::string& source_name) {
       }
       for (auto&& [k2, n2] : t)
         if (!n2.is_table() && k2.str() != "lift_m" && k2.str() != "grip_lift_m" && k2.str() != "pitch_deg" &&
-            k2.str() != "inward_deg")
+            k2.str() != "inward_deg" && k2.str() != "roll_spread_m")
           c.fail(key + "." + std::string(k2.str()), "unknown key");
     }
   }
@@ -167,7 +169,7 @@ std::string what(Limb l, DrumEvent e) { return std::string(limb_name(l)) + " on 
 }  // namespace
 
 PoseSet solve_poses(const Kit& kit, const PoseData& data) {
-  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, 0.0f};
+  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, {}, 0.0f};
   const Skeleton& sk = ps.skeleton;
   ps.base[idx(Node::vl5)] = data.vl5;
   ps.base[idx(Node::skullbase)] = data.skullbase;
@@ -219,8 +221,12 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
                                {stick, {}, grip_goal + glm::vec3(0, shape.grip_lift_m, 0), 1.0f}};
       IkResult u = solve_ik(sk, base, limb, down, up, down, 0.05f, 200);
       u.pose.lift = 1.0f;
+      up[0].world -= side * shape.roll_spread_m;  // `side` points to the midline, the other hand
+      IkResult ur = solve_ik(sk, base, limb, u.pose, up, u.pose, 0.05f, 200);
+      ur.pose.lift = 1.0f;
       ps.down[li][ei] = down;
       ps.up[li][ei] = u.pose;
+      ps.up_roll[li][ei] = ur.pose;
       ps.valid[li][ei] = true;
     }
   }

@@ -5,7 +5,9 @@
 // State after each time stamp: the drum event each hand is over, and which hand played last.
 // Costs of a move: travel distance, squared speed, playing an event with its non-preferred hand
 // (weighted by the time since the previous hand event: the longer, the more the preference counts),
-// the same hand twice in a fast run (so rolls alternate), breaking the kit's pairwise preference,
+// the same hand twice in a fast run (growing as the time between notes shrinks), one hand
+// repeating faster than a human single-stroke rate (so fast rolls alternate, on one drum too:
+// there both hands rise along their roll UP poses, apart), breaking the kit's pairwise preference,
 // an arm crossing the kit does not allow, and hand positions where arms or sticks collide.
 // An arm idle for `idle_home_s` returns above its home drum.
 //
@@ -13,7 +15,7 @@
 //  - more than two hand events at one time stamp (within chord_window_s), or two on one piece: the
 //    event with the highest chord_priority (then velocity, then file order) is played, and with it
 //    the highest-ranked event on another piece; the others are reported in chord_dropped;
-//  - a hand that must move faster than kMaxHandSpeed or repeat within kMinRepeat: the cheapest
+//  - a hand that must move faster than max_hand_speed_m_s or repeat within min_repeat_s: the cheapest
 //    assignment is still played (the stroke happens, faster than human) and reported in too_fast.
 #include <cstdint>
 #include <vector>
@@ -31,7 +33,11 @@ struct AssignWeights {
   float preference = 1.0f;
   double preference_full_gap_s = 0.3;  // preferences count fully at this gap and beyond
   float alternation = 2.0f;
-  double alternation_gap_s = 0.18;     // a hand repeating faster than this pays (1 - gap / this)
+  double alternation_gap_s = 0.15;     // the same hand twice in a row pays (1 - gap / this)^2
+  // One hand plays at most about 11 single strokes a second: faster, it pays
+  // over_rate * (single_hand_min_gap_s / gap - 1), so fast rolls go hand to hand.
+  float over_rate = 8.0f;
+  double single_hand_min_gap_s = 0.09;
   float pair = 3.0f;
   float crossing = 20.0f;
   float collision = 1000.0f;

@@ -34,6 +34,9 @@ struct StrokeShape {
   float grip_lift_m = 0.05f;  // the hand rises this much at UP
   float pitch_deg = 14.0f;    // the stick's angle to the surface at contact
   float inward_deg = 12.0f;   // the stick turns this much towards the body's midline
+  // Two hands taking turns on one drum: at UP the tip also moves this far out, away from the
+  // other hand (the V of the sticks opens), so the sticks pass each other without touching.
+  float roll_spread_m = 0.15f;
 };
 
 struct StrokeTiming {
@@ -61,6 +64,8 @@ struct PoseSet {
   Skeleton skeleton;
   PoseData data;
   std::array<std::array<LimbPose, kDrumEventCount>, kLimbCount> down{}, up{};
+  // UP of a stroke in a two-hand roll (the other hand plays the same drum just before or after).
+  std::array<std::array<LimbPose, kDrumEventCount>, 2> up_roll{};
   std::array<std::array<bool, kDrumEventCount>, kLimbCount> valid{};
   std::array<LimbPose, kLimbCount> rest{};
   JointAngles base{};      // torso and head; limbs are set per frame
