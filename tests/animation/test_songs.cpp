@@ -152,3 +152,8 @@ TEST_CASE("no frame where sticks or arms pass through each other: left-handed ki
   if (!have_songs()) return;
   check_collisions(plan_all("left_handed"));
 }
+
+TEST_CASE("no frame where sticks or arms pass through each other: open-handed kit") {
+  if (!have_songs()) return;
+  check_collisions(plan_all("open_handed"));
+}

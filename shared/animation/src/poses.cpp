@@ -164,6 +164,12 @@ LimbPose mirror(const LimbPose& p) {
   return m;
 }
 
+LimbPose wrap_near(LimbPose p, const LimbPose& ref) {
+  constexpr float kTurn = 6.28318530718f;
+  for (int i = 0; i < kLimbDof; ++i) p.q[i] -= kTurn * std::round((p.q[i] - ref.q[i]) / kTurn);
+  return p;
+}
+
 std::string what(Limb l, DrumEvent e) { return std::string(limb_name(l)) + " on " + std::string(drum_event_name(e)); }
 
 }  // namespace
@@ -224,9 +230,11 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
       up[0].world -= side * shape.roll_spread_m;  // `side` points to the midline, the other hand
       IkResult ur = solve_ik(sk, base, limb, u.pose, up, u.pose, 0.05f, 200);
       ur.pose.lift = 1.0f;
-      ps.down[li][ei] = down;
-      ps.up[li][ei] = u.pose;
-      ps.up_roll[li][ei] = ur.pose;
+      // The same rotations, each angle within half a turn of neutral: moves between drums then
+      // take the short way round (a shoulder twisted -201 degrees would swing through the body).
+      ps.down[li][ei] = wrap_near(down, neutral[li]);
+      ps.up[li][ei] = wrap_near(u.pose, neutral[li]);
+      ps.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
       ps.valid[li][ei] = true;
     }
   }
