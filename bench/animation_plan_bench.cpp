@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     std::vector<double> t, cpu;
     double duration = 0.0;
     size_t hits = 0;
+    int repairs = 0;
     for (int rep = 0; rep < 15; ++rep) {
       const auto a = Clock::now();
       const double c0 = cpu_ms();
@@ -74,11 +75,12 @@ int main(int argc, char** argv) {
       t.push_back(ms(a, b));
       duration = plan.duration_s();
       hits = plan.hits().size();
+      repairs = plan.report().repairs;
     }
     std::sort(t.begin(), t.end());
     std::sort(cpu.begin(), cpu.end());
-    std::printf("%s: %zu notes, %zu events, %.0f s: plan median %.2f ms wall, %.2f ms CPU (max %.2f ms wall)\n", name.c_str(),
-                notes.size(), hits, duration, t[t.size() / 2], cpu[cpu.size() / 2], t.back());
+    std::printf("%s: %zu notes, %zu events, %.0f s: plan median %.2f ms wall, %.2f ms CPU (max %.2f ms wall), %d re-planning rounds\n",
+                name.c_str(), notes.size(), hits, duration, t[t.size() / 2], cpu[cpu.size() / 2], t.back(), repairs);
     anim::Frame f;
     const anim::Animation plan = anim::Animation::plan(drummer, notes);
     const auto s0 = Clock::now();

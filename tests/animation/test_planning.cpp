@@ -354,3 +354,45 @@ TEST_CASE("sampling allocates nothing") {
   CHECK(g_allocations.load() == before);
   CHECK(sum > 0.0);
 }
+
+TEST_CASE("the torso leans towards the side being played, smoothly, and every stroke still lands") {
+  const Drummer& d = test::drummer();
+  const float twist = d.poses.data.lean_twist;
+  REQUIRE(twist > 0.0f);
+  const float upright = d.poses.data.vl5.y;
+  // Ride eighths with the floor tom (the right side), then crash and hi-hat (the left), then
+  // the snare alone.
+  std::vector<NoteEvent> n;
+  for (int i = 0; i < 16; ++i) {
+    n.push_back(note(1.0 + i * 0.25, DrumEvent::Ride));
+    if (i % 4 == 2) n.push_back(note(1.0 + i * 0.25, DrumEvent::TomFloor));
+  }
+  for (int i = 0; i < 8; ++i) n.push_back(note(6.0 + i * 0.5, i % 2 ? DrumEvent::HiHatOpen : DrumEvent::Crash));
+  for (int i = 0; i < 8; ++i) n.push_back(note(12.0 + i * 0.5, DrumEvent::Snare));
+  std::stable_sort(n.begin(), n.end(), [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
+  const Animation a = Animation::plan(d, n);
+  for (const PlannedHit& h : a.hits()) {
+    INFO(h.time_s << " " << drum_event_name(h.event));
+    const float y = a.torso_angles(h.time_s).y;
+    if (h.time_s > 1.4 && h.time_s < 5.0) CHECK(y == Approx(upright - twist).margin(1e-5));  // towards -X
+    if (h.time_s > 6.4 && h.time_s < 10.0) CHECK(y == Approx(upright + twist).margin(1e-5));
+    if (h.time_s > 12.4) CHECK(y == Approx(upright).margin(1e-5));
+    CHECK(tip_distance(a, h) < 0.01f);
+  }
+  CHECK(a.report().collisions.empty());
+  // No jerks, here and on every song: the lean changes only in gaps of 150 ms or more.
+  auto fastest = [](const Animation& x) {
+    float worst = 0.0f;
+    for (double t = 0.0; t < x.duration_s(); t += 1.0 / 240.0)
+      worst = std::max(worst, glm::length(x.torso_angles(t + 1.0 / 240.0) - x.torso_angles(t)) * 240.0f);
+    return glm::degrees(worst);
+  };
+  CHECK(fastest(a) < 90.0f);
+  for (const std::string& path : test::openmsx_songs()) {
+    INFO(path);
+    CHECK(fastest(Animation::plan(d, read_smf(path).notes)) < 90.0f);
+  }
+  Frame f;
+  a.sample(3.0, f);
+  CHECK(f.angles[idx(Node::vl5)].y == Approx(a.torso_angles(3.0).y));
+}

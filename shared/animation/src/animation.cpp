@@ -48,8 +48,26 @@ glm::vec3 Animation::strike_point(Limb arm, DrumEvent e) const {
   return ev.hit_world + (arm == Limb::LeftArm ? 1.0f : -1.0f) * kit_.hit_spread_m * piece_x;
 }
 
+glm::vec3 Animation::torso_angles(double t) const {
+  float v = static_cast<float>(kUpright);
+  if (!torso_.empty()) {
+    if (t <= torso_.front().time_s) v = torso_.front().lean;
+    else if (t >= torso_.back().time_s) v = torso_.back().lean;
+    else {
+      const auto it = std::upper_bound(torso_.begin(), torso_.end(), t, [](double x, const TorsoKey& k) { return x < k.time_s; });
+      const TorsoKey &b = *it, &a = *(it - 1);
+      const float u = static_cast<float>((t - a.time_s) / (b.time_s - a.time_s));
+      v = a.lean + (b.lean - a.lean) * u * u * (3.0f - 2.0f * u);
+    }
+  }
+  const int i = std::clamp(static_cast<int>(v), 0, kLeanCount - 2);
+  const float f = v - static_cast<float>(i);
+  return poses_.lean_vl5[i] + (poses_.lean_vl5[i + 1] - poses_.lean_vl5[i]) * f;
+}
+
 std::vector<double> Animation::key_times() const {
   std::vector<double> t;
+  for (const TorsoKey& k : torso_) t.push_back(k.time_s);
   for (const auto& k : tracks_)
     for (const KeyFrame& f : k) t.push_back(f.time_s);
   std::sort(t.begin(), t.end());
@@ -60,6 +78,7 @@ std::vector<double> Animation::key_times() const {
 void Animation::sample(double t, Frame& f) const {
   f.time_s = t;
   f.angles = poses_.base;
+  f.angles[idx(Node::vl5)] = torso_angles(t);
   for (int l = 0; l < kLimbCount; ++l) {
     const LimbPose p = limb_pose(static_cast<Limb>(l), t);
     set_limb(f.angles, static_cast<Limb>(l), p);

@@ -28,6 +28,7 @@ struct Stroke {
   DrumEvent event;
   float vel;  // stroke height factor
   bool roll = false;  // the other hand plays the same piece close by: rise along the roll UP pose
+  int lean = kUpright;  // the torso's lean at contact (arm poses solved for it)
 };
 
 // A stroke is part of a two-hand roll when the other arm strikes the same piece this close to it.
@@ -53,6 +54,14 @@ struct MotionBuilder {
     const PoseSet& ps = a.poses_;
     const StrokeTiming& tm = ps.data.timing;
     const size_t li = static_cast<size_t>(limb);
+    auto down_of = [&](const Stroke& x) -> const LimbPose& {
+      const size_t e = static_cast<size_t>(x.event);
+      return li < 2 ? ps.lean[x.lean].down[li][e] : ps.down[li][e];
+    };
+    auto up_of = [&](const Stroke& x) -> const LimbPose& {
+      const size_t e = static_cast<size_t>(x.event);
+      return li < 2 ? ps.lean[x.lean].up[li][e] : ps.up[li][e];
+    };
     std::vector<KeyFrame> k;
     k.reserve(strokes.size() * 3 + 4);
     const double t0 = strokes.empty() ? 0.0 : std::min(0.0, strokes.front().t - tm.before_s - tm.travel_max_s - 0.1);
@@ -60,8 +69,8 @@ struct MotionBuilder {
     const Stroke* prev = nullptr;
     for (const Stroke& s : strokes) {
       const size_t e = static_cast<size_t>(s.event);
-      const LimbPose& D = ps.down[li][e];
-      const LimbPose& U = s.roll && li < 2 ? ps.up_roll[li][e] : ps.up[li][e];
+      const LimbPose& D = down_of(s);
+      const LimbPose& U = s.roll && li < 2 ? ps.lean[s.lean].up_roll[li][e] : up_of(s);
       const float el = a.kit_.events[e].elasticity;
       const LimbPose before = toward_up(D, U, s.vel), after = toward_up(D, U, s.vel * el);
       double tb = s.t - tm.before_s;
@@ -85,14 +94,14 @@ struct MotionBuilder {
         if (prev_after.kind == KeyKind::After) k.pop_back();
         const double gap = s.t - prev->t;
         const double frac = tm.after_s / (tm.after_s + tm.before_s);
-        const LimbPose& prevD = ps.down[li][static_cast<size_t>(prev->event)];
+        const LimbPose& prevD = down_of(*prev);
         const LimbPose contact_mid = lerp(prevD, D, 0.5f);
         const LimbPose avg = lerp(prev_after.pose, before, 0.5f);
         const float scale = static_cast<float>(std::clamp(gap / (tm.before_s + tm.after_s), 0.35, 1.0));
         const bool same_piece = a.kit_.event(prev->event).piece == a.kit_.event(s.event).piece;
         // Between two drums the stick travels high (the UP poses), clear of the other hand.
         const LimbPose merged = same_piece ? lerp(contact_mid, avg, scale)
-                                           : lerp(ps.up[li][static_cast<size_t>(prev->event)], U, 0.5f);
+                                           : lerp(up_of(*prev), U, 0.5f);
         push(k, prev->t + gap * frac, merged, KeyKind::After);
       } else {
         const double free_from = after_at;
@@ -108,7 +117,7 @@ struct MotionBuilder {
           const double arrive = std::min(free_from + tm.travel_max_s, tb);
           const size_t pe = static_cast<size_t>(prev->event);
           if (a.kit_.events[pe].piece != a.kit_.event(s.event).piece && arrive - free_from > 0.04)
-            push(k, 0.5 * (free_from + arrive), lerp(ps.up[li][pe], U, 0.5f), KeyKind::After);
+            push(k, 0.5 * (free_from + arrive), lerp(up_of(*prev), U, 0.5f), KeyKind::After);
           if (arrive < tb - 1e-3) push(k, arrive, before, KeyKind::Before);
         } else {
           const double leave_at = tb - tm.travel_max_s;
@@ -194,6 +203,119 @@ Drummer load_drummer(const std::string& kit_path, const std::string& poses_path)
 
 namespace {
 
+// The torso leans towards the side being played: per time stamp of hand strokes, the mean X of
+// the strike points played within kLeanWindow_s (nearer ones count more), with hysteresis.
+constexpr double kLeanWindow_s = 0.3, kLeanMove_s = 0.35;
+constexpr float kLeanEnter_m = 0.3f, kLeanLeave_m = 0.2f;
+constexpr double kLeanChangeGap_s = 0.15;
+constexpr double kUprightNear_s = 0.6;
+
+}  // namespace
+
+struct LeanPlanner {
+  // `upright_at`: times where the motion was found to touch; the torso stays upright near them.
+  static void run(Animation& a, const std::vector<AnimEvent>& events, const std::vector<int8_t>& limbs,
+                  std::array<std::vector<Stroke>, kLimbCount>& strokes, const std::vector<double>& upright_at) {
+    const PoseSet& ps = a.poses_;
+    a.torso_.clear();
+    if (ps.data.lean_twist == 0.0f && ps.data.lean_bend == 0.0f) return;
+    std::vector<size_t> hand;
+    for (size_t i = 0; i < events.size(); ++i)
+      if (limbs[i] == 0 || limbs[i] == 1) hand.push_back(i);
+    // Groups of hand strokes (a chord, a flam) and the lean each wants.
+    struct Group {
+      size_t first, end;
+      double t0, t1;
+      int want;
+      bool forced;  // upright: near a touch, or a leaning arm cannot reach
+      int lean;
+    };
+    std::vector<Group> groups;
+    int state = kUpright;
+    size_t lo = 0, hi = 0;
+    for (size_t g = 0; g < hand.size();) {
+      const double t = events[hand[g]].time_s;
+      size_t g_end = g + 1;
+      while (g_end < hand.size() && events[hand[g_end]].time_s - t < 0.02) ++g_end;
+      while (lo < hand.size() && events[hand[lo]].time_s < t - kLeanWindow_s) ++lo;
+      while (hi < hand.size() && events[hand[hi]].time_s <= t + kLeanWindow_s) ++hi;
+      double sx = 0.0, sw = 0.0;
+      for (size_t j = lo; j < hi; ++j) {
+        const double w = 1.0 - std::abs(events[hand[j]].time_s - t) / (kLeanWindow_s * 1.01);
+        sx += w * a.kit_.event(events[hand[j]].event).hit_world.x;
+        sw += w;
+      }
+      const float x = static_cast<float>(sx / sw);
+      if (x > kLeanEnter_m) state = 2;
+      else if (x < -kLeanEnter_m) state = 0;
+      else if ((state == 2 && x < kLeanLeave_m) || (state == 0 && x > -kLeanLeave_m)) state = kUpright;
+      bool forced = false;
+      for (double u : upright_at) forced |= std::abs(u - t) < kUprightNear_s;
+      for (size_t j = g; j < g_end; ++j)
+        forced |= !ps.lean[state].valid[static_cast<size_t>(limbs[hand[j]])][static_cast<size_t>(events[hand[j]].event)];
+      groups.push_back({g, g_end, t, events[hand[g_end - 1]].time_s, forced ? kUpright : state, forced, kUpright});
+      g = g_end;
+    }
+    // The torso changes its lean only in a gap of kLeanChangeGap_s between strokes; going upright
+    // where it must, it straightens from the last such gap before.
+    for (size_t g = 0; g < groups.size(); ++g) {
+      Group& G = groups[g];
+      if (g == 0 || G.want == groups[g - 1].lean || G.t0 - groups[g - 1].t1 >= kLeanChangeGap_s) {
+        G.lean = G.want;
+      } else if (G.forced) {
+        G.lean = kUpright;
+        for (size_t j = g; j-- > 0 && groups[j].lean != kUpright;) {
+          groups[j].lean = kUpright;
+          if (j == 0 || groups[j].t0 - groups[j - 1].t1 >= kLeanChangeGap_s) break;
+        }
+      } else {
+        G.lean = groups[g - 1].lean;
+      }
+    }
+    // Keys: exact at every contact; a change of lean takes at most kLeanMove_s; a long pause rests upright.
+    std::vector<int> lean(events.size(), kUpright);
+    for (const Group& G : groups) {
+      const float v = static_cast<float>(G.lean);
+      for (size_t j = G.first; j < G.end; ++j) lean[hand[j]] = G.lean;
+      if (!a.torso_.empty()) {
+        const Animation::TorsoKey last = a.torso_.back();
+        const double gap = G.t0 - last.time_s;
+        if (gap > ps.data.timing.idle_home_s) {
+          a.torso_.push_back({last.time_s + kLeanMove_s, static_cast<float>(kUpright)});
+          a.torso_.push_back({G.t0 - kLeanMove_s, static_cast<float>(kUpright)});
+        } else if (last.lean != v && gap > kLeanMove_s) {
+          a.torso_.push_back({G.t0 - kLeanMove_s, last.lean});
+        }
+      } else {
+        a.torso_.push_back({G.t0 - kLeanMove_s, static_cast<float>(kUpright)});
+      }
+      a.torso_.push_back({G.t0, v});
+      if (G.t1 > G.t0 + 1e-9) a.torso_.push_back({G.t1, v});  // a flam
+    }
+    if (!a.torso_.empty()) a.torso_.push_back({a.torso_.back().time_s + kLeanMove_s, static_cast<float>(kUpright)});
+    // Runs of one lean need only their ends.
+    std::vector<Animation::TorsoKey> keys;
+    for (size_t i = 0; i < a.torso_.size(); ++i) {
+      const bool inner = i > 0 && i + 1 < a.torso_.size() && a.torso_[i - 1].lean == a.torso_[i].lean &&
+                         a.torso_[i + 1].lean == a.torso_[i].lean;
+      if (!inner) keys.push_back(a.torso_[i]);
+    }
+    a.torso_ = std::move(keys);
+    for (int l = 0; l < 2; ++l) {
+      size_t j = 0;
+      for (size_t i = 0; i < events.size(); ++i)
+        if (limbs[i] == l && events[i].event != DrumEvent::HiHatPedal) strokes[static_cast<size_t>(l)][j++].lean = lean[i];
+    }
+  }
+};
+
+namespace {
+
+void choose_leans(Animation& a, const std::vector<AnimEvent>& events, const std::vector<int8_t>& limbs,
+                  std::array<std::vector<Stroke>, kLimbCount>& strokes, const std::vector<double>& upright_at) {
+  LeanPlanner::run(a, events, limbs, strokes, upright_at);
+}
+
 void mark_rolls(const Kit& kit, std::vector<Stroke>& left, std::vector<Stroke>& right) {
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Stroke>& mine = pass ? right : left;
@@ -210,15 +332,16 @@ void mark_rolls(const Kit& kit, std::vector<Stroke>& left, std::vector<Stroke>& 
 // The two arms' capsules at time t, by a short forward chain (the torso does not move).
 struct ArmChecker {
   const Animation& a;
-  glm::mat4 vl5;
+  glm::mat4 root;
   explicit ArmChecker(const Animation& anim) : a(anim) {
     std::array<glm::mat4, kNodeCount> w;
     a.poses().skeleton.forward(a.poses().base, w);
-    vl5 = w[idx(Node::vl5)];
+    root = w[idx(Node::humanoid_root)];
   }
   float gap(double t) const {
     const Skeleton& sk = a.poses().skeleton;
     std::array<glm::mat4, kNodeCount> w;
+    const glm::mat4 vl5 = root * glm::translate(glm::mat4(1.0f), sk.offset[idx(Node::vl5)]) * joint_rotation(a.torso_angles(t));
     for (int arm = 0; arm < 2; ++arm) {
       const LimbPose p = a.limb_pose(static_cast<Limb>(arm), t);
       const auto j = limb_joints(static_cast<Limb>(arm));
@@ -277,6 +400,8 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
   const bool pinned = arm_cost.size() == events.size() && !events.empty();
   if (pinned) penalty = arm_cost;
   std::vector<int8_t> previous;
+  std::vector<double> upright_at;  // where the motion touched: no torso lean there
+  size_t upright_seen = 0;         // ... of which the re-check windows include these
   std::vector<std::pair<double, double>> windows{{0.0, 1e12}};
   constexpr int kMaxRepairs = 5;
   constexpr float kPenalty = 40.0f;
@@ -295,6 +420,7 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
       if (ev.event == DrumEvent::HiHatPedal) continue;
       strokes[static_cast<size_t>(limbs[i])].push_back({ev.time_s, ev.event, min_lift + (1.0f - min_lift) * ev.velocity});
     }
+    choose_leans(a, events, limbs, strokes, upright_at);
     mark_rolls(kit, strokes[0], strokes[1]);
     a.duration_s_ = 0.0;
     for (int l = 0; l < kLimbCount; ++l) {
@@ -305,20 +431,25 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
     }
     // Check where the assignment changed (everywhere, the first time).
     if (round > 0) {
-      windows.clear();
+      std::vector<std::pair<double, double>> changed;
       for (size_t i = 0; i < limbs.size(); ++i)
-        if (limbs[i] != previous[i]) {
-          const double t0 = events[i].time_s - 3.0, t1 = events[i].time_s + 3.0;
-          if (!windows.empty() && t0 <= windows.back().second) windows.back().second = t1;  // events are in time order
-          else windows.push_back({t0, t1});
-        }
+        if (limbs[i] != previous[i]) changed.push_back({events[i].time_s - 3.0, events[i].time_s + 3.0});
+      for (size_t i = upright_seen; i < upright_at.size(); ++i) changed.push_back({upright_at[i] - 3.0, upright_at[i] + 3.0});
+      upright_seen = upright_at.size();
+      std::sort(changed.begin(), changed.end());
+      windows.clear();
+      for (const auto& w : changed) {
+        if (!windows.empty() && w.first <= windows.back().second) windows.back().second = std::max(windows.back().second, w.second);
+        else windows.push_back(w);
+      }
     }
     std::vector<std::pair<double, float>> hits;
     const ArmChecker chk(a);
     for (const auto& [t0, t1] : windows) find_collisions(chk, t0, std::min(t1, a.duration_s_), hits);
     // A changed arm may also move differently far from the change (long idle travels): before
     // accepting a re-planned song, sweep all of it.
-    if (hits.empty() && round > 0) find_collisions(chk, 0.0, a.duration_s_, hits);
+    // (Only the torso's leans near the touches changed: their effect is local, the windows hold it.)
+    if (hits.empty() && round > 0 && limbs != previous) find_collisions(chk, 0.0, a.duration_s_, hits);
     std::sort(hits.begin(), hits.end());
     hits.erase(std::unique(hits.begin(), hits.end(), [](auto& x, auto& y) { return y.first - x.first < 0.1; }), hits.end());
     report.repairs = round;
@@ -332,8 +463,13 @@ Animation Animation::plan(const Drummer& d, const std::vector<NoteEvent>& notes,
       a.report_ = report;
       break;
     }
-    // Steer the search: the strokes each arm comes from and goes to around a collision cost more.
+    // Where the torso leans, first try it upright there. Else steer the search: the strokes each
+    // arm comes from and goes to around a collision cost more.
     for (const auto& [t, g] : hits) {
+      if (std::abs(a.torso_angles(t).y - poses.lean_vl5[kUpright].y) > 1e-6f) {
+        upright_at.push_back(t);
+        continue;
+      }
       for (int arm = 0; arm < 2; ++arm) {
         int prev = -1, next = -1;
         for (size_t i = 0; i < events.size(); ++i) {

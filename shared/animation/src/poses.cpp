@@ -110,6 +110,16 @@ PoseData parse_poses(std::string_view text, const std::string& source_name) {
     if (tm.idle_home_s < 0.1 || tm.idle_home_s > 60.0) c.fail("stroke.idle_home_s", "must be 0.1 to 60 s");
   }
 
+  if (const toml::node* n = root.get("torso")) {
+    const toml::table& t = tomlu::table(n, c, "torso");
+    const double twist = tomlu::number_or(t, "lean_twist_deg", 0.0, c, "torso");
+    const double bend = tomlu::number_or(t, "lean_bend_deg", 0.0, c, "torso");
+    if (twist < 0.0 || twist > 15.0) c.fail("torso.lean_twist_deg", "must be 0 to 15 degrees");
+    if (bend < 0.0 || bend > 15.0) c.fail("torso.lean_bend_deg", "must be 0 to 15 degrees");
+    d.lean_twist = static_cast<float>(glm::radians(twist));
+    d.lean_bend = static_cast<float>(glm::radians(bend));
+  }
+
   StrokeShape def;
   const toml::table* strokes = root.get("strokes") ? root.get("strokes")->as_table() : nullptr;
   if (root.get("strokes") && !strokes) c.fail("strokes", "expected a table");
@@ -175,7 +185,7 @@ std::string what(Limb l, DrumEvent e) { return std::string(limb_name(l)) + " on 
 }  // namespace
 
 PoseSet solve_poses(const Kit& kit, const PoseData& data) {
-  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, {}, 0.0f};
+  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, {}, {}, {}, 0.0f};
   const Skeleton& sk = ps.skeleton;
   ps.base[idx(Node::vl5)] = data.vl5;
   ps.base[idx(Node::skullbase)] = data.skullbase;
@@ -184,8 +194,21 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
   JointAngles base = ps.base;
   for (int l = 0; l < kLimbCount; ++l) set_limb(base, static_cast<Limb>(l), neutral[l]);
   std::array<glm::mat4, kNodeCount> world;
+  for (int k = 0; k < kLeanCount; ++k) {
+    const float side = static_cast<float>(k - kUpright);  // +1: towards +X, the drummer's left
+    ps.lean_vl5[k] = data.vl5 + glm::vec3(0.0f, side * data.lean_twist, -side * data.lean_bend);
+  }
+  // Upright first: its failures are the kit's errors; a leaning torso that cannot reach a drum
+  // just does not lean for it.
+  for (int k : {kUpright, 0, 2}) {
+  const bool upright = k == kUpright;
+  if (!upright && data.lean_twist == 0.0f && data.lean_bend == 0.0f) {
+    ps.lean[k] = ps.lean[kUpright];
+    continue;
+  }
+  base[idx(Node::vl5)] = ps.lean_vl5[k];
   sk.forward(base, world);
-
+  PoseSet::ArmSet& set = ps.lean[k];
   for (int li = 0; li < 2; ++li) {
     const Limb limb = static_cast<Limb>(li);
     const Node shoulder = li == 0 ? Node::l_shoulder : Node::r_shoulder;
@@ -212,10 +235,12 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
       const glm::vec3 elbow_goal = s + sk.dims.upper_arm * glm::normalize(glm::normalize(glm::vec3(out, -1.0f, 0.2f)) + 0.6f * to_grip);
       const Node elbow = li == 0 ? Node::l_elbow : Node::r_elbow;
       std::vector<IkTarget> tg{{tip, {}, H, 1.0f}, {stick, {}, grip_goal, 0.5f}, {elbow, {}, elbow_goal, 0.3f}};
-      IkResult r = solve_ik(sk, base, limb, neutral[li], tg, neutral[li], 0.05f, 300);
+      // Leaning, start from the upright solution: the same branch, so leans blend smoothly.
+      IkResult r = solve_ik(sk, base, limb, upright ? neutral[li] : ps.down[li][ei], tg, neutral[li], 0.05f, 300);
       tg[1].weight = 0.05f;
       tg[2].weight = 0.03f;
       r = solve_ik(sk, base, limb, r.pose, tg, r.pose, 0.002f, 200);
+      if (r.error_m > 0.002f && !upright) continue;
       if (r.error_m > 0.002f)
         throw DataError(kit.source + ": " + what(limb, ev.playable ? static_cast<DrumEvent>(ei) : DrumEvent::Snare) +
                         ": the strike point is out of reach (misses by " + std::to_string(r.error_m * 100.0f) + " cm)");
@@ -232,12 +257,21 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
       ur.pose.lift = 1.0f;
       // The same rotations, each angle within half a turn of neutral: moves between drums then
       // take the short way round (a shoulder twisted -201 degrees would swing through the body).
-      ps.down[li][ei] = wrap_near(down, neutral[li]);
-      ps.up[li][ei] = wrap_near(u.pose, neutral[li]);
-      ps.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
-      ps.valid[li][ei] = true;
+      set.down[li][ei] = wrap_near(down, neutral[li]);
+      set.up[li][ei] = wrap_near(u.pose, neutral[li]);
+      set.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
+      set.valid[li][ei] = true;
+      if (upright) {
+        ps.down[li][ei] = set.down[li][ei];
+        ps.up[li][ei] = set.up[li][ei];
+        ps.up_roll[li][ei] = set.up_roll[li][ei];
+        ps.valid[li][ei] = true;
+      }
     }
   }
+  }
+  base[idx(Node::vl5)] = data.vl5;
+  sk.forward(base, world);
 
   for (DrumEvent e : {DrumEvent::Bass, DrumEvent::HiHatPedal}) {
     const EventSpec& ev = kit.event(e);

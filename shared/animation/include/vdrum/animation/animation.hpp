@@ -88,8 +88,16 @@ class Animation {
   std::vector<double> key_times() const;
   // The strike point a limb's tip reaches for an event (hit_world plus the per-hand spread).
   glm::vec3 strike_point(Limb arm, DrumEvent e) const;
+  // The torso (vl5) angles at time t: it leans towards the side being played, eased between
+  // leans, and is exactly at the lean the arm poses were solved for at every hand contact.
+  glm::vec3 torso_angles(double t) const;
 
  private:
+  struct TorsoKey {
+    double time_s;
+    float lean;  // 0 towards the right, kUpright, 2 towards the left
+  };
+  std::vector<TorsoKey> torso_;
   struct PieceHit {
     double time_s;
     float velocity;
@@ -103,6 +111,7 @@ class Animation {
   double duration_s_ = 0.0;
   glm::mat4 beater_rest_{1.0f};
   friend struct MotionBuilder;
+  friend struct LeanPlanner;
 };
 
 }  // namespace vdrum::anim

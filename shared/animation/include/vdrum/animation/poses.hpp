@@ -52,12 +52,18 @@ struct PoseData {
   LimbPose right_arm_neutral, right_leg_neutral;  // the left side mirrors these
   glm::vec3 vl5{0.0f}, skullbase{0.0f};           // radians
   StrokeTiming timing;
+  // The torso (vl5) turns and bends this much towards the side being played ([torso]), radians.
+  float lean_twist = 0.0f, lean_bend = 0.0f;
   std::array<std::array<StrokeShape, kLimbCount>, kDrumEventCount> shapes{};
   LimbScripts arm_scripts{}, leg_scripts{};
 };
 
 PoseData parse_poses(std::string_view toml_text, const std::string& source_name);
 PoseData load_poses(const std::string& path);
+
+// Torso leans: towards the right (-X), upright, towards the left (+X).
+inline constexpr int kLeanCount = 3;
+inline constexpr int kUpright = 1;
 
 // The solved pose set of a kit: DOWN (contact) and UP for every limb and every event it plays.
 struct PoseSet {
@@ -66,6 +72,14 @@ struct PoseSet {
   std::array<std::array<LimbPose, kDrumEventCount>, kLimbCount> down{}, up{};
   // UP of a stroke in a two-hand roll (the other hand plays the same drum just before or after).
   std::array<std::array<LimbPose, kDrumEventCount>, 2> up_roll{};
+  // The arms' DOWN, UP and roll UP solved with the torso leaning: [lean][arm][event] (the upright
+  // set equals down/up/up_roll); lean_valid false where a leaning torso cannot reach.
+  struct ArmSet {
+    std::array<std::array<LimbPose, kDrumEventCount>, 2> down{}, up{}, up_roll{};
+    std::array<std::array<bool, kDrumEventCount>, 2> valid{};
+  };
+  std::array<ArmSet, kLeanCount> lean{};
+  std::array<glm::vec3, kLeanCount> lean_vl5{};  // vl5 angles of each lean
   std::array<std::array<bool, kDrumEventCount>, kLimbCount> valid{};
   std::array<LimbPose, kLimbCount> rest{};
   JointAngles base{};      // torso and head; limbs are set per frame
