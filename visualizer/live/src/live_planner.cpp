@@ -69,6 +69,9 @@ LivePlanner::LivePlanner(const anim::Drummer& drummer, const LiveConfig& config)
   anim::StrokeTiming& tm = drummer_.poses.data.timing;
   windup_s_ = std::min(tm.before_s, config_.lookahead_s);
   tm.before_s = windup_s_;
+  // Each plan sees only a sliding window, so its torso lean could differ from the last plan's:
+  // live, the torso stays upright (the limbs' fade-in does not cover it).
+  drummer_.poses.data.lean_twist = drummer_.poses.data.lean_bend = 0.0f;
   // The fade ends well before the contact it leads to, so the stick reaches the strike point exactly.
   blend_s_ = config_.lookahead_s > 0.0 ? std::min(0.25 * windup_s_, 0.010) : 0.0;
   replan(0.0);
