@@ -201,74 +201,74 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
   // Upright first: its failures are the kit's errors; a leaning torso that cannot reach a drum
   // just does not lean for it.
   for (int k : {kUpright, 0, 2}) {
-  const bool upright = k == kUpright;
-  if (!upright && data.lean_twist == 0.0f && data.lean_bend == 0.0f) {
-    ps.lean[k] = ps.lean[kUpright];
-    continue;
-  }
-  base[idx(Node::vl5)] = ps.lean_vl5[k];
-  sk.forward(base, world);
-  PoseSet::ArmSet& set = ps.lean[k];
-  for (int li = 0; li < 2; ++li) {
-    const Limb limb = static_cast<Limb>(li);
-    const Node shoulder = li == 0 ? Node::l_shoulder : Node::r_shoulder;
-    const Node stick = li == 0 ? Node::l_stick : Node::r_stick;
-    const Node tip = li == 0 ? Node::l_stick_tip : Node::r_stick_tip;
-    const glm::vec3 s = glm::vec3(world[idx(shoulder)][3]);
-    for (int ei = 0; ei < kDrumEventCount; ++ei) {
-      const EventSpec& ev = kit.events[ei];
-      if (!ev.playable || !ev.limbs[li]) continue;
-      const StrokeShape& shape = data.shapes[ei][li];
-      const glm::vec3 piece_x = glm::vec3(kit.piece(ev.piece).frame * glm::vec4(1, 0, 0, 0));
-      const glm::vec3 H = ev.hit_world + (li == 0 ? 1.0f : -1.0f) * kit.hit_spread_m * piece_x, n = ev.normal_world;
-      glm::vec3 h = H - s;
-      h = glm::normalize(h - glm::dot(h, n) * n);
-      glm::vec3 side = glm::normalize(glm::cross(n, h));
-      if ((li == 1) != (side.x > 0.0f)) side = -side;  // towards the body's midline
-      const float in = rad(shape.inward_deg), p = rad(shape.pitch_deg);
-      const glm::vec3 dir = glm::normalize(std::cos(in) * h + std::sin(in) * side);
-      const glm::vec3 d = glm::normalize(std::cos(p) * dir - std::sin(p) * n);
-      const glm::vec3 grip_goal = H - d * sk.dims.stick_front;
-      // The elbow hangs below the shoulder, a little out and forward, rising as the hand does.
-      const float out = li == 0 ? 0.3f : -0.3f;
-      const glm::vec3 to_grip = glm::normalize(grip_goal - s);
-      const glm::vec3 elbow_goal = s + sk.dims.upper_arm * glm::normalize(glm::normalize(glm::vec3(out, -1.0f, 0.2f)) + 0.6f * to_grip);
-      const Node elbow = li == 0 ? Node::l_elbow : Node::r_elbow;
-      std::vector<IkTarget> tg{{tip, {}, H, 1.0f}, {stick, {}, grip_goal, 0.5f}, {elbow, {}, elbow_goal, 0.3f}};
-      // Leaning, start from the upright solution: the same branch, so leans blend smoothly.
-      IkResult r = solve_ik(sk, base, limb, upright ? neutral[li] : ps.down[li][ei], tg, neutral[li], 0.05f, 300);
-      tg[1].weight = 0.05f;
-      tg[2].weight = 0.03f;
-      r = solve_ik(sk, base, limb, r.pose, tg, r.pose, 0.002f, 200);
-      if (r.error_m > 0.002f && !upright) continue;
-      if (r.error_m > 0.002f)
-        throw DataError(kit.source + ": " + what(limb, ev.playable ? static_cast<DrumEvent>(ei) : DrumEvent::Snare) +
-                        ": the strike point is out of reach (misses by " + std::to_string(r.error_m * 100.0f) + " cm)");
-      ps.max_tip_error_m = std::max(ps.max_tip_error_m, r.error_m);
-      LimbPose down = r.pose;
-      down.lift = 0.0f;
-      // UP: the tip lifted off the surface and pulled back a little, the hand raised.
-      std::vector<IkTarget> up{{tip, {}, H + n * shape.lift_m - dir * 0.04f, 1.0f},
-                               {stick, {}, grip_goal + glm::vec3(0, shape.grip_lift_m, 0), 1.0f}};
-      IkResult u = solve_ik(sk, base, limb, down, up, down, 0.05f, 200);
-      u.pose.lift = 1.0f;
-      up[0].world -= side * shape.roll_spread_m;  // `side` points to the midline, the other hand
-      IkResult ur = solve_ik(sk, base, limb, u.pose, up, u.pose, 0.05f, 200);
-      ur.pose.lift = 1.0f;
-      // The same rotations, each angle within half a turn of neutral: moves between drums then
-      // take the short way round (a shoulder twisted -201 degrees would swing through the body).
-      set.down[li][ei] = wrap_near(down, neutral[li]);
-      set.up[li][ei] = wrap_near(u.pose, neutral[li]);
-      set.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
-      set.valid[li][ei] = true;
-      if (upright) {
-        ps.down[li][ei] = set.down[li][ei];
-        ps.up[li][ei] = set.up[li][ei];
-        ps.up_roll[li][ei] = set.up_roll[li][ei];
-        ps.valid[li][ei] = true;
+    const bool upright = k == kUpright;
+    if (!upright && data.lean_twist == 0.0f && data.lean_bend == 0.0f) {
+      ps.lean[k] = ps.lean[kUpright];
+      continue;
+    }
+    base[idx(Node::vl5)] = ps.lean_vl5[k];
+    sk.forward(base, world);
+    PoseSet::ArmSet& set = ps.lean[k];
+    for (int li = 0; li < 2; ++li) {
+      const Limb limb = static_cast<Limb>(li);
+      const Node shoulder = li == 0 ? Node::l_shoulder : Node::r_shoulder;
+      const Node stick = li == 0 ? Node::l_stick : Node::r_stick;
+      const Node tip = li == 0 ? Node::l_stick_tip : Node::r_stick_tip;
+      const glm::vec3 s = glm::vec3(world[idx(shoulder)][3]);
+      for (int ei = 0; ei < kDrumEventCount; ++ei) {
+        const EventSpec& ev = kit.events[ei];
+        if (!ev.playable || !ev.limbs[li]) continue;
+        const StrokeShape& shape = data.shapes[ei][li];
+        const glm::vec3 piece_x = glm::vec3(kit.piece(ev.piece).frame * glm::vec4(1, 0, 0, 0));
+        const glm::vec3 H = ev.hit_world + (li == 0 ? 1.0f : -1.0f) * kit.hit_spread_m * piece_x, n = ev.normal_world;
+        glm::vec3 h = H - s;
+        h = glm::normalize(h - glm::dot(h, n) * n);
+        glm::vec3 side = glm::normalize(glm::cross(n, h));
+        if ((li == 1) != (side.x > 0.0f)) side = -side;  // towards the body's midline
+        const float in = rad(shape.inward_deg), p = rad(shape.pitch_deg);
+        const glm::vec3 dir = glm::normalize(std::cos(in) * h + std::sin(in) * side);
+        const glm::vec3 d = glm::normalize(std::cos(p) * dir - std::sin(p) * n);
+        const glm::vec3 grip_goal = H - d * sk.dims.stick_front;
+        // The elbow hangs below the shoulder, a little out and forward, rising as the hand does.
+        const float out = li == 0 ? 0.3f : -0.3f;
+        const glm::vec3 to_grip = glm::normalize(grip_goal - s);
+        const glm::vec3 elbow_goal = s + sk.dims.upper_arm * glm::normalize(glm::normalize(glm::vec3(out, -1.0f, 0.2f)) + 0.6f * to_grip);
+        const Node elbow = li == 0 ? Node::l_elbow : Node::r_elbow;
+        std::vector<IkTarget> tg{{tip, {}, H, 1.0f}, {stick, {}, grip_goal, 0.5f}, {elbow, {}, elbow_goal, 0.3f}};
+        // Leaning, start from the upright solution: the same branch, so leans blend smoothly.
+        IkResult r = solve_ik(sk, base, limb, upright ? neutral[li] : ps.down[li][ei], tg, neutral[li], 0.05f, 300);
+        tg[1].weight = 0.05f;
+        tg[2].weight = 0.03f;
+        r = solve_ik(sk, base, limb, r.pose, tg, r.pose, 0.002f, 200);
+        if (r.error_m > 0.002f && !upright) continue;
+        if (r.error_m > 0.002f)
+          throw DataError(kit.source + ": " + what(limb, ev.playable ? static_cast<DrumEvent>(ei) : DrumEvent::Snare) +
+                          ": the strike point is out of reach (misses by " + std::to_string(r.error_m * 100.0f) + " cm)");
+        ps.max_tip_error_m = std::max(ps.max_tip_error_m, r.error_m);
+        LimbPose down = r.pose;
+        down.lift = 0.0f;
+        // UP: the tip lifted off the surface and pulled back a little, the hand raised.
+        std::vector<IkTarget> up{{tip, {}, H + n * shape.lift_m - dir * 0.04f, 1.0f},
+                                 {stick, {}, grip_goal + glm::vec3(0, shape.grip_lift_m, 0), 1.0f}};
+        IkResult u = solve_ik(sk, base, limb, down, up, down, 0.05f, 200);
+        u.pose.lift = 1.0f;
+        up[0].world -= side * shape.roll_spread_m;  // `side` points to the midline, the other hand
+        IkResult ur = solve_ik(sk, base, limb, u.pose, up, u.pose, 0.05f, 200);
+        ur.pose.lift = 1.0f;
+        // The same rotations, each angle within half a turn of neutral: moves between drums then
+        // take the short way round (a shoulder twisted -201 degrees would swing through the body).
+        set.down[li][ei] = wrap_near(down, neutral[li]);
+        set.up[li][ei] = wrap_near(u.pose, neutral[li]);
+        set.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
+        set.valid[li][ei] = true;
+        if (upright) {
+          ps.down[li][ei] = set.down[li][ei];
+          ps.up[li][ei] = set.up[li][ei];
+          ps.up_roll[li][ei] = set.up_roll[li][ei];
+          ps.valid[li][ei] = true;
+        }
       }
     }
-  }
   }
   base[idx(Node::vl5)] = data.vl5;
   sk.forward(base, world);
