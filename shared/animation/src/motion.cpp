@@ -206,7 +206,7 @@ namespace {
 // The torso leans towards the side being played: per time stamp of hand strokes, the mean X of
 // the strike points played within kLeanWindow_s (nearer ones count more), with hysteresis.
 constexpr double kLeanWindow_s = 0.3, kLeanMove_s = 0.35;
-constexpr float kLeanEnter_m = 0.3f, kLeanLeave_m = 0.2f;
+constexpr float kLeanEnter_m = 0.3f, kLeanLeave_m = 0.25f;
 constexpr double kLeanChangeGap_s = 0.15;
 constexpr double kUprightNear_s = 0.6;
 
