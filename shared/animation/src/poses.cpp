@@ -30,10 +30,12 @@ StrokeShape parse_shape(const toml::table& t, StrokeShape s, const Ctx& c, const
   s.grip_lift_m = static_cast<float>(tomlu::number_or(t, "grip_lift_m", s.grip_lift_m, c, key));
   s.pitch_deg = static_cast<float>(tomlu::number_or(t, "pitch_deg", s.pitch_deg, c, key));
   s.inward_deg = static_cast<float>(tomlu::number_or(t, "inward_deg", s.inward_deg, c, key));
+  s.roll_spread_m = static_cast<float>(tomlu::number_or(t, "roll_spread_m", s.roll_spread_m, c, key));
   if (s.lift_m < 0.0f || s.lift_m > 0.6f) c.fail(key + ".lift_m", "must be 0 to 0.6 m");
   if (s.grip_lift_m < 0.0f || s.grip_lift_m > 0.3f) c.fail(key + ".grip_lift_m", "must be 0 to 0.3 m");
   if (s.pitch_deg < -30.0f || s.pitch_deg > 60.0f) c.fail(key + ".pitch_deg", "must be -30 to 60 degrees");
   if (s.inward_deg < -45.0f || s.inward_deg > 45.0f) c.fail(key + ".inward_deg", "must be -45 to 45 degrees");
+  if (s.roll_spread_m < 0.0f || s.roll_spread_m > 0.3f) c.fail(key + ".roll_spread_m", "must be 0 to 0.3 m");
   return s;
 }
 
@@ -108,6 +110,16 @@ PoseData parse_poses(std::string_view text, const std::string& source_name) {
     if (tm.idle_home_s < 0.1 || tm.idle_home_s > 60.0) c.fail("stroke.idle_home_s", "must be 0.1 to 60 s");
   }
 
+  if (const toml::node* n = root.get("torso")) {
+    const toml::table& t = tomlu::table(n, c, "torso");
+    const double twist = tomlu::number_or(t, "lean_twist_deg", 0.0, c, "torso");
+    const double bend = tomlu::number_or(t, "lean_bend_deg", 0.0, c, "torso");
+    if (twist < 0.0 || twist > 15.0) c.fail("torso.lean_twist_deg", "must be 0 to 15 degrees");
+    if (bend < 0.0 || bend > 15.0) c.fail("torso.lean_bend_deg", "must be 0 to 15 degrees");
+    d.lean_twist = static_cast<float>(glm::radians(twist));
+    d.lean_bend = static_cast<float>(glm::radians(bend));
+  }
+
   StrokeShape def;
   const toml::table* strokes = root.get("strokes") ? root.get("strokes")->as_table() : nullptr;
   if (root.get("strokes") && !strokes) c.fail("strokes", "expected a table");
@@ -128,7 +140,7 @@ PoseData parse_poses(std::string_view text, const std::string& source_name) {
       }
       for (auto&& [k2, n2] : t)
         if (!n2.is_table() && k2.str() != "lift_m" && k2.str() != "grip_lift_m" && k2.str() != "pitch_deg" &&
-            k2.str() != "inward_deg")
+            k2.str() != "inward_deg" && k2.str() != "roll_spread_m")
           c.fail(key + "." + std::string(k2.str()), "unknown key");
     }
   }
@@ -162,12 +174,18 @@ LimbPose mirror(const LimbPose& p) {
   return m;
 }
 
+LimbPose wrap_near(LimbPose p, const LimbPose& ref) {
+  constexpr float kTurn = 6.28318530718f;
+  for (int i = 0; i < kLimbDof; ++i) p.q[i] -= kTurn * std::round((p.q[i] - ref.q[i]) / kTurn);
+  return p;
+}
+
 std::string what(Limb l, DrumEvent e) { return std::string(limb_name(l)) + " on " + std::string(drum_event_name(e)); }
 
 }  // namespace
 
 PoseSet solve_poses(const Kit& kit, const PoseData& data) {
-  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, 0.0f};
+  PoseSet ps{Skeleton({}, kit.seat), data, {}, {}, {}, {}, {}, {}, {}, {}, 0.0f};
   const Skeleton& sk = ps.skeleton;
   ps.base[idx(Node::vl5)] = data.vl5;
   ps.base[idx(Node::skullbase)] = data.skullbase;
@@ -176,54 +194,84 @@ PoseSet solve_poses(const Kit& kit, const PoseData& data) {
   JointAngles base = ps.base;
   for (int l = 0; l < kLimbCount; ++l) set_limb(base, static_cast<Limb>(l), neutral[l]);
   std::array<glm::mat4, kNodeCount> world;
-  sk.forward(base, world);
-
-  for (int li = 0; li < 2; ++li) {
-    const Limb limb = static_cast<Limb>(li);
-    const Node shoulder = li == 0 ? Node::l_shoulder : Node::r_shoulder;
-    const Node stick = li == 0 ? Node::l_stick : Node::r_stick;
-    const Node tip = li == 0 ? Node::l_stick_tip : Node::r_stick_tip;
-    const glm::vec3 s = glm::vec3(world[idx(shoulder)][3]);
-    for (int ei = 0; ei < kDrumEventCount; ++ei) {
-      const EventSpec& ev = kit.events[ei];
-      if (!ev.playable || !ev.limbs[li]) continue;
-      const StrokeShape& shape = data.shapes[ei][li];
-      const glm::vec3 piece_x = glm::vec3(kit.piece(ev.piece).frame * glm::vec4(1, 0, 0, 0));
-      const glm::vec3 H = ev.hit_world + (li == 0 ? 1.0f : -1.0f) * kit.hit_spread_m * piece_x, n = ev.normal_world;
-      glm::vec3 h = H - s;
-      h = glm::normalize(h - glm::dot(h, n) * n);
-      glm::vec3 side = glm::normalize(glm::cross(n, h));
-      if ((li == 1) != (side.x > 0.0f)) side = -side;  // towards the body's midline
-      const float in = rad(shape.inward_deg), p = rad(shape.pitch_deg);
-      const glm::vec3 dir = glm::normalize(std::cos(in) * h + std::sin(in) * side);
-      const glm::vec3 d = glm::normalize(std::cos(p) * dir - std::sin(p) * n);
-      const glm::vec3 grip_goal = H - d * sk.dims.stick_front;
-      // The elbow hangs below the shoulder, a little out and forward, rising as the hand does.
-      const float out = li == 0 ? 0.3f : -0.3f;
-      const glm::vec3 to_grip = glm::normalize(grip_goal - s);
-      const glm::vec3 elbow_goal = s + sk.dims.upper_arm * glm::normalize(glm::normalize(glm::vec3(out, -1.0f, 0.2f)) + 0.6f * to_grip);
-      const Node elbow = li == 0 ? Node::l_elbow : Node::r_elbow;
-      std::vector<IkTarget> tg{{tip, {}, H, 1.0f}, {stick, {}, grip_goal, 0.5f}, {elbow, {}, elbow_goal, 0.3f}};
-      IkResult r = solve_ik(sk, base, limb, neutral[li], tg, neutral[li], 0.05f, 300);
-      tg[1].weight = 0.05f;
-      tg[2].weight = 0.03f;
-      r = solve_ik(sk, base, limb, r.pose, tg, r.pose, 0.002f, 200);
-      if (r.error_m > 0.002f)
-        throw DataError(kit.source + ": " + what(limb, ev.playable ? static_cast<DrumEvent>(ei) : DrumEvent::Snare) +
-                        ": the strike point is out of reach (misses by " + std::to_string(r.error_m * 100.0f) + " cm)");
-      ps.max_tip_error_m = std::max(ps.max_tip_error_m, r.error_m);
-      LimbPose down = r.pose;
-      down.lift = 0.0f;
-      // UP: the tip lifted off the surface and pulled back a little, the hand raised.
-      std::vector<IkTarget> up{{tip, {}, H + n * shape.lift_m - dir * 0.04f, 1.0f},
-                               {stick, {}, grip_goal + glm::vec3(0, shape.grip_lift_m, 0), 1.0f}};
-      IkResult u = solve_ik(sk, base, limb, down, up, down, 0.05f, 200);
-      u.pose.lift = 1.0f;
-      ps.down[li][ei] = down;
-      ps.up[li][ei] = u.pose;
-      ps.valid[li][ei] = true;
+  for (int k = 0; k < kLeanCount; ++k) {
+    const float side = static_cast<float>(k - kUpright);  // +1: towards +X, the drummer's left
+    ps.lean_vl5[k] = data.vl5 + glm::vec3(0.0f, side * data.lean_twist, -side * data.lean_bend);
+  }
+  // Upright first: its failures are the kit's errors; a leaning torso that cannot reach a drum
+  // just does not lean for it.
+  for (int k : {kUpright, 0, 2}) {
+    const bool upright = k == kUpright;
+    if (!upright && data.lean_twist == 0.0f && data.lean_bend == 0.0f) {
+      ps.lean[k] = ps.lean[kUpright];
+      continue;
+    }
+    base[idx(Node::vl5)] = ps.lean_vl5[k];
+    sk.forward(base, world);
+    PoseSet::ArmSet& set = ps.lean[k];
+    for (int li = 0; li < 2; ++li) {
+      const Limb limb = static_cast<Limb>(li);
+      const Node shoulder = li == 0 ? Node::l_shoulder : Node::r_shoulder;
+      const Node stick = li == 0 ? Node::l_stick : Node::r_stick;
+      const Node tip = li == 0 ? Node::l_stick_tip : Node::r_stick_tip;
+      const glm::vec3 s = glm::vec3(world[idx(shoulder)][3]);
+      for (int ei = 0; ei < kDrumEventCount; ++ei) {
+        const EventSpec& ev = kit.events[ei];
+        if (!ev.playable || !ev.limbs[li]) continue;
+        const StrokeShape& shape = data.shapes[ei][li];
+        const glm::vec3 piece_x = glm::vec3(kit.piece(ev.piece).frame * glm::vec4(1, 0, 0, 0));
+        const glm::vec3 H = ev.hit_world + (li == 0 ? 1.0f : -1.0f) * kit.hit_spread_m * piece_x, n = ev.normal_world;
+        glm::vec3 h = H - s;
+        h = glm::normalize(h - glm::dot(h, n) * n);
+        glm::vec3 side = glm::normalize(glm::cross(n, h));
+        if ((li == 1) != (side.x > 0.0f)) side = -side;  // towards the body's midline
+        const float in = rad(shape.inward_deg), p = rad(shape.pitch_deg);
+        const glm::vec3 dir = glm::normalize(std::cos(in) * h + std::sin(in) * side);
+        const glm::vec3 d = glm::normalize(std::cos(p) * dir - std::sin(p) * n);
+        const glm::vec3 grip_goal = H - d * sk.dims.stick_front;
+        // The elbow hangs below the shoulder, a little out and forward, rising as the hand does.
+        const float out = li == 0 ? 0.3f : -0.3f;
+        const glm::vec3 to_grip = glm::normalize(grip_goal - s);
+        const glm::vec3 elbow_goal = s + sk.dims.upper_arm * glm::normalize(glm::normalize(glm::vec3(out, -1.0f, 0.2f)) + 0.6f * to_grip);
+        const Node elbow = li == 0 ? Node::l_elbow : Node::r_elbow;
+        std::vector<IkTarget> tg{{tip, {}, H, 1.0f}, {stick, {}, grip_goal, 0.5f}, {elbow, {}, elbow_goal, 0.3f}};
+        // Leaning, start from the upright solution: the same branch, so leans blend smoothly.
+        IkResult r = solve_ik(sk, base, limb, upright ? neutral[li] : ps.down[li][ei], tg, neutral[li], 0.05f, 300);
+        tg[1].weight = 0.05f;
+        tg[2].weight = 0.03f;
+        r = solve_ik(sk, base, limb, r.pose, tg, r.pose, 0.002f, 200);
+        if (r.error_m > 0.002f && !upright) continue;
+        if (r.error_m > 0.002f)
+          throw DataError(kit.source + ": " + what(limb, ev.playable ? static_cast<DrumEvent>(ei) : DrumEvent::Snare) +
+                          ": the strike point is out of reach (misses by " + std::to_string(r.error_m * 100.0f) + " cm)");
+        ps.max_tip_error_m = std::max(ps.max_tip_error_m, r.error_m);
+        LimbPose down = r.pose;
+        down.lift = 0.0f;
+        // UP: the tip lifted off the surface and pulled back a little, the hand raised.
+        std::vector<IkTarget> up{{tip, {}, H + n * shape.lift_m - dir * 0.04f, 1.0f},
+                                 {stick, {}, grip_goal + glm::vec3(0, shape.grip_lift_m, 0), 1.0f}};
+        IkResult u = solve_ik(sk, base, limb, down, up, down, 0.05f, 200);
+        u.pose.lift = 1.0f;
+        up[0].world -= side * shape.roll_spread_m;  // `side` points to the midline, the other hand
+        IkResult ur = solve_ik(sk, base, limb, u.pose, up, u.pose, 0.05f, 200);
+        ur.pose.lift = 1.0f;
+        // The same rotations, each angle within half a turn of neutral: moves between drums then
+        // take the short way round (a shoulder twisted -201 degrees would swing through the body).
+        set.down[li][ei] = wrap_near(down, neutral[li]);
+        set.up[li][ei] = wrap_near(u.pose, neutral[li]);
+        set.up_roll[li][ei] = wrap_near(ur.pose, neutral[li]);
+        set.valid[li][ei] = true;
+        if (upright) {
+          ps.down[li][ei] = set.down[li][ei];
+          ps.up[li][ei] = set.up[li][ei];
+          ps.up_roll[li][ei] = set.up_roll[li][ei];
+          ps.valid[li][ei] = true;
+        }
+      }
     }
   }
+  base[idx(Node::vl5)] = data.vl5;
+  sk.forward(base, world);
 
   for (DrumEvent e : {DrumEvent::Bass, DrumEvent::HiHatPedal}) {
     const EventSpec& ev = kit.event(e);
