@@ -96,7 +96,7 @@ void register_play(CLI::App& app) {
     const anim::Animation anim = plan_song(a->input, a->drummer, a->quiet);
     media::OutputChoice out = media::open_audio_output(a->audio, a->transport);
     if (!out.warning.empty()) std::fprintf(stderr, "vdrum-visualizer: warning: %s\n", out.warning.c_str());
-    render::WindowContext win(a->picture.width, a->picture.height, "vdrum: " + a->input, a->picture.samples);
+    render::WindowContext win(a->picture.width, a->picture.height, "vdrum: " + a->input, a->picture.samples == 0 ? 4 : a->picture.samples);  // a window has MSAA, not the post pass
     const render::DrummerScene scene(anim.kit(), anim.poses().skeleton);
     render::Renderer renderer(scene);
     const render::CameraDirector director = make_director(anim, a->picture.camera);

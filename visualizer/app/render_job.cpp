@@ -23,7 +23,7 @@ void PictureOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--size", size, "Picture size WIDTHxHEIGHT")->default_val(size);
   cmd.add_option("--camera", camera, "auto (cuts on the music's phrases), front, drummer, overhead or side")
       ->default_val(camera);
-  cmd.add_option("--samples", samples, "Anti-aliasing samples per pixel (MSAA)")->default_val(samples)->check(CLI::Range(0, 16));
+  cmd.add_option("--samples", samples, "Anti-aliasing: 0 = FXAA (fast), 1 = none, 2 to 16 = MSAA samples per pixel")->default_val(samples)->check(CLI::Range(0, 16));
 }
 
 void PictureOptions::resolve() {
@@ -111,6 +111,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   render::RenderOptions ro;
   ro.samples = job.picture.samples;
+  ro.fxaa = job.picture.samples == 0;
   render::Renderer renderer(scene, ro);
   renderer.set_offscreen_size(job.picture.width, job.picture.height);
   const render::CameraDirector director = make_director(a, job.picture.camera);

@@ -14,7 +14,7 @@ namespace vdrum::app {
 struct PictureOptions {
   std::string size = "1280x720";
   std::string camera = "auto";
-  int samples = 4;
+  int samples = 0;  // 0: FXAA, 1: none, 2+: MSAA
   int width = 1280, height = 720;  // from `size`
   void add_to(CLI::App& cmd);
   void resolve();  // parses size and camera; throws std::runtime_error (one line)

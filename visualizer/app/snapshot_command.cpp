@@ -37,6 +37,7 @@ void register_snapshot(CLI::App& app) {
     const render::DrummerScene scene(anim.kit(), anim.poses().skeleton);
     render::RenderOptions ro;
     ro.samples = a->picture.samples;
+    ro.fxaa = a->picture.samples == 0;
     render::Renderer renderer(scene, ro);
     renderer.set_offscreen_size(a->picture.width, a->picture.height);
     const render::CameraDirector director = make_director(anim, a->picture.camera);

@@ -91,6 +91,10 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   shadow_prog_ = link(shaders::kShadowVertex, shaders::kShadowFragment);
   id_prog_ = link(shaders::kShadowVertex, shaders::kIdFragment);
   backdrop_prog_ = link(shaders::kBackdropVertex, shaders::kBackdropFragment);
+  post_prog_ = link(shaders::kPostVertex, shaders::kPostFragment);
+  post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
+  post_height_ = glGetUniformLocation(post_prog_, "u_height");
+  post_fxaa_ = glGetUniformLocation(post_prog_, "u_fxaa");
   auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };
   u_ = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
         loc("u_eye"), loc("u_base_color"), loc("u_specular"), loc("u_shininess"), loc("u_metal"),
@@ -121,23 +125,29 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
   glBindVertexArray(0);
 
-  // Shadow map: depth texture with hardware comparison (bilinear PCF per tap).
-  glGenTextures(1, &shadow_tex_);
-  glBindTexture(GL_TEXTURE_2D, shadow_tex_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, opt_.shadow_size, opt_.shadow_size, 0, GL_DEPTH_COMPONENT,
-               GL_UNSIGNED_INT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glGenFramebuffers(1, &shadow_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw GlError("no OpenGL: shadow framebuffer incomplete");
+  // Shadow map: depth texture with hardware comparison (bilinear PCF per tap). The fixed parts'
+  // depth is kept in a second one and copied in each frame before the moving parts are drawn.
+  auto make_shadow = [&](unsigned& tex, unsigned& fbo) {
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, opt_.shadow_size, opt_.shadow_size, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw GlError("no OpenGL: shadow framebuffer incomplete");
+  };
+  make_shadow(shadow_tex_, shadow_fbo_);
+  make_shadow(fixed_shadow_tex_, fixed_shadow_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
   // Lights: the key high at the front left (the drummer's left, audience side), fill from the
@@ -155,66 +165,111 @@ Renderer::~Renderer() {
   release_targets();
   glDeleteFramebuffers(1, &shadow_fbo_);
   glDeleteTextures(1, &shadow_tex_);
+  glDeleteFramebuffers(1, &fixed_shadow_fbo_);
+  glDeleteTextures(1, &fixed_shadow_tex_);
   glDeleteBuffers(1, &vbo_);
   glDeleteBuffers(1, &ebo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
-  for (unsigned p : {scene_prog_, shadow_prog_, id_prog_, backdrop_prog_}) glDeleteProgram(p);
+  for (unsigned p : {scene_prog_, shadow_prog_, id_prog_, backdrop_prog_, post_prog_}) glDeleteProgram(p);
 }
 
 void Renderer::release_targets() {
-  glDeleteFramebuffers(1, &msaa_fbo_);
-  glDeleteFramebuffers(1, &resolve_fbo_);
-  glDeleteRenderbuffers(1, &msaa_color_);
-  glDeleteRenderbuffers(1, &msaa_depth_);
-  glDeleteRenderbuffers(1, &resolve_color_);
-  glDeleteRenderbuffers(1, &resolve_depth_);
-  msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_color_ = resolve_depth_ = 0;
+  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_}) glDeleteFramebuffers(1, fbo);
+  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_}) glDeleteRenderbuffers(1, rb);
+  glDeleteTextures(1, &scene_color_);
+  msaa_fbo_ = scene_fbo_ = out_fbo_ = msaa_color_ = msaa_depth_ = scene_color_ = scene_depth_ = out_color_ = 0;
 }
 
 void Renderer::set_offscreen_size(int w, int h) {
-  if (w == width_ && h == height_ && resolve_fbo_) return;
+  if (w == width_ && h == height_ && out_fbo_) return;
   release_targets();
   width_ = w;
   height_ = h;
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples_ = std::clamp(opt_.samples, 0, static_cast<int>(max_samples));
-  auto make_fbo = [&](unsigned& fbo, unsigned& color, unsigned& depth, int samples) {
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glGenRenderbuffers(1, &depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  auto renderbuffer = [&](unsigned& rb, int samples, GLenum format, GLenum attachment) {
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
+  };
+  auto check = [&] {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw GlError("no OpenGL: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
   };
-  if (samples_ > 1) make_fbo(msaa_fbo_, msaa_color_, msaa_depth_, samples_);
-  make_fbo(resolve_fbo_, resolve_color_, resolve_depth_, 0);
+  if (samples_ > 1) {
+    glGenFramebuffers(1, &msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    renderbuffer(msaa_color_, samples_, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+    renderbuffer(msaa_depth_, samples_, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+    check();
+  }
+  // The scene (or the MSAA resolve) as a texture the post pass reads; its depth serves the ID pass.
+  glGenFramebuffers(1, &scene_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+  glGenTextures(1, &scene_color_);
+  glBindTexture(GL_TEXTURE_2D, scene_color_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_color_, 0);
+  renderbuffer(scene_depth_, 0, GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT);
+  check();
+  glGenFramebuffers(1, &out_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
+  renderbuffer(out_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+  check();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  row_.resize(static_cast<size_t>(w) * 3);
 }
 
 void Renderer::shadow_pass(const std::vector<DrawItem>& items) {
-  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-  glViewport(0, 0, opt_.shadow_size, opt_.shadow_size);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  const int n = opt_.shadow_size;
+  glViewport(0, 0, n, n);
   glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.5f, 3.0f);
   glUseProgram(shadow_prog_);
   glUniformMatrix4fv(shadow_vp_, 1, GL_FALSE, glm::value_ptr(light_vp_));
-  for (const DrawItem& it : items) {
-    if (!it.casts_shadow || it.index_count == 0) continue;
-    glUniformMatrix4fv(shadow_model_, 1, GL_FALSE, glm::value_ptr(it.model));
-    draw_item(it);
+  auto draw = [&](bool fixed) {
+    for (const DrawItem& it : items) {
+      if (!it.casts_shadow || it.index_count == 0 || it.fixed != fixed) continue;
+      glUniformMatrix4fv(shadow_model_, 1, GL_FALSE, glm::value_ptr(it.model));
+      draw_item(it);
+    }
+  };
+  if (!fixed_shadow_ready_) {  // the stands, shells and throne never move: their depth once
+    glBindFramebuffer(GL_FRAMEBUFFER, fixed_shadow_fbo_);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    draw(true);
+    fixed_shadow_ready_ = true;
   }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fixed_shadow_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, shadow_fbo_);
+  glBlitFramebuffer(0, 0, n, n, 0, 0, n, n, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  draw(false);
   glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::post_pass() {
+  glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(post_prog_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, scene_color_);
+  glUniform1i(post_scene_, 0);
+  glUniform1i(post_height_, height_);
+  glUniform1i(post_fxaa_, fxaa() ? 1 : 0);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(vao_);
+  glEnable(GL_DEPTH_TEST);
 }
 
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
@@ -279,36 +334,29 @@ void Renderer::draw_to_window(const std::vector<DrawItem>& items, const Camera& 
 }
 
 void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& cam) {
-  if (!resolve_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
+  if (!out_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
   glBindVertexArray(vao_);
   shadow_pass(items);
-  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : scene_fbo_);
   scene_pass(items, cam, width_, height_);
   if (samples_ > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
+  post_pass();
 }
 
 void Renderer::read_rgb(uint8_t* dst) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  // The post pass has already turned the picture top row first.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, dst);
-  // OpenGL's rows go bottom up; pictures go top down.
-  const size_t stride = static_cast<size_t>(width_) * 3;
-  for (int y = 0; y < height_ / 2; ++y) {
-    uint8_t* a = dst + static_cast<size_t>(y) * stride;
-    uint8_t* b = dst + static_cast<size_t>(height_ - 1 - y) * stride;
-    std::memcpy(row_.data(), a, stride);
-    std::memcpy(a, b, stride);
-    std::memcpy(b, row_.data(), stride);
-  }
 }
 
 void Renderer::draw_ids(const std::vector<DrawItem>& items, const Camera& cam) {
-  if (!resolve_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  if (!out_fbo_) throw GlError("renderer: set_offscreen_size before drawing offscreen");
+  glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
   glViewport(0, 0, width_, height_);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -330,7 +378,7 @@ void Renderer::read_ids(std::vector<uint8_t>& ids, std::vector<float>& depth) {
   std::vector<uint8_t> rgba(n * 4);
   depth.resize(n);
   ids.resize(n);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, scene_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   std::vector<float> d(n);

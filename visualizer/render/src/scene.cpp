@@ -376,7 +376,8 @@ void DrummerScene::pose(const anim::Frame& f, std::vector<DrawItem>& out) const 
       case Attach::HiHatPedal: m = f.hihat_pedal; break;
       case Attach::Beater: m = f.kick_beater; break;
     }
-    out[i] = {p.first_index, p.index_count, m, p.material, static_cast<uint8_t>(p.id), p.casts_shadow};
+    out[i] = {p.first_index, p.index_count, m, p.material, static_cast<uint8_t>(p.id), p.casts_shadow,
+              p.attach == Attach::World};
   }
 }
 

@@ -97,7 +97,8 @@ void main() {
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(sqrt(color), 1.0);
+  color = sqrt(color);
+  frag_color = vec4(color, dot(color, vec3(0.299, 0.587, 0.114)));  // luma in alpha, for FXAA
 }
 )";
 
@@ -141,7 +142,47 @@ void main() {
   c *= mix(0.55, 1.0, vig);
   c *= 0.75;
   c = clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(sqrt(c), 1.0);
+  c = sqrt(c);
+  frag_color = vec4(c, dot(c, vec3(0.299, 0.587, 0.114)));
+}
+)";
+
+const char* const kPostVertex = R"(#version 330 core
+void main() {
+  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+// The last pass: anti-aliasing (FXAA, after Lottes' FXAA 3.11 "console" variant: luma from the
+// scene pass's alpha, an early exit on flat areas, two or four taps along the edge) and the flip
+// to top-row-first, so the picture can be read back and piped out as is. u_fxaa = 0: only the flip
+// (after an MSAA resolve).
+const char* const kPostFragment = R"(#version 330 core
+uniform sampler2D u_scene;
+uniform int u_height;
+uniform int u_fxaa;
+out vec4 frag_color;
+void main() {
+  ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
+  vec4 m = texelFetch(u_scene, ip, 0);
+  if (u_fxaa == 0) { frag_color = vec4(m.rgb, 1.0); return; }
+  float nw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, -1)).a;
+  float ne = texelFetchOffset(u_scene, ip, 0, ivec2(1, -1)).a;
+  float sw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, 1)).a;
+  float se = texelFetchOffset(u_scene, ip, 0, ivec2(1, 1)).a;
+  float lo = min(m.a, min(min(nw, ne), min(sw, se)));
+  float hi = max(m.a, max(max(nw, ne), max(sw, se)));
+  if (hi - lo < max(0.04, hi * 0.125)) { frag_color = vec4(m.rgb, 1.0); return; }
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  vec2 uv = (vec2(ip) + 0.5) * texel;
+  vec2 dir = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
+  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
+  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcp_min, vec2(-8.0), vec2(8.0)) * texel;
+  vec4 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)) + texture(u_scene, uv + dir * (1.0 / 6.0)));
+  vec4 b = 0.5 * a + 0.25 * (texture(u_scene, uv - dir * 0.5) + texture(u_scene, uv + dir * 0.5));
+  frag_color = vec4((b.a < lo || b.a > hi) ? a.rgb : b.rgb, 1.0);
 }
 )";
 

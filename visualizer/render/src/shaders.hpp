@@ -8,4 +8,6 @@ extern const char* const kShadowFragment;
 extern const char* const kIdFragment;
 extern const char* const kBackdropVertex;
 extern const char* const kBackdropFragment;
+extern const char* const kPostVertex;
+extern const char* const kPostFragment;
 }  // namespace vdrum::render::shaders

@@ -1,7 +1,9 @@
 #pragma once
-// Draws a posed DrummerScene: a shadow pass from the key light, then the lit scene over a
-// backdrop, into a window or an offscreen multisampled framebuffer whose pixels can be read
-// back; an ID pass (object ids and depth, no anti-aliasing) lets tests check what is where.
+// Draws a posed DrummerScene: a shadow pass from the key light (the fixed parts' shadow drawn
+// once and kept, only the moving parts drawn per frame), then the lit scene over a backdrop,
+// into a window or offscreen; offscreen, a last pass anti-aliases (FXAA, or resolves MSAA) and
+// turns the picture top row first, ready to read back; an ID pass (object ids and depth, no
+// anti-aliasing) lets tests check what is where.
 // Needs a current OpenGL 3.3 core context (OffscreenContext or WindowContext).
 #include <cstdint>
 #include <vector>
@@ -12,7 +14,8 @@
 namespace vdrum::render {
 
 struct RenderOptions {
-  int samples = 4;         // MSAA samples of the offscreen target (clamped to what the driver offers)
+  int samples = 0;         // MSAA samples of the offscreen target (clamped to what the driver offers); 0 or 1: none
+  bool fxaa = true;        // FXAA post-process when there is no MSAA (a fraction of MSAA's cost on llvmpipe)
   int shadow_size = 1024;  // shadow map texels per side
 };
 
@@ -38,9 +41,11 @@ class Renderer {
   void read_ids(std::vector<uint8_t>& ids, std::vector<float>& depth);
 
   int samples() const { return samples_; }
+  bool fxaa() const { return samples_ <= 1 && opt_.fxaa; }
 
  private:
   void shadow_pass(const std::vector<DrawItem>& items);
+  void post_pass();
   void scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h);
   void release_targets();
 
@@ -48,18 +53,22 @@ class Renderer {
   RenderOptions opt_;
   unsigned vao_ = 0, vbo_ = 0, ebo_ = 0, empty_vao_ = 0;
   unsigned scene_prog_ = 0, shadow_prog_ = 0, id_prog_ = 0, backdrop_prog_ = 0;
+  unsigned post_prog_ = 0;
   unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
+  unsigned fixed_shadow_fbo_ = 0, fixed_shadow_tex_ = 0;  // the fixed parts' shadow, drawn once
+  bool fixed_shadow_ready_ = false;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_color_ = 0, resolve_depth_ = 0;
+  unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0;  // single-sample scene (texture: post input)
+  unsigned out_fbo_ = 0, out_color_ = 0;                        // the finished picture, top row first
   int width_ = 0, height_ = 0, samples_ = 0;
   glm::mat4 light_vp_{1.0f};
   glm::vec3 key_dir_{0.0f}, fill_dir_{0.0f}, rim_dir_{0.0f};
-  std::vector<uint8_t> row_;
   struct SceneUniforms {
     int model, normal_matrix, view_projection, light_view_projection, eye, base_color, specular, shininess,
         metal, key_dir, fill_dir, rim_dir, pool_centre, fog_color, shadow_map, shadow_texel;
   } u_{};
   int shadow_model_ = -1, shadow_vp_ = -1, id_model_ = -1, id_vp_ = -1, id_value_ = -1, backdrop_fog_ = -1;
+  int post_scene_ = -1, post_height_ = -1, post_fxaa_ = -1;
 };
 
 }  // namespace vdrum::render

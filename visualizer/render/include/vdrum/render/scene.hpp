@@ -44,6 +44,7 @@ struct DrawItem {
   Material material;
   uint8_t id;
   bool casts_shadow;
+  bool fixed;  // fixed in the world (model never changes): its shadow is drawn once and kept
 };
 
 class DrummerScene {
