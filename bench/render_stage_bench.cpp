@@ -6,6 +6,7 @@
 // Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary)
 #include <time.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -33,10 +34,16 @@ double now_s(clockid_t c) {
 struct Cost {
   double cpu_ms = 0, wall_ms = 0;
 };
+// The best of three rounds: other load on a shared machine only ever adds time.
 Cost measure(int frames, const std::function<void(int)>& work) {
-  const double c0 = now_s(CLOCK_PROCESS_CPUTIME_ID), w0 = now_s(CLOCK_MONOTONIC);
-  for (int i = 0; i < frames; ++i) work(i);
-  return {1e3 * (now_s(CLOCK_PROCESS_CPUTIME_ID) - c0) / frames, 1e3 * (now_s(CLOCK_MONOTONIC) - w0) / frames};
+  Cost best{1e30, 1e30};
+  for (int round = 0; round < 3; ++round) {
+    const double c0 = now_s(CLOCK_PROCESS_CPUTIME_ID), w0 = now_s(CLOCK_MONOTONIC);
+    for (int i = 0; i < frames; ++i) work(i);
+    best.cpu_ms = std::min(best.cpu_ms, 1e3 * (now_s(CLOCK_PROCESS_CPUTIME_ID) - c0) / frames);
+    best.wall_ms = std::min(best.wall_ms, 1e3 * (now_s(CLOCK_MONOTONIC) - w0) / frames);
+  }
+  return best;
 }
 }  // namespace
 

@@ -94,7 +94,6 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   post_prog_ = link(shaders::kPostVertex, shaders::kPostFragment);
   post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
   post_height_ = glGetUniformLocation(post_prog_, "u_height");
-  post_fxaa_ = glGetUniformLocation(post_prog_, "u_fxaa");
   auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };
   u_ = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
         loc("u_eye"), loc("u_base_color"), loc("u_specular"), loc("u_shininess"), loc("u_metal"),
@@ -265,7 +264,6 @@ void Renderer::post_pass() {
   glBindTexture(GL_TEXTURE_2D, scene_color_);
   glUniform1i(post_scene_, 0);
   glUniform1i(post_height_, height_);
-  glUniform1i(post_fxaa_, fxaa() ? 1 : 0);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(vao_);
@@ -344,14 +342,24 @@ void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  post_pass();
+  if (fxaa()) post_pass();
 }
 
 void Renderer::read_rgb(uint8_t* dst) {
-  // The post pass has already turned the picture top row first.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fxaa() ? out_fbo_ : scene_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, dst);
+  if (fxaa()) return;  // the post pass has already turned it top row first
+  // OpenGL's rows go bottom up; pictures go top down. (A full-screen pass would cost llvmpipe more.)
+  const size_t stride = static_cast<size_t>(width_) * 3;
+  row_.resize(stride);
+  for (int y = 0; y < height_ / 2; ++y) {
+    uint8_t* a = dst + static_cast<size_t>(y) * stride;
+    uint8_t* b = dst + static_cast<size_t>(height_ - 1 - y) * stride;
+    std::memcpy(row_.data(), a, stride);
+    std::memcpy(a, b, stride);
+    std::memcpy(b, row_.data(), stride);
+  }
 }
 
 void Renderer::draw_ids(const std::vector<DrawItem>& items, const Camera& cam) {

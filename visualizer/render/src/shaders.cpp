@@ -67,10 +67,10 @@ float shadow_factor(float ndl) {
   vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
   float z = p.z - (0.0008 + 0.0015 * (1.0 - ndl));
-  // Four bilinear-filtered comparisons in a rotated square: a soft 4x4-texel penumbra for 4 taps.
-  vec2 o1 = vec2(0.6, 1.6) * u_shadow_texel, o2 = vec2(1.6, -0.6) * u_shadow_texel;
-  return 0.25 * (texture(u_shadow_map, vec3(p.xy + o1, z)) + texture(u_shadow_map, vec3(p.xy - o1, z)) +
-                 texture(u_shadow_map, vec3(p.xy + o2, z)) + texture(u_shadow_map, vec3(p.xy - o2, z)));
+  // Two bilinear-filtered comparisons a diagonal apart: a soft penumbra of about 3 texels for two
+  // fetches (texture fetches are what llvmpipe pays most for).
+  vec2 o = vec2(0.75, -0.75) * u_shadow_texel;
+  return 0.5 * (texture(u_shadow_map, vec3(p.xy + o, z)) + texture(u_shadow_map, vec3(p.xy - o, z)));
 }
 
 void main() {
@@ -154,35 +154,35 @@ void main() {
 }
 )";
 
-// The last pass: anti-aliasing (FXAA, after Lottes' FXAA 3.11 "console" variant: luma from the
-// scene pass's alpha, an early exit on flat areas, two or four taps along the edge) and the flip
-// to top-row-first, so the picture can be read back and piped out as is. u_fxaa = 0: only the flip
-// (after an MSAA resolve).
+// FXAA (after Lottes' FXAA 3.11 "console" variant, the cheap half): luma from the scene pass's
+// alpha at the four diagonal neighbours, an edge direction from them, and two bilinear taps along
+// the edge. llvmpipe runs every branch of a shader (early exits save nothing), and a texture fetch
+// is its dearest operation: so four point fetches of luma, the centre and two filtered taps, no
+// more. It also turns the picture top row first, so it can be read back and piped out as is.
 const char* const kPostFragment = R"(#version 330 core
 uniform sampler2D u_scene;
 uniform int u_height;
-uniform int u_fxaa;
 out vec4 frag_color;
 void main() {
   ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
-  vec4 m = texelFetch(u_scene, ip, 0);
-  if (u_fxaa == 0) { frag_color = vec4(m.rgb, 1.0); return; }
+  vec3 m = texelFetch(u_scene, ip, 0).rgb;
   float nw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, -1)).a;
   float ne = texelFetchOffset(u_scene, ip, 0, ivec2(1, -1)).a;
   float sw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, 1)).a;
   float se = texelFetchOffset(u_scene, ip, 0, ivec2(1, 1)).a;
-  float lo = min(m.a, min(min(nw, ne), min(sw, se)));
-  float hi = max(m.a, max(max(nw, ne), max(sw, se)));
-  if (hi - lo < max(0.04, hi * 0.125)) { frag_color = vec4(m.rgb, 1.0); return; }
+  float lm = dot(m, vec3(0.299, 0.587, 0.114));
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
   vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
   vec2 uv = (vec2(ip) + 0.5) * texel;
   vec2 dir = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
   float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
   float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
-  dir = clamp(dir * rcp_min, vec2(-8.0), vec2(8.0)) * texel;
-  vec4 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)) + texture(u_scene, uv + dir * (1.0 / 6.0)));
-  vec4 b = 0.5 * a + 0.25 * (texture(u_scene, uv - dir * 0.5) + texture(u_scene, uv + dir * 0.5));
-  frag_color = vec4((b.a < lo || b.a > hi) ? a.rgb : b.rgb, 1.0);
+  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
+  // Flat areas (contrast under the threshold) keep the centre pixel.
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  frag_color = vec4(mix(m, a, edge), 1.0);
 }
 )";
 

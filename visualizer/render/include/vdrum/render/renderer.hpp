@@ -1,8 +1,8 @@
 #pragma once
 // Draws a posed DrummerScene: a shadow pass from the key light (the fixed parts' shadow drawn
 // once and kept, only the moving parts drawn per frame), then the lit scene over a backdrop,
-// into a window or offscreen; offscreen, a last pass anti-aliases (FXAA, or resolves MSAA) and
-// turns the picture top row first, ready to read back; an ID pass (object ids and depth, no
+// into a window or offscreen; offscreen, anti-aliased by an FXAA pass (which also turns the
+// picture top row first, ready to read back) or by MSAA; an ID pass (object ids and depth, no
 // anti-aliasing) lets tests check what is where.
 // Needs a current OpenGL 3.3 core context (OffscreenContext or WindowContext).
 #include <cstdint>
@@ -16,7 +16,7 @@ namespace vdrum::render {
 struct RenderOptions {
   int samples = 0;         // MSAA samples of the offscreen target (clamped to what the driver offers); 0 or 1: none
   bool fxaa = true;        // FXAA post-process when there is no MSAA (a fraction of MSAA's cost on llvmpipe)
-  int shadow_size = 1024;  // shadow map texels per side
+  int shadow_size = 512;   // shadow map texels per side (a small map stays in cache: llvmpipe samples it faster)
 };
 
 class Renderer {
@@ -68,7 +68,8 @@ class Renderer {
         metal, key_dir, fill_dir, rim_dir, pool_centre, fog_color, shadow_map, shadow_texel;
   } u_{};
   int shadow_model_ = -1, shadow_vp_ = -1, id_model_ = -1, id_vp_ = -1, id_value_ = -1, backdrop_fog_ = -1;
-  int post_scene_ = -1, post_height_ = -1, post_fxaa_ = -1;
+  int post_scene_ = -1, post_height_ = -1;
+  std::vector<uint8_t> row_;
 };
 
 }  // namespace vdrum::render
