@@ -73,8 +73,9 @@ int main(int argc, char** argv) {
     bool fxaa;
     int shadow;
   };
-  for (const Setting s : {Setting{"FXAA (default)", 0, true, 1024}, Setting{"no anti-aliasing", 1, false, 1024},
-                          Setting{"MSAA 4x", 4, false, 1024}, Setting{"FXAA, shadow 512", 0, true, 512}}) {
+  const int shadow = render::RenderOptions{}.shadow_size;
+  for (const Setting s : {Setting{"FXAA (default)", 0, true, shadow}, Setting{"no anti-aliasing", 1, false, shadow},
+                          Setting{"MSAA 4x", 4, false, shadow}, Setting{"FXAA, shadow 1024", 0, true, 1024}}) {
     render::RenderOptions ro;
     ro.samples = s.samples;
     ro.fxaa = s.fxaa;

@@ -84,15 +84,19 @@ void main() {
   if (ndl > 0.0) {
     float shadow = shadow_factor(ndl);
     vec3 h = normalize(u_key_dir + v);
-    float spec = pow(max(dot(n, h), 0.0), u_shininess) * u_specular;
+    // pow(x, shininess) ~ exp(-shininess (1 - x)) ~ (1 - shininess (1 - x) / 4)^4 near the
+    // highlight: two multiplies instead of llvmpipe's exp2/log2 per pixel.
+    float t = max(1.0 - u_shininess * (1.0 - max(dot(n, h), 0.0)) * 0.25, 0.0);
+    t *= t;
+    float spec = t * t * u_specular;
     color += key * shadow * (base * ndl * (1.0 - 0.6 * u_metal) + spec * mix(vec3(1.0), base, u_metal));
   }
-  if (u_metal > 0.0) {  // metals mirror a soft studio: bright above, dark below, a band of light
-    vec3 refl = reflect(-v, n);
-    vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, refl.y))
-               + vec3(1.2) * exp(-abs(refl.y - 0.15) * 18.0);
-    color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
-  }
+  // Metals mirror a soft studio: bright above, dark below, a band of light. (llvmpipe runs both
+  // sides of a branch, so no branch: u_metal = 0 adds nothing; the band is a cheap bump, not exp.)
+  float ry = reflect(-v, n).y;
+  float band = max(1.0 - abs(ry - 0.15) * 9.0, 0.0);
+  vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, ry)) + vec3(1.2) * band * band;
+  color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
   color = mix(color, u_fog_color, v_fog);
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
