@@ -131,7 +131,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
                  duration, job.fps, job.picture.width, job.picture.height, job.picture.camera.c_str(),
                  out ? job.output.c_str() : job.png_dir.c_str());
 
-  std::vector<uint8_t> rgb(static_cast<size_t>(job.picture.width) * job.picture.height * 3);
+  std::vector<uint8_t> rgb(enc ? 0 : static_cast<size_t>(job.picture.width) * job.picture.height * 3);
   std::vector<render::DrawItem> items;
   anim::Frame frame;
   Progress progress(frames, duration, job.quiet);
@@ -142,10 +142,11 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     a.sample(t, frame);
     scene.pose(frame, items);
     renderer.draw_offscreen(items, director.at(t));
-    renderer.read_rgb(rgb.data());
-    if (enc) {
-      enc->write_frame(rgb.data());
+    if (enc) {  // read straight into the encoder's next free buffer; its thread feeds ffmpeg
+      renderer.read_rgb(enc->frame_buffer());
+      enc->submit_frame();
     } else {
+      renderer.read_rgb(rgb.data());
       std::snprintf(name, sizeof name, "frame_%06ld.png", i + 1);
       media::write_png((fs::path(job.png_dir) / name).string(), rgb.data(), job.picture.width, job.picture.height);
     }

@@ -71,6 +71,47 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& container
     while ((n = read(err_fd_, buf, sizeof buf)) > 0)
       if (err_.size() < 16384) err_.append(buf, static_cast<size_t>(n));
   });
+  for (auto& b : buffers_) b.resize(static_cast<size_t>(opt.width) * opt.height * 3);
+  writer_ = std::thread([this] { write_loop(); });
+}
+
+void VideoEncoder::write_loop() {
+  const size_t size = buffers_[0].size();
+  for (;;) {
+    const uint8_t* p = nullptr;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [&] { return written_ < filled_ || closing_; });
+      if (written_ == filled_) return;  // closing, all written
+      p = buffers_[written_ % kBuffers].data();
+    }
+    size_t left = size;
+    while (left > 0) {
+      const ssize_t n = write(in_fd_, p, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        write_failed_ = true;
+        changed_.notify_all();
+        return;
+      }
+      p += n;
+      left -= static_cast<size_t>(n);
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++written_;
+    changed_.notify_all();
+  }
+}
+
+void VideoEncoder::stop_writer() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+    changed_.notify_all();
+  }
+  writer_.join();
 }
 
 std::string VideoEncoder::error_text() const {
@@ -81,22 +122,36 @@ std::string VideoEncoder::error_text() const {
   return s.empty() ? "ffmpeg failed" : "ffmpeg: " + s;
 }
 
-void VideoEncoder::write_frame(const uint8_t* rgb) {
-  size_t left = static_cast<size_t>(opt_.width) * opt_.height * 3;
-  while (left > 0) {
-    const ssize_t n = write(in_fd_, rgb, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      finish();  // collects ffmpeg's message, throws
-      throw std::runtime_error("ffmpeg stopped reading frames");
-    }
-    rgb += n;
-    left -= static_cast<size_t>(n);
+uint8_t* VideoEncoder::frame_buffer() {
+  bool failed = false;
+  size_t slot = 0;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return filled_ - written_ < kBuffers || write_failed_; });
+    failed = write_failed_;
+    slot = filled_ % kBuffers;
   }
+  if (failed) {
+    finish();  // collects ffmpeg's message, throws
+    throw std::runtime_error("ffmpeg stopped reading frames");
+  }
+  return buffers_[slot].data();
+}
+
+void VideoEncoder::submit_frame() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++filled_;
+  changed_.notify_all();
+}
+
+void VideoEncoder::write_frame(const uint8_t* rgb) {
+  std::memcpy(frame_buffer(), rgb, buffers_[0].size());
+  submit_frame();
 }
 
 void VideoEncoder::finish() {
   if (pid_ < 0) return;
+  stop_writer();  // writes what is queued (or has failed)
   if (in_fd_ >= 0) close(in_fd_);
   in_fd_ = -1;
   int status = 0;
@@ -107,12 +162,14 @@ void VideoEncoder::finish() {
   close(err_fd_);
   err_fd_ = -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(error_text());
+  if (write_failed_) throw std::runtime_error("ffmpeg stopped reading frames");
 }
 
 VideoEncoder::~VideoEncoder() {
   if (pid_ > 0) {
+    kill(pid_, SIGTERM);  // a writer blocked on the pipe gets EPIPE
+    stop_writer();
     if (in_fd_ >= 0) close(in_fd_);
-    kill(pid_, SIGTERM);
     int status = 0;
     waitpid(pid_, &status, 0);
   }

@@ -1,9 +1,15 @@
 #pragma once
 // Raw RGB frames piped into the ffmpeg command-line tool, which encodes H.264 and muxes the audio.
+// A writer thread feeds the pipe from a few frame buffers, so the caller renders the next frame
+// while ffmpeg takes the last one (ffmpeg encodes in its own threads).
+#include <array>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <sys/types.h>
 #include <thread>
+#include <vector>
 
 namespace vdrum::media {
 
@@ -13,7 +19,7 @@ struct VideoOptions {
   std::string audio_path;      // empty: no audio stream
   double duration_s = 0.0;     // the audio is cut (or padded with silence) to this length
   int crf = 20;
-  std::string x264_preset = "veryfast";
+  std::string x264_preset = "superfast";
   std::string ffmpeg = "ffmpeg";
 };
 
@@ -30,18 +36,32 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // One frame, width * height * 3 bytes, top row first. Throws if ffmpeg has gone.
+  // The buffer to fill with the next frame (width * height * 3 bytes, RGB, top row first); waits
+  // while every buffer is still being written. Throws if ffmpeg has gone.
+  uint8_t* frame_buffer();
+  // Queues the filled frame_buffer() for ffmpeg.
+  void submit_frame();
+  // Copies one frame in and queues it.
   void write_frame(const uint8_t* rgb);
-  // Closes the pipe and waits; throws with ffmpeg's last error line if it failed.
+  // Writes what is queued, closes the pipe and waits; throws with ffmpeg's last error line if it failed.
   void finish();
 
  private:
+  static constexpr size_t kBuffers = 3;
   std::string error_text() const;
+  void write_loop();
+  void stop_writer();
   VideoOptions opt_;
   pid_t pid_ = -1;
   int in_fd_ = -1, err_fd_ = -1;
   std::thread err_reader_;
   std::string err_;
+  std::array<std::vector<uint8_t>, kBuffers> buffers_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  size_t filled_ = 0, written_ = 0;  // frames handed over / frames written: buffer = count % kBuffers
+  bool closing_ = false, write_failed_ = false;
+  std::thread writer_;
 };
 
 }  // namespace vdrum::media
