@@ -134,3 +134,92 @@ TEST_CASE("the lit picture is a picture: a dark backdrop, a lit drummer, anti-al
   CHECK(bright > 500);  // lit parts
   CHECK(mid > 2000);    // shading and edges, not flat colours
 }
+
+namespace {
+// The lit picture (RGB, top row first) of the scene at t, from the front, with these options.
+std::vector<uint8_t> lit_picture(const anim::Animation& a, const render::DrummerScene& scene, render::RenderOptions ro,
+                                 int w, int h, double t) {
+  render::Renderer r(scene, ro);
+  r.set_offscreen_size(w, h);
+  anim::Frame f;
+  a.sample(t, f);
+  std::vector<render::DrawItem> items;
+  scene.pose(f, items);
+  r.draw_offscreen(items, render::preset_camera(render::CameraPreset::Front, scene.kit_centre()));
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  r.read_rgb(rgb.data());
+  return rgb;
+}
+render::RenderOptions aa(int samples, bool fxaa) {
+  render::RenderOptions ro;
+  ro.samples = samples;
+  ro.fxaa = fxaa;
+  return ro;
+}
+}  // namespace
+
+TEST_CASE("the lit picture lines up with the ID pass with FXAA, MSAA and no anti-aliasing", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  constexpr int w = 320, h = 180;
+  test::IdRenderer ids(a, w, h);
+  const test::IdPicture pic = ids.at(0.5, render::preset_camera(render::CameraPreset::Front, ids.scene().kit_centre()));
+  for (const auto& [name, ro] : {std::pair{"fxaa", aa(0, true)}, std::pair{"none", aa(1, false)}, std::pair{"msaa", aa(4, false)}}) {
+    INFO(name);
+    const std::vector<uint8_t> rgb = lit_picture(a, ids.scene(), ro, w, h, 0.5);
+    int shell = 0, shell_red = 0, back = 0, back_dark = 0, flipped_red = 0;
+    for (int i = 0; i < w * h; ++i) {
+      const int r = rgb[i * 3], g = rgb[i * 3 + 1], b = rgb[i * 3 + 2];
+      const int j = (h - 1 - i / w) * w + i % w;  // the same pixel in the picture upside down
+      if (pic.ids[j] == static_cast<uint8_t>(ObjectId::Shell)) flipped_red += r > g + 30 && r > b + 30;
+      if (pic.ids[i] == static_cast<uint8_t>(ObjectId::Shell)) {
+        ++shell;
+        shell_red += r > g + 30 && r > b + 30;  // the wine-red lacquer
+      } else if (pic.ids[i] == static_cast<uint8_t>(ObjectId::Background)) {
+        ++back;
+        back_dark += (r + g + b) / 3 < 60;
+      }
+    }
+    REQUIRE(shell > 500);
+    REQUIRE(back > 5000);
+    // Most of the shells' pixels are red (the rest are highlights, lugs' shadows, dark sides);
+    // upside down, few would be.
+    CHECK(shell_red > shell * 2 / 5);
+    CHECK(flipped_red < shell_red / 3);
+    CHECK(back_dark > back * 9 / 10);
+  }
+}
+
+TEST_CASE("FXAA softens edges and leaves flat areas as they are", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  constexpr int w = 480, h = 270;
+  const std::vector<uint8_t> plain = lit_picture(a, scene, aa(1, false), w, h, 0.5);
+  const std::vector<uint8_t> fxaa = lit_picture(a, scene, aa(0, true), w, h, 0.5);
+  auto lum = [&](const std::vector<uint8_t>& p, int x, int y) {
+    const uint8_t* q = &p[(static_cast<size_t>(y) * w + x) * 3];
+    return (q[0] * 299 + q[1] * 587 + q[2] * 114) / 1000.0;
+  };
+  // Edge energy: the sum of squared steps between neighbours; anti-aliasing spreads hard steps.
+  auto energy = [&](const std::vector<uint8_t>& p) {
+    double e = 0;
+    for (int y = 0; y + 1 < h; ++y)
+      for (int x = 0; x + 1 < w; ++x) {
+        const double c = lum(p, x, y), dx = lum(p, x + 1, y) - c, dy = lum(p, x, y + 1) - c;
+        e += dx * dx + dy * dy;
+      }
+    return e;
+  };
+  int same = 0;
+  double mean_plain = 0, mean_fxaa = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      same += std::abs(lum(plain, x, y) - lum(fxaa, x, y)) < 1.0;
+      mean_plain += lum(plain, x, y);
+      mean_fxaa += lum(fxaa, x, y);
+    }
+  CHECK(energy(fxaa) < 0.85 * energy(plain));
+  CHECK(same > w * h * 7 / 10);                                  // flat areas untouched
+  CHECK(std::abs(mean_fxaa - mean_plain) < 0.02 * mean_plain);   // no overall blur or shift of tone
+}

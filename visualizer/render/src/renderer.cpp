@@ -91,7 +91,11 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   shadow_prog_ = link(shaders::kShadowVertex, shaders::kShadowFragment);
   id_prog_ = link(shaders::kShadowVertex, shaders::kIdFragment);
   backdrop_prog_ = link(shaders::kBackdropVertex, shaders::kBackdropFragment);
-  post_prog_ = link(shaders::kPostVertex, shaders::kPostFragment);
+  try {
+    post_prog_ = link(shaders::kPostVertex, shaders::kPostFragment);
+  } catch (const GlError&) {  // no textureGather with a component (ARB_gpu_shader5)
+    post_prog_ = link(shaders::kPostVertex, shaders::kPostFragmentNoGather);
+  }
   post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
   post_height_ = glGetUniformLocation(post_prog_, "u_height");
   auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };

@@ -159,11 +159,39 @@ void main() {
 )";
 
 // FXAA (after Lottes' FXAA 3.11 "console" variant, the cheap half): luma from the scene pass's
-// alpha at the four diagonal neighbours, an edge direction from them, and two bilinear taps along
-// the edge. llvmpipe runs every branch of a shader (early exits save nothing), and a texture fetch
-// is its dearest operation: so four point fetches of luma, the centre and two filtered taps, no
-// more. It also turns the picture top row first, so it can be read back and piped out as is.
+// alpha around the pixel, an edge direction from it, and two bilinear taps along the edge.
+// llvmpipe runs every branch of a shader (early exits save nothing), and a texture fetch is its
+// dearest operation: so two gathers of luma, the centre and two filtered taps, no more. It also turns the picture top row first, so it can be read back and piped out as is.
 const char* const kPostFragment = R"(#version 330 core
+#extension GL_ARB_gpu_shader5 : require
+uniform sampler2D u_scene;
+uniform int u_height;
+out vec4 frag_color;
+void main() {
+  ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  vec3 m = texelFetch(u_scene, ip, 0).rgb;
+  // Two gathers of luma (alpha) around the pixel's corners: x = W, y = M, z = N, w = NW; then
+  // x = S, y = SE, z = E, w = M.
+  vec4 a0 = textureGather(u_scene, vec2(ip) * texel, 3);
+  vec4 a1 = textureGather(u_scene, (vec2(ip) + 1.0) * texel, 3);
+  float lm = a0.y, w = a0.x, n = a0.z, nw = a0.w, s = a1.x, se = a1.y, e = a1.z;
+  float lo = min(min(min(lm, w), min(n, nw)), min(min(s, se), e));
+  float hi = max(max(max(lm, w), max(n, nw)), max(max(s, se), e));
+  vec2 uv = (vec2(ip) + 0.5) * texel;
+  vec2 dir = vec2((s + se) - (nw + n), (nw + w) - (e + se));
+  float reduce = max((n + s + e + w) * 0.03125, 1.0 / 128.0);
+  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
+  // Flat areas (contrast under the threshold) keep the centre pixel.
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  frag_color = vec4(mix(m, a, edge), 1.0);
+}
+)";
+
+// The same without textureGather (drivers without ARB_gpu_shader5): four point fetches of luma.
+const char* const kPostFragmentNoGather = R"(#version 330 core
 uniform sampler2D u_scene;
 uniform int u_height;
 out vec4 frag_color;

@@ -10,4 +10,5 @@ extern const char* const kBackdropVertex;
 extern const char* const kBackdropFragment;
 extern const char* const kPostVertex;
 extern const char* const kPostFragment;
+extern const char* const kPostFragmentNoGather;
 }  // namespace vdrum::render::shaders
