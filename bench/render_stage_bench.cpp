@@ -4,6 +4,7 @@
 // it is the figure that holds on a shared machine; wall time shows what the threads overlap.
 // Build: cmake --build build --target render_stage_bench
 // Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary)
+#include <malloc.h>
 #include <time.h>
 
 #include <algorithm>
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
   const int frames = argc > 2 ? std::atoi(argv[2]) : 60;
   int w = 1280, h = 720;
   if (argc > 3 && std::sscanf(argv[3], "%dx%d", &w, &h) != 2) return std::fprintf(stderr, "bad size %s\n", argv[3]), 2;
+  // As vdrum-visualizer render does: keep llvmpipe's per-frame buffers in the process.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   const anim::Animation a = anim::Animation::plan(anim::load_drummer(), read_smf(midi).notes);
   render::OffscreenContext ctx;
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);

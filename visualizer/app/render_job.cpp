@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include "vdrum/media/atomic_output.hpp"
@@ -107,6 +108,12 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     if (!fs::is_directory(job.png_dir)) throw std::runtime_error(job.png_dir + ": cannot create the directory");
   }
 
+  // llvmpipe allocates and frees frame-sized buffers every frame; by default glibc gives them back
+  // to the kernel each time and every page faults in again (zeroed): a fifth of the CPU time. Keep
+  // the memory in the process instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   render::OffscreenContext ctx;
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   render::RenderOptions ro;
