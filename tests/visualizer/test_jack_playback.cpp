@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <jack/jack.h>
 #include <jack/transport.h>
@@ -64,7 +65,12 @@ TEST_CASE("JACK: the clip plays and the position follows the server's clock", "[
   auto out = vdrum::media::open_jack_output(wav, false, why);
   REQUIRE(out);
   CHECK(out->name() == "JACK");
-  REQUIRE(jack_connect(listener.client, "vdrum-visualizer:out_l", "vdrum-test-listener:in") == 0);
+  // By the names the server gave: another test may run a client of the same name at the same time
+  // (the server then renames ours), and connecting to its silent port found no sine.
+  const std::vector<std::string> ports = out->port_names();
+  REQUIRE(ports.size() == 2);
+  CHECK(ports[0].find(":out_l") != std::string::npos);
+  REQUIRE(jack_connect(listener.client, ports[0].c_str(), jack_port_name(listener.in)) == 0);
   CHECK_FALSE(out->rolling());
   vdrum::media::PlaybackSync sync;
   const double t0 = vdrum::media::monotonic_s();

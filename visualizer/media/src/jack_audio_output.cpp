@@ -47,6 +47,7 @@ class JackOutput final : public AudioOutput {
 
   void start() override { playing_.store(true); }
   std::string name() const override { return follow_ ? "JACK (following transport)" : "JACK"; }
+  std::vector<std::string> port_names() const override { return {jack_port_name(ports_[0]), jack_port_name(ports_[1])}; }
 
   bool rolling() const override {
     if (follow_) return jack_transport_query(client_, nullptr) == JackTransportRolling;

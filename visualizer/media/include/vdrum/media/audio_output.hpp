@@ -4,6 +4,7 @@
 // (the monotonic clock, with a warning when there was audio to play).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "vdrum/media/audio_file.hpp"
 #include "vdrum/media/playback_sync.hpp"
@@ -14,6 +15,9 @@ class AudioOutput : public AudioClock {
  public:
   virtual void start() = 0;  // play from the beginning (transport mode: follow the transport)
   virtual std::string name() const = 0;
+  // The output's ports as the server names them ("client:port"), for connecting to; empty when
+  // not JACK. The server may have renamed the client (another one of the same name runs).
+  virtual std::vector<std::string> port_names() const { return {}; }
 };
 
 // Plays nothing: the clock runs from start().
