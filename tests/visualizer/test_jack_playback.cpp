@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -115,6 +117,102 @@ TEST_CASE("JACK --transport: the position follows locate, start and stop", "[jac
   jack_transport_stop(control.client);
   std::this_thread::sleep_for(200ms);
   CHECK_FALSE(out->rolling());
+}
+
+namespace {
+struct LoggedFrame {
+  double clock_s, anim_s;
+  bool rolling;
+};
+std::vector<LoggedFrame> read_frame_log(const std::string& path) {
+  std::vector<LoggedFrame> v;
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    LoggedFrame fr{};
+    double audio_s = 0;
+    char rolling[8] = {};
+    if (std::sscanf(line.c_str(), R"({"type":"frame","clock_s":%lf,"audio_s":%lf,"rolling":%5[a-z],"anim_s":%lf})", &fr.clock_s,
+                    &audio_s, rolling, &fr.anim_s) == 4) {
+      fr.rolling = std::string(rolling) == "true";
+      v.push_back(fr);
+    }
+  }
+  return v;
+}
+}  // namespace
+
+TEST_CASE("play --transport: the drummer's time follows JACK transport (locate, start, relocate, stop)", "[jack][play][window]") {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+    WARN("xvfb-run not installed: play --transport is not tested");
+    return;
+  }
+  const std::string log = (fs::temp_directory_path() / ("vdrum-transport-" + std::to_string(getpid()) + ".jsonl")).string();
+  std::remove(log.c_str());
+  Listener control;  // our client moves the transport, as a DAW would
+  jack_transport_stop(control.client);
+  jack_transport_locate(control.client, 48000 * 10);
+  // The player under Xvfb, on the fixture's server (JACK_DEFAULT_SERVER is inherited).
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' '") + VDRUM_VISUALIZER + "' play '" +
+                          VDRUM_EXAMPLE_MIDI + "' --transport --seconds 12 --size 160x120 -q --log-frames '" + log + "'";
+  std::atomic<int> status{-1};
+  std::thread player([&] { status = std::system(cmd.c_str()); });
+  // Wait until it draws.
+  const double give_up = vdrum::media::monotonic_s() + 20.0;
+  while (read_frame_log(log).size() < 3 && vdrum::media::monotonic_s() < give_up) std::this_thread::sleep_for(50ms);
+  const bool drawing = read_frame_log(log).size() >= 3;
+  auto now = [] { return vdrum::media::monotonic_s(); };
+  double t_start = 0, t_relocate = 0, t_stop = 0, t_end = 0;
+  const double t_stopped = now();
+  if (drawing) {
+    std::this_thread::sleep_for(800ms);
+    t_start = now();
+    jack_transport_start(control.client);
+    std::this_thread::sleep_for(1500ms);
+    t_relocate = now();
+    jack_transport_locate(control.client, 48000 * 30);  // relocate while rolling
+    std::this_thread::sleep_for(1500ms);
+    t_stop = now();
+    jack_transport_stop(control.client);
+    std::this_thread::sleep_for(1000ms);
+    t_end = now();
+  }
+  player.join();
+  REQUIRE(drawing);
+  CHECK(status == 0);
+  const std::vector<LoggedFrame> frames = read_frame_log(log);
+  std::remove(log.c_str());
+  // The frames of each phase, leaving the sync 0.3 s to settle after each change.
+  auto phase = [&](double from, double to) {
+    std::vector<LoggedFrame> v;
+    for (const LoggedFrame& f : frames)
+      if (f.clock_s >= from + 0.3 && f.clock_s < to) v.push_back(f);
+    return v;
+  };
+  const auto stopped = phase(t_stopped, t_start), rolling = phase(t_start, t_relocate),
+             relocated = phase(t_relocate, t_stop), stopped_again = phase(t_stop, t_end);
+  REQUIRE(stopped.size() >= 2);
+  REQUIRE(rolling.size() >= 2);
+  REQUIRE(relocated.size() >= 2);
+  REQUIRE(stopped_again.size() >= 2);
+  for (const LoggedFrame& f : stopped) {  // parked at the located 10 s
+    CHECK_FALSE(f.rolling);
+    CHECK(f.anim_s == Approx(10.0).margin(0.02));
+  }
+  for (const LoggedFrame& f : rolling) {  // playing on from 10 s at the server's pace
+    CHECK(f.rolling);
+    CHECK(f.anim_s == Approx(10.0 + (f.clock_s - t_start)).margin(0.15));
+  }
+  for (const LoggedFrame& f : relocated) {  // jumped to 30 s and playing on
+    CHECK(f.rolling);
+    CHECK(f.anim_s == Approx(30.0 + (f.clock_s - t_relocate)).margin(0.15));
+  }
+  const double held = stopped_again.front().anim_s;  // stopped: the picture holds still
+  CHECK(held == Approx(30.0 + (t_stop - t_relocate)).margin(0.15));
+  for (const LoggedFrame& f : stopped_again) {
+    CHECK_FALSE(f.rolling);
+    CHECK(f.anim_s == Approx(held).margin(0.02));
+  }
 }
 
 TEST_CASE("no JACK server: open_jack_output says so and returns nothing", "[jack]") {

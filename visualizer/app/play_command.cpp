@@ -76,7 +76,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
 
 void register_play(CLI::App& app) {
   struct Args {
-    std::string input, audio;
+    std::string input, audio, log_frames;
     bool transport = false, quiet = false;
     double max_seconds = 0.0;
     PictureOptions picture;
@@ -88,15 +88,24 @@ void register_play(CLI::App& app) {
   cmd->add_option("--audio", a->audio, "Audio to play along (JACK, else the default output)")->check(CLI::ExistingFile);
   cmd->add_flag("--transport", a->transport, "Follow JACK transport (start, stop, relocate) instead of playing from the start");
   cmd->add_option("--seconds", a->max_seconds, "Close the window after this many seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--log-frames", a->log_frames,
+                  "Write one JSON line per frame drawn: the clock, the audio position, rolling, the drummer's time");
   cmd->add_flag("-q,--quiet", a->quiet, "No messages");
   a->picture.add_to(*cmd);
   a->drummer.add_to(*cmd);
   cmd->callback([a] {
     a->picture.resolve();
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> log(nullptr, std::fclose);
+    if (!a->log_frames.empty()) {
+      log.reset(std::fopen(a->log_frames.c_str(), "w"));
+      if (!log) throw std::runtime_error(a->log_frames + ": cannot write the frame log");
+    }
     const anim::Animation anim = plan_song(a->input, a->drummer, a->quiet);
     media::OutputChoice out = media::open_audio_output(a->audio, a->transport);
     if (!out.warning.empty()) std::fprintf(stderr, "vdrum-visualizer: warning: %s\n", out.warning.c_str());
-    render::WindowContext win(a->picture.width, a->picture.height, "vdrum: " + a->input, a->picture.samples == 0 ? 4 : a->picture.samples);  // a window has MSAA, not the post pass
+    // A window is anti-aliased by MSAA (its default framebuffer), not by the offscreen FXAA pass.
+    render::WindowContext win(a->picture.width, a->picture.height, "vdrum: " + a->input,
+                              a->picture.samples == 0 ? 4 : a->picture.samples);
     const render::DrummerScene scene(anim.kit(), anim.poses().skeleton);
     render::Renderer renderer(scene);
     const render::CameraDirector director = make_director(anim, a->picture.camera);
@@ -122,6 +131,8 @@ void register_play(CLI::App& app) {
     while (!win.should_close()) {
       const double now = media::monotonic_s();
       const double t = sync.anim_time(now);
+      const double audio_s = log ? out.output->position_s() : 0.0;  // for the log: all read at `now`
+      const bool rolling = log && out.output->rolling();
       if (a->max_seconds > 0 && now - started >= a->max_seconds) break;
       if (!a->transport && t > end_s) break;
       anim.sample(t, frame);
@@ -134,6 +145,9 @@ void register_play(CLI::App& app) {
       if (w > 0 && h > 0) renderer.draw_to_window(items, view.current, w, h);
       win.swap_and_poll();
       ++frames;
+      if (log)  // clock_s on the steady clock (CLOCK_MONOTONIC), like the live command's log
+        std::fprintf(log.get(), "{\"type\":\"frame\",\"clock_s\":%.6f,\"audio_s\":%.6f,\"rolling\":%s,\"anim_s\":%.6f}\n",
+                     now, audio_s, rolling ? "true" : "false", t);
     }
     const double el = media::monotonic_s() - started;
     if (!a->quiet) std::fprintf(stderr, "vdrum-visualizer: %ld frames in %.1f s (%.1f fps)\n", frames, el, frames / std::max(el, 1e-6));
