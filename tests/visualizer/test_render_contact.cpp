@@ -98,7 +98,7 @@ TEST_CASE("the scene stays within the triangle budget and every part is drawn", 
   test::gl();
   const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
-  CHECK(scene.triangle_count() < 13500);  // llvmpipe draws ~10k triangles at 60 fps at 720p
+  CHECK(scene.triangle_count() <= 10000);  // llvmpipe draws ~10k triangles at 60 fps at 720p
   CHECK(scene.triangle_count() > 3000);
   // From the front, the picture shows the avatar, both sticks, the kit's shells and heads.
   test::IdRenderer r(a, 640, 360);

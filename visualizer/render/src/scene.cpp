@@ -26,19 +26,16 @@ float cymbal_top_y(float radius, float cup_h, float hit_radius) {
 MeshData cymbal(float radius, float cup_h, float hit_radius, int segments) {
   const float cup_r = kCupFraction * radius, slope = kCymbalSlope, thick = kCymbalThick;
   auto bow_y = [&](float r) { return slope * (hit_radius - r); };
-  std::vector<glm::vec2> top, bottom;
-  const int n = 3;
-  for (int i = 0; i <= n; ++i) {  // edge inwards to the bell
-    const float r = radius + (cup_r - radius) * static_cast<float>(i) / n;
-    top.push_back({r, bow_y(r)});
-  }
+  // The bow is straight (one band, its own normal), the bell rounded; the underside, seen less,
+  // the same without the bell's crown.
   const float base_y = bow_y(cup_r);
-  top.push_back({cup_r * 0.75f, base_y + cup_h * 0.7f});
-  top.push_back({cup_r * 0.3f, base_y + cup_h});
-  top.push_back({0.0f, base_y + cup_h});
-  for (auto it = top.rbegin(); it != top.rend(); ++it) bottom.push_back({it->x, it->y - thick});
-  MeshData m = lathe(top, segments);
-  m.append(lathe(bottom, segments));
+  const std::vector<glm::vec2> bell{{cup_r, base_y}, {cup_r * 0.75f, base_y + cup_h * 0.7f},
+                                    {cup_r * 0.3f, base_y + cup_h}, {0.0f, base_y + cup_h}};
+  const glm::vec2 down(0.0f, -thick);
+  MeshData m = lathe({{radius, bow_y(radius)}, {cup_r, base_y}}, segments, true);
+  m.append(lathe(bell, segments));
+  m.append(lathe({bell[3] + down, bell[1] + down, bell[0] + down}, segments));
+  m.append(lathe({{cup_r, base_y - thick}, {radius, bow_y(radius) - thick}}, segments, true));
   // The edge: a thin band joining the two surfaces.
   m.append(lathe({{radius, bow_y(radius) - thick}, {radius, bow_y(radius)}}, segments, true));
   return m;
@@ -50,13 +47,13 @@ void drum_hoops_and_lugs(MeshData& chrome, float r, float depth, int lugs, float
   const float tube = 0.0055f;
   auto hoop = [&](float y) {
     std::vector<glm::vec2> p;
-    for (int i = 0; i <= 3; ++i) {
-      const float a = -kPi / 2 + kPi * static_cast<float>(i) / 3;
+    for (int i = 0; i <= 2; ++i) {
+      const float a = -kPi / 2 + kPi * static_cast<float>(i) / 2;
       p.push_back({r + tube * std::cos(a), y + tube * std::sin(a)});
     }
-    chrome.append(lathe(p, 20));
+    chrome.append(lathe(p, 14));
     // the inner face of the hoop
-    chrome.append(lathe({{r, y + tube}, {r, y - tube}}, 20, true));
+    chrome.append(lathe({{r, y + tube}, {r, y - tube}}, 14, true));
   };
   hoop(dir * -0.001f);
   hoop(dir * (depth - 0.003f));
@@ -113,13 +110,13 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
     std::vector<glm::vec2> rings;
     for (float r : {14.0f, 8.0f, 5.0f, 3.8f, 2.9f, 2.2f, 1.6f, 1.0f, 0.0f})
       rings.push_back({r, 0.0f});
-    floor.append(lathe(rings, 24, true));
+    floor.append(lathe(rings, 20, true));
     add(floor, Attach::World, 0, Material::Floor, ObjectId::Floor, false);
   }
   {
     MeshData rug;
-    rug.append(lathe({{1.45f, 0.0f}, {1.45f, 0.004f}}, 32, true), translate({0, 0.0f, 0.25f}));
-    rug.append(lathe({{1.45f, 0.004f}, {1.0f, 0.004f}, {0.5f, 0.004f}, {0.0f, 0.004f}}, 32, true), translate({0, 0.0f, 0.25f}));
+    rug.append(lathe({{1.45f, 0.0f}, {1.45f, 0.004f}}, 24, true), translate({0, 0.0f, 0.25f}));
+    rug.append(lathe({{1.45f, 0.004f}, {1.0f, 0.004f}, {0.0f, 0.004f}}, 24, true), translate({0, 0.0f, 0.25f}));
     add(rug, Attach::World, 0, Material::Rug, ObjectId::Floor, false);
   }
   MeshData chrome, dark, shell, felt, leather;
@@ -128,8 +125,8 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
     for (int i = 0; i < 3; ++i) {
       const float a = 2 * kPi * static_cast<float>(i) / 3 + 0.5f;
       const glm::vec3 foot = foot_centre + glm::vec3(spread * std::cos(a), 0.012f, spread * std::sin(a));
-      chrome.append(rod(collar, foot, 0.008f, 8));
-      dark.append(sphere(0.014f, 6, 3), translate(foot));
+      chrome.append(rod(collar, foot, 0.008f, 6));
+      dark.append(sphere(0.014f, 5, 2), translate(foot));
     }
     dark.append(cylinder(0.02f, 0.02f, 0.05f, 12), translate(collar - glm::vec3(0, 0.03f, 0)));
   };
@@ -146,7 +143,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
         const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), kPi / 2, glm::vec3(1, 0, 0));  // +Y -> +Z
         shell.append(lathe({{r, 0.0f}, {r, g.depth_m}}, 28, true), F * turn);
         MeshData ch;
-        drum_hoops_and_lugs(ch, r, g.depth_m, 10, 1.0f);
+        drum_hoops_and_lugs(ch, r, g.depth_m, 8, 1.0f);
         chrome.append(ch, F * turn);
         // Batter head (moves with the piece body), facing -Y in the turned frame: the drummer.
         MeshData head;
@@ -172,9 +169,9 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
         MeshData s = lathe({{r, -g.depth_m}, {r, -0.002f}}, 28, true);
         shell.append(s, F);
         // Inside of the bottom: a dark resonant head.
-        dark.append(lathe({{0.0f, -g.depth_m + 0.002f}, {r, -g.depth_m + 0.002f}}, 32, true), F);
+        dark.append(lathe({{0.0f, -g.depth_m + 0.002f}, {r, -g.depth_m + 0.002f}}, 24, true), F);
         MeshData ch;
-        drum_hoops_and_lugs(ch, r, g.depth_m, piece == KitPiece::Snare ? 10 : 8, -1.0f);
+        drum_hoops_and_lugs(ch, r, g.depth_m, piece == KitPiece::Snare ? 8 : 6, -1.0f);
         chrome.append(ch, F);
         add(lathe({{r, 0.0f}, {0.0f, 0.0f}}, 28, true), Attach::PieceBody, pi, Material::Head, surface_id(piece));
         if (piece == KitPiece::Snare) {
@@ -194,7 +191,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
             const glm::vec3 top = xform(F, dir * (r + 0.02f) + glm::vec3(0, -g.depth_m * 0.3f, 0));
             const glm::vec3 foot = top + glm::vec3(dir.x * 0.07f, 0, dir.z * 0.07f);
             chrome.append(rod(top, {foot.x, 0.01f, foot.z}, 0.0075f, 8));
-            dark.append(sphere(0.015f, 6, 3), translate({foot.x, 0.012f, foot.z}));
+            dark.append(sphere(0.015f, 5, 2), translate({foot.x, 0.012f, foot.z}));
           }
         } else if (kit.piece(KitPiece::Kick).present) {
           const anim::PieceGeometry& k = kit.piece(KitPiece::Kick);
@@ -212,7 +209,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
       case KitPiece::Ride: {
         const float hit_r = glm::length(glm::vec2(g.hit_local.x, g.hit_local.z));
         const float cup = std::clamp(g.depth_m, 0.012f, 0.022f);
-        add(cymbal(r, cup, hit_r, 24), Attach::PieceBody, pi, Material::Bronze, surface_id(piece));
+        add(cymbal(r, cup, hit_r, 20), Attach::PieceBody, pi, Material::Bronze, surface_id(piece));
         // The nut on top turns with the cymbal.
         MeshData nut;
         nut.append(cylinder(0.012f, 0.008f, 0.02f, 10), translate({0, cymbal_top_y(r, cup, hit_r) - 0.002f, 0}));
@@ -224,7 +221,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
           // Bell down, edge just under the top cymbal's edge (they meet at the rim when closed).
           const float top_edge = kCymbalSlope * (hit_r - r) - kCymbalThick;
           MeshData bottom;
-          bottom.append(cymbal(r, cup, r, 24), F * translate({0, top_edge - kCymbalThick - 0.0008f, 0}) *
+          bottom.append(cymbal(r, cup, r, 20), F * translate({0, top_edge - kCymbalThick - 0.0008f, 0}) *
                                                    glm::scale(glm::mat4(1.0f), {1, -1, 1}));
           add(bottom, Attach::World, 0, Material::Bronze, ObjectId::Hardware);
           add(rod({0, 0, 0}, {0, 0.09f, 0}, 0.004f, 6), Attach::PieceBody, pi, Material::Chrome, ObjectId::Hardware);
@@ -276,7 +273,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
     const glm::vec3 seat = kit.seat + glm::vec3(0, -0.085f, -0.05f);
     leather.append(lathe({{0.0f, -0.05f}, {0.17f, -0.05f}, {0.185f, -0.03f}, {0.19f, 0.0f},
                           {0.18f, 0.025f}, {0.15f, 0.038f}, {0.0f, 0.042f}},
-                         32),
+                         24),
                    translate(seat));
     chrome.append(rod({seat.x, 0.25f, seat.z}, seat - glm::vec3(0, 0.05f, 0), 0.018f, 12));
     tripod({seat.x, 0.0f, seat.z}, 0.27f, 0.3f);
@@ -292,7 +289,7 @@ void DrummerScene::build_avatar(const anim::Skeleton& sk) {
   const anim::BodyDims& d = sk.dims;
   const auto body = static_cast<uint8_t>(ObjectId::Body);
   auto on = [&](Node n, const MeshData& m, Material mat, uint8_t id) { add(m, Attach::Node, idx(n), mat, id); };
-  constexpr int kSeg = 12, kRings = 6;
+  constexpr int kSeg = 10, kRings = 6;
 
   // Pelvis and torso: lofted ellipses, the chest a little forward of the spine.
   on(Node::humanoid_root,
@@ -311,13 +308,13 @@ void DrummerScene::build_avatar(const anim::Skeleton& sk) {
   // Head: skull, hair cap (behind and above, so the face shows), nose, eyes.
   {
     MeshData head;
-    head.append(sphere(1.0f, 14, 9), translate({0, 0.1f, 0.02f}) * glm::scale(glm::mat4(1.0f), {0.078f, 0.108f, 0.095f}));
+    head.append(sphere(1.0f, 12, 8), translate({0, 0.1f, 0.02f}) * glm::scale(glm::mat4(1.0f), {0.078f, 0.108f, 0.095f}));
     head.append(sphere(0.016f, 8, 6), translate({0, 0.085f, 0.113f}));
     for (float side : {-1.0f, 1.0f})
       head.append(sphere(0.018f, 8, 6), translate({side * 0.078f, 0.095f, 0.015f}));  // ears
     on(Node::skullbase, head, Material::Skin, body);
     MeshData hair;
-    hair.append(sphere(1.0f, 14, 9), translate({0, 0.118f, 0.0f}) * glm::scale(glm::mat4(1.0f), {0.083f, 0.105f, 0.094f}));
+    hair.append(sphere(1.0f, 12, 8), translate({0, 0.118f, 0.0f}) * glm::scale(glm::mat4(1.0f), {0.083f, 0.105f, 0.094f}));
     for (float side : {-1.0f, 1.0f})
       hair.append(sphere(0.0095f, 6, 4), translate({side * 0.03f, 0.112f, 0.103f}));  // eyes
     on(Node::skullbase, hair, Material::Hair, body);
