@@ -22,5 +22,6 @@ set_target_properties(render_stage_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 vdrum_warnings(render_stage_bench)
 # JACK transport is one per server: the cases that move it must not run at the same time.
 set(_transport_lock ${CMAKE_CURRENT_BINARY_DIR}/test_jack_playback_transport_lock.cmake)
-file(WRITE ${_transport_lock} "foreach(t IN LISTS test_jack_playback_TESTS)\n  if(t MATCHES \"transport\")\n    set_tests_properties(\${t} PROPERTIES RESOURCE_LOCK vdrum_jack_transport)\n  endif()\nendforeach()\n")
+# The player under Xvfb runs alone: its CPU would make the timing of other JACK tests (live e2e) miss.
+file(WRITE ${_transport_lock} "foreach(t IN LISTS test_jack_playback_TESTS)\n  if(t MATCHES \"transport\")\n    set_tests_properties(\${t} PROPERTIES RESOURCE_LOCK vdrum_jack_transport)\n  endif()\n  if(t MATCHES \"play --transport\")\n    set_tests_properties(\${t} PROPERTIES RUN_SERIAL TRUE)\n  endif()\nendforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_transport_lock})

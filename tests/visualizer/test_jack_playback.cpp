@@ -121,7 +121,7 @@ TEST_CASE("JACK --transport: the position follows locate, start and stop", "[jac
 
 namespace {
 struct LoggedFrame {
-  double clock_s, anim_s;
+  double clock_s, audio_s, anim_s;  // audio_s: the transport position the player read
   bool rolling;
 };
 std::vector<LoggedFrame> read_frame_log(const std::string& path) {
@@ -130,10 +130,9 @@ std::vector<LoggedFrame> read_frame_log(const std::string& path) {
   std::string line;
   while (std::getline(f, line)) {
     LoggedFrame fr{};
-    double audio_s = 0;
     char rolling[8] = {};
     if (std::sscanf(line.c_str(), R"({"type":"frame","clock_s":%lf,"audio_s":%lf,"rolling":%5[a-z],"anim_s":%lf})", &fr.clock_s,
-                    &audio_s, rolling, &fr.anim_s) == 4) {
+                    &fr.audio_s, rolling, &fr.anim_s) == 4) {
       fr.rolling = std::string(rolling) == "true";
       v.push_back(fr);
     }
@@ -154,7 +153,7 @@ TEST_CASE("play --transport: the drummer's time follows JACK transport (locate, 
   jack_transport_locate(control.client, 48000 * 10);
   // The player under Xvfb, on the fixture's server (JACK_DEFAULT_SERVER is inherited).
   const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' '") + VDRUM_VISUALIZER + "' play '" +
-                          VDRUM_EXAMPLE_MIDI + "' --transport --seconds 12 --size 160x120 -q --log-frames '" + log + "'";
+                          VDRUM_EXAMPLE_MIDI + "' --transport --seconds 12 --size 160x120 --max-fps 25 -q --log-frames '" + log + "'";
   std::atomic<int> status{-1};
   std::thread player([&] { status = std::system(cmd.c_str()); });
   // Wait until it draws.
@@ -195,20 +194,31 @@ TEST_CASE("play --transport: the drummer's time follows JACK transport (locate, 
   REQUIRE(rolling.size() >= 2);
   REQUIRE(relocated.size() >= 2);
   REQUIRE(stopped_again.size() >= 2);
+  // The drummer's time is the transport's (within what the sync lets stray before it snaps),
+  // and the transport did what our client told it. Against the transport, not the wall clock:
+  // the unprivileged dummy server runs late on a loaded machine.
+  const double stray_s = vdrum::media::PlaybackSync::Params{}.jump_threshold_s + 0.02;
+  for (const auto* ph : {&stopped, &rolling, &relocated, &stopped_again})
+    for (const LoggedFrame& f : *ph) CHECK(std::abs(f.anim_s - f.audio_s) < stray_s);
   for (const LoggedFrame& f : stopped) {  // parked at the located 10 s
     CHECK_FALSE(f.rolling);
     CHECK(f.anim_s == Approx(10.0).margin(0.02));
   }
-  for (const LoggedFrame& f : rolling) {  // playing on from 10 s at the server's pace
+  for (const LoggedFrame& f : rolling) {  // playing on from 10 s, never ahead of the wall clock
     CHECK(f.rolling);
-    CHECK(f.anim_s == Approx(10.0 + (f.clock_s - t_start)).margin(0.15));
+    CHECK(f.audio_s >= 10.0);
+    CHECK(f.audio_s <= 10.0 + (f.clock_s - t_start) + 0.05);
   }
+  CHECK(rolling.back().audio_s - rolling.front().audio_s > 0.5 * (rolling.back().clock_s - rolling.front().clock_s));
   for (const LoggedFrame& f : relocated) {  // jumped to 30 s and playing on
     CHECK(f.rolling);
-    CHECK(f.anim_s == Approx(30.0 + (f.clock_s - t_relocate)).margin(0.15));
+    CHECK(f.audio_s >= 30.0);
+    CHECK(f.audio_s <= 30.0 + (f.clock_s - t_relocate) + 0.05);
   }
-  const double held = stopped_again.front().anim_s;  // stopped: the picture holds still
-  CHECK(held == Approx(30.0 + (t_stop - t_relocate)).margin(0.15));
+  CHECK(relocated.back().audio_s - relocated.front().audio_s >
+        0.5 * (relocated.back().clock_s - relocated.front().clock_s));
+  const double held = stopped_again.front().anim_s;  // stopped: the picture holds still, past 30 s
+  CHECK(held > 30.2);
   for (const LoggedFrame& f : stopped_again) {
     CHECK_FALSE(f.rolling);
     CHECK(f.anim_s == Approx(held).margin(0.02));

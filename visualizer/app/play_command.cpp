@@ -1,8 +1,10 @@
 // vdrum-visualizer play IN.mid [--audio IN.wav] [--transport]: the drummer in a window, with the
 // audio, the picture locked to the audio clock (PlaybackSync fed by a separate thread).
 // Mouse: drag to orbit, wheel to zoom. Keys: 1-4 presets, A automatic camera, Esc/Q quit.
+#include <chrono>
 #include <cstdio>
 #include <memory>
+#include <thread>
 #include <stdexcept>
 #include <vector>
 
@@ -79,6 +81,7 @@ void register_play(CLI::App& app) {
     std::string input, audio, log_frames;
     bool transport = false, quiet = false;
     double max_seconds = 0.0;
+    double max_fps = 0.0;
     PictureOptions picture;
     DrummerOptions drummer;
   };
@@ -88,6 +91,8 @@ void register_play(CLI::App& app) {
   cmd->add_option("--audio", a->audio, "Audio to play along (JACK, else the default output)")->check(CLI::ExistingFile);
   cmd->add_flag("--transport", a->transport, "Follow JACK transport (start, stop, relocate) instead of playing from the start");
   cmd->add_option("--seconds", a->max_seconds, "Close the window after this many seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-fps", a->max_fps, "Draw at most this many frames a second (where there is no vsync, e.g. Xvfb)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--log-frames", a->log_frames,
                   "Write one JSON line per frame drawn: the clock, the audio position, rolling, the drummer's time");
   cmd->add_flag("-q,--quiet", a->quiet, "No messages");
@@ -145,6 +150,10 @@ void register_play(CLI::App& app) {
       if (w > 0 && h > 0) renderer.draw_to_window(items, view.current, w, h);
       win.swap_and_poll();
       ++frames;
+      if (a->max_fps > 0) {  // sleep off the rest of the frame's share
+        const double next = now + 1.0 / a->max_fps - media::monotonic_s();
+        if (next > 0) std::this_thread::sleep_for(std::chrono::duration<double>(next));
+      }
       if (log)  // clock_s on the steady clock (CLOCK_MONOTONIC), like the live command's log
         std::fprintf(log.get(), "{\"type\":\"frame\",\"clock_s\":%.6f,\"audio_s\":%.6f,\"rolling\":%s,\"anim_s\":%.6f}\n",
                      now, audio_s, rolling ? "true" : "false", t);
