@@ -196,6 +196,11 @@ TEST_CASE("bad input: one line, non-zero exit, no output file", "[cli]") {
   SECTION("a bad size") {
     expect_clean_failure(vis("render " + quote(kMidi) + " -o " + out + " --size 12x", s), s, inputs);
   }
+  SECTION("an unknown x264 preset") {
+    const Result r = vis("render " + quote(kMidi) + " -o " + out + " --x264-preset warp", s);
+    expect_clean_failure(r, s, inputs);
+    CHECK(r.err.find("--x264-preset warp") != std::string::npos);
+  }
 }
 
 TEST_CASE("an interrupted render leaves no video behind", "[cli][render]") {

@@ -1,5 +1,6 @@
 #include "render_job.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +88,10 @@ class Progress {
 
 void check_video_job(const VideoJob& job) {
   if (job.output.empty() == job.png_dir.empty()) throw std::runtime_error("give either -o OUT.mp4 or --png-dir DIR");
+  static const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                         "medium", "slow", "slower", "veryslow"};
+  if (std::find(std::begin(kPresets), std::end(kPresets), job.x264_preset) == std::end(kPresets))
+    throw std::runtime_error("--x264-preset " + job.x264_preset + ": expected ultrafast, superfast, veryfast, faster, fast, medium, slow, slower or veryslow");
   if (job.fps < 1 || job.fps > 240) throw std::runtime_error("--fps " + std::to_string(job.fps) + ": expected 1 to 240");
   if (!job.output.empty() && media::container_for(job.output).empty())
     throw std::runtime_error(job.output + ": unsupported video file type (use .mp4, .mkv or .mov)");
@@ -131,6 +136,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     vo.fps = job.fps;
     vo.audio_path = job.audio;
     vo.duration_s = static_cast<double>(frames) / job.fps;
+    vo.x264_preset = job.x264_preset;
     enc = std::make_unique<media::VideoEncoder>(out->temp_path(), job.output, vo);
   }
   if (!job.quiet)

@@ -28,6 +28,7 @@ struct VideoJob {
   std::string png_dir;   // frames as DIR/frame_000001.png instead of a video
   std::string audio;     // muxed into the video; sets the length
   int fps = 30;
+  std::string x264_preset = "ultrafast";  // ultrafast ... veryslow: CPU against file size
   double max_duration_s = 0.0;  // 0: the whole song
   PictureOptions picture;
   bool quiet = false;

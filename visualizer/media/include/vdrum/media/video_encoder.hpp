@@ -19,7 +19,7 @@ struct VideoOptions {
   std::string audio_path;      // empty: no audio stream
   double duration_s = 0.0;     // the audio is cut (or padded with silence) to this length
   int crf = 20;
-  std::string x264_preset = "superfast";
+  std::string x264_preset = "ultrafast";  // a third of veryfast's CPU; files ~1.5x larger at crf 20
   std::string ffmpeg = "ffmpeg";
 };
 
