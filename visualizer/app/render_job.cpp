@@ -1,11 +1,13 @@
 #include "render_job.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include "vdrum/media/atomic_output.hpp"
@@ -23,7 +25,7 @@ void PictureOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--size", size, "Picture size WIDTHxHEIGHT")->default_val(size);
   cmd.add_option("--camera", camera, "auto (cuts on the music's phrases), front, drummer, overhead or side")
       ->default_val(camera);
-  cmd.add_option("--samples", samples, "Anti-aliasing samples per pixel (MSAA)")->default_val(samples)->check(CLI::Range(0, 16));
+  cmd.add_option("--samples", samples, "Anti-aliasing: 0 = FXAA (fast), 1 = none, 2 to 16 = MSAA samples per pixel")->default_val(samples)->check(CLI::Range(0, 16));
 }
 
 void PictureOptions::resolve() {
@@ -86,6 +88,10 @@ class Progress {
 
 void check_video_job(const VideoJob& job) {
   if (job.output.empty() == job.png_dir.empty()) throw std::runtime_error("give either -o OUT.mp4 or --png-dir DIR");
+  static const char* const kPresets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                         "medium", "slow", "slower", "veryslow"};
+  if (std::find(std::begin(kPresets), std::end(kPresets), job.x264_preset) == std::end(kPresets))
+    throw std::runtime_error("--x264-preset " + job.x264_preset + ": expected ultrafast, superfast, veryfast, faster, fast, medium, slow, slower or veryslow");
   if (job.fps < 1 || job.fps > 240) throw std::runtime_error("--fps " + std::to_string(job.fps) + ": expected 1 to 240");
   if (!job.output.empty() && media::container_for(job.output).empty())
     throw std::runtime_error(job.output + ": unsupported video file type (use .mp4, .mkv or .mov)");
@@ -107,10 +113,17 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     if (!fs::is_directory(job.png_dir)) throw std::runtime_error(job.png_dir + ": cannot create the directory");
   }
 
+  // llvmpipe allocates and frees frame-sized buffers every frame; by default glibc gives them back
+  // to the kernel each time and every page faults in again (zeroed): a fifth of the CPU time. Keep
+  // the memory in the process instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   render::OffscreenContext ctx;
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   render::RenderOptions ro;
   ro.samples = job.picture.samples;
+  ro.fxaa = job.picture.samples == 0;
   render::Renderer renderer(scene, ro);
   renderer.set_offscreen_size(job.picture.width, job.picture.height);
   const render::CameraDirector director = make_director(a, job.picture.camera);
@@ -123,6 +136,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     vo.fps = job.fps;
     vo.audio_path = job.audio;
     vo.duration_s = static_cast<double>(frames) / job.fps;
+    vo.x264_preset = job.x264_preset;
     enc = std::make_unique<media::VideoEncoder>(out->temp_path(), job.output, vo);
   }
   if (!job.quiet)
@@ -130,7 +144,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
                  duration, job.fps, job.picture.width, job.picture.height, job.picture.camera.c_str(),
                  out ? job.output.c_str() : job.png_dir.c_str());
 
-  std::vector<uint8_t> rgb(static_cast<size_t>(job.picture.width) * job.picture.height * 3);
+  std::vector<uint8_t> rgb(enc ? 0 : static_cast<size_t>(job.picture.width) * job.picture.height * 3);
   std::vector<render::DrawItem> items;
   anim::Frame frame;
   Progress progress(frames, duration, job.quiet);
@@ -141,10 +155,11 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     a.sample(t, frame);
     scene.pose(frame, items);
     renderer.draw_offscreen(items, director.at(t));
-    renderer.read_rgb(rgb.data());
-    if (enc) {
-      enc->write_frame(rgb.data());
+    if (enc) {  // read straight into the encoder's next free buffer; its thread feeds ffmpeg
+      renderer.read_rgb(enc->frame_buffer());
+      enc->submit_frame();
     } else {
+      renderer.read_rgb(rgb.data());
       std::snprintf(name, sizeof name, "frame_%06ld.png", i + 1);
       media::write_png((fs::path(job.png_dir) / name).string(), rgb.data(), job.picture.width, job.picture.height);
     }

@@ -14,7 +14,7 @@ namespace vdrum::app {
 struct PictureOptions {
   std::string size = "1280x720";
   std::string camera = "auto";
-  int samples = 4;
+  int samples = 0;  // 0: FXAA, 1: none, 2+: MSAA
   int width = 1280, height = 720;  // from `size`
   void add_to(CLI::App& cmd);
   void resolve();  // parses size and camera; throws std::runtime_error (one line)
@@ -28,6 +28,7 @@ struct VideoJob {
   std::string png_dir;   // frames as DIR/frame_000001.png instead of a video
   std::string audio;     // muxed into the video; sets the length
   int fps = 30;
+  std::string x264_preset = "ultrafast";  // ultrafast ... veryslow: CPU against file size
   double max_duration_s = 0.0;  // 0: the whole song
   PictureOptions picture;
   bool quiet = false;

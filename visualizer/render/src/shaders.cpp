@@ -67,10 +67,10 @@ float shadow_factor(float ndl) {
   vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
   float z = p.z - (0.0008 + 0.0015 * (1.0 - ndl));
-  // Four bilinear-filtered comparisons in a rotated square: a soft 4x4-texel penumbra for 4 taps.
-  vec2 o1 = vec2(0.6, 1.6) * u_shadow_texel, o2 = vec2(1.6, -0.6) * u_shadow_texel;
-  return 0.25 * (texture(u_shadow_map, vec3(p.xy + o1, z)) + texture(u_shadow_map, vec3(p.xy - o1, z)) +
-                 texture(u_shadow_map, vec3(p.xy + o2, z)) + texture(u_shadow_map, vec3(p.xy - o2, z)));
+  // Two bilinear-filtered comparisons a diagonal apart: a soft penumbra of about 3 texels for two
+  // fetches (texture fetches are what llvmpipe pays most for).
+  vec2 o = vec2(0.75, -0.75) * u_shadow_texel;
+  return 0.5 * (texture(u_shadow_map, vec3(p.xy + o, z)) + texture(u_shadow_map, vec3(p.xy - o, z)));
 }
 
 void main() {
@@ -84,20 +84,25 @@ void main() {
   if (ndl > 0.0) {
     float shadow = shadow_factor(ndl);
     vec3 h = normalize(u_key_dir + v);
-    float spec = pow(max(dot(n, h), 0.0), u_shininess) * u_specular;
+    // pow(x, shininess) ~ exp(-shininess (1 - x)) ~ (1 - shininess (1 - x) / 4)^4 near the
+    // highlight: two multiplies instead of llvmpipe's exp2/log2 per pixel.
+    float t = max(1.0 - u_shininess * (1.0 - max(dot(n, h), 0.0)) * 0.25, 0.0);
+    t *= t;
+    float spec = t * t * u_specular;
     color += key * shadow * (base * ndl * (1.0 - 0.6 * u_metal) + spec * mix(vec3(1.0), base, u_metal));
   }
-  if (u_metal > 0.0) {  // metals mirror a soft studio: bright above, dark below, a band of light
-    vec3 refl = reflect(-v, n);
-    vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, refl.y))
-               + vec3(1.2) * exp(-abs(refl.y - 0.15) * 18.0);
-    color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
-  }
+  // Metals mirror a soft studio: bright above, dark below, a band of light. (llvmpipe runs both
+  // sides of a branch, so no branch: u_metal = 0 adds nothing; the band is a cheap bump, not exp.)
+  float ry = reflect(-v, n).y;
+  float band = max(1.0 - abs(ry - 0.15) * 9.0, 0.0);
+  vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, ry)) + vec3(1.2) * band * band;
+  color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
   color = mix(color, u_fog_color, v_fog);
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(sqrt(color), 1.0);
+  color = sqrt(color);
+  frag_color = vec4(color, dot(color, vec3(0.299, 0.587, 0.114)));  // luma in alpha, for FXAA
 }
 )";
 
@@ -141,7 +146,75 @@ void main() {
   c *= mix(0.55, 1.0, vig);
   c *= 0.75;
   c = clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-  frag_color = vec4(sqrt(c), 1.0);
+  c = sqrt(c);
+  frag_color = vec4(c, dot(c, vec3(0.299, 0.587, 0.114)));
+}
+)";
+
+const char* const kPostVertex = R"(#version 330 core
+void main() {
+  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+// FXAA (after Lottes' FXAA 3.11 "console" variant, the cheap half): luma from the scene pass's
+// alpha around the pixel, an edge direction from it, and two bilinear taps along the edge.
+// llvmpipe runs every branch of a shader (early exits save nothing), and a texture fetch is its
+// dearest operation: so two gathers of luma, the centre and two filtered taps, no more. It also turns the picture top row first, so it can be read back and piped out as is.
+const char* const kPostFragment = R"(#version 330 core
+#extension GL_ARB_gpu_shader5 : require
+uniform sampler2D u_scene;
+uniform int u_height;
+out vec4 frag_color;
+void main() {
+  ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  vec3 m = texelFetch(u_scene, ip, 0).rgb;
+  // Two gathers of luma (alpha) around the pixel's corners: x = W, y = M, z = N, w = NW; then
+  // x = S, y = SE, z = E, w = M.
+  vec4 a0 = textureGather(u_scene, vec2(ip) * texel, 3);
+  vec4 a1 = textureGather(u_scene, (vec2(ip) + 1.0) * texel, 3);
+  float lm = a0.y, w = a0.x, n = a0.z, nw = a0.w, s = a1.x, se = a1.y, e = a1.z;
+  float lo = min(min(min(lm, w), min(n, nw)), min(min(s, se), e));
+  float hi = max(max(max(lm, w), max(n, nw)), max(max(s, se), e));
+  vec2 uv = (vec2(ip) + 0.5) * texel;
+  vec2 dir = vec2((s + se) - (nw + n), (nw + w) - (e + se));
+  float reduce = max((n + s + e + w) * 0.03125, 1.0 / 128.0);
+  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
+  // Flat areas (contrast under the threshold) keep the centre pixel.
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  frag_color = vec4(mix(m, a, edge), 1.0);
+}
+)";
+
+// The same without textureGather (drivers without ARB_gpu_shader5): four point fetches of luma.
+const char* const kPostFragmentNoGather = R"(#version 330 core
+uniform sampler2D u_scene;
+uniform int u_height;
+out vec4 frag_color;
+void main() {
+  ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
+  vec3 m = texelFetch(u_scene, ip, 0).rgb;
+  float nw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, -1)).a;
+  float ne = texelFetchOffset(u_scene, ip, 0, ivec2(1, -1)).a;
+  float sw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, 1)).a;
+  float se = texelFetchOffset(u_scene, ip, 0, ivec2(1, 1)).a;
+  float lm = dot(m, vec3(0.299, 0.587, 0.114));
+  float lo = min(lm, min(min(nw, ne), min(sw, se)));
+  float hi = max(lm, max(max(nw, ne), max(sw, se)));
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  vec2 uv = (vec2(ip) + 0.5) * texel;
+  vec2 dir = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
+  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
+  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
+  // Flat areas (contrast under the threshold) keep the centre pixel.
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  frag_color = vec4(mix(m, a, edge), 1.0);
 }
 )";
 

@@ -8,4 +8,7 @@ extern const char* const kShadowFragment;
 extern const char* const kIdFragment;
 extern const char* const kBackdropVertex;
 extern const char* const kBackdropFragment;
+extern const char* const kPostVertex;
+extern const char* const kPostFragment;
+extern const char* const kPostFragmentNoGather;
 }  // namespace vdrum::render::shaders
