@@ -21,12 +21,16 @@ function(vdrum_add_test name)
   endif()
 endfunction()
 
-# vdrum_tests_require(TARGET FIXTURE [ENVIRONMENT VAR=VALUE...]): every test case that
-# catch_discover_tests finds in TARGET needs FIXTURE (a CTest fixture, e.g. a server).
+# vdrum_tests_require(TARGET FIXTURE [SERIAL] [ENVIRONMENT VAR=VALUE...]): every test case
+# that catch_discover_tests finds in TARGET needs FIXTURE (a CTest fixture, e.g. a server);
+# SERIAL runs each alone (timing checks that another test's load would break).
 function(vdrum_tests_require target fixture)
-  cmake_parse_arguments(R "" "" "ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(R "SERIAL" "" "ENVIRONMENT" ${ARGN})
   set(file ${CMAKE_CURRENT_BINARY_DIR}/${target}_requires_${fixture}.cmake)
   set(props "FIXTURES_REQUIRED ${fixture}")
+  if(R_SERIAL)
+    string(APPEND props " RUN_SERIAL TRUE")
+  endif()
   if(R_ENVIRONMENT)
     string(APPEND props " ENVIRONMENT \"${R_ENVIRONMENT}\"")
   endif()

@@ -11,7 +11,7 @@ vdrum_tests_require(test_jack_midi jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM
 if(TARGET vdrum-bridge)
   vdrum_add_test(test_bridge SOURCES test_bridge.cpp LIBS vdrum::jack vdrum::osc
     DEFINITIONS VDRUM_BRIDGE="$<TARGET_FILE:vdrum-bridge>")
-  vdrum_tests_require(test_bridge jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
+  vdrum_tests_require(test_bridge jackd SERIAL ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
 endif()
 
 # The live drummer (vdrum-visualizer live): its planner, and the running program over OSC and JACK.
@@ -49,7 +49,7 @@ if(TARGET vdrum::live AND TARGET vdrum-visualizer AND TARGET percussion_detect A
                 JACK_FILE_PLAYER="$<TARGET_FILE:jack_file_player>" VDRUM_LV2_DIR="${VDRUM_LV2_BUILD_DIR}"
                 VDRUM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   add_dependencies(test_live_e2e vdrum-visualizer percussion_detect jack_file_player)
-  vdrum_tests_require(test_live_e2e jackd ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
+  vdrum_tests_require(test_live_e2e jackd SERIAL ENVIRONMENT JACK_DEFAULT_SERVER=${VDRUM_TEST_JACK_SERVER} JACK_NO_START_SERVER=1)
 endif()
 
 # Live planning cost: a benchmark target, not a test (run build/bin/live_plan_bench).
