@@ -405,17 +405,7 @@ def main():
             else:
                 acc = accs[acc_at[0]]
                 a0 = max(0, int(acc_at[1] * SR))
-            a = np.array(acc[a0:a0 + len(drums)], dtype=np.float32)
-            a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
-            rd = np.sqrt(np.mean(drums ** 2) + 1e-12)
-            ra = np.sqrt(np.mean(a ** 2) + 1e-12)
-            mix = drums + a * (rd / ra) * 10 ** (rng.uniform(-6, 8) / 20)
-            g = 0.89 / max(np.abs(mix).max(), np.abs(drums).max(), 1e-6) * 10 ** (rng.uniform(-12, 0) / 20)
-            sf.write(os.path.join(d, clip + ".drums.flac"), drums * g, SR, subtype="PCM_16")
-            sf.write(os.path.join(d, clip + ".mix.flac"), mix * g, SR, subtype="PCM_16")
-            with open(os.path.join(d, clip + ".tsv"), "w") as f:
-                for t, note, vel in notes:
-                    f.write(f"{t:.6f}\t{note}\t{vel}\t{rc.CLASS.get(note, 'other')}\n")
+            rp.write_clip(d, clip, drums, acc, a0, notes, rng, (-6, 8))
         manifest[name] = recipe
         print(name, json.dumps({k: v["source"] for k, v in recipe.items() if isinstance(v, dict) and "source" in v}), flush=True)
         if i % 10 == 0:

@@ -100,6 +100,22 @@ def render_sf2(sf2, notes, tmp):
     return rc.fluid(sf2, path, os.path.join(tmp, "p.wav"))
 
 
+def write_clip(d, name, drums, acc, start, notes, rng, mix_db):
+    """NAME.drums.flac, NAME.mix.flac (drums over acc from frame start, at a level drawn
+    from mix_db relative to the drums) and NAME.tsv, both files at one random gain."""
+    a = np.array(acc[start:start + len(drums)], dtype=np.float32)
+    a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
+    rd = np.sqrt(np.mean(drums ** 2) + 1e-12)
+    ra = np.sqrt(np.mean(a ** 2) + 1e-12)
+    mix = drums + a * (rd / ra) * 10 ** (rng.uniform(*mix_db) / 20)
+    g = 0.89 / max(np.abs(mix).max(), np.abs(drums).max(), 1e-6) * 10 ** (rng.uniform(-12, 0) / 20)
+    sf.write(os.path.join(d, name + ".drums.flac"), drums * g, SR, subtype="PCM_16")
+    sf.write(os.path.join(d, name + ".mix.flac"), mix * g, SR, subtype="PCM_16")
+    with open(os.path.join(d, name + ".tsv"), "w") as f:
+        for t, note, vel in notes:
+            f.write(f"{t:.6f}\t{note}\t{vel}\t{rc.CLASS.get(note, 'other')}\n")
+
+
 def accompaniments(songs, tmp_root):
     """Each dev song's non-drum part, rendered once with FluidR3."""
     out = []
@@ -138,17 +154,7 @@ def main():
             drums = drums[: int((length + 1.0) * SR)]
             acc = accs[int(rng.integers(len(accs)))]
             start = int(rng.integers(0, max(1, len(acc) - len(drums))))
-            a = np.array(acc[start:start + len(drums)], dtype=np.float32)
-            a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
-            rd = np.sqrt(np.mean(drums ** 2) + 1e-12)
-            ra = np.sqrt(np.mean(a ** 2) + 1e-12)
-            mix = drums + a * (rd / ra) * 10 ** (rng.uniform(-6, 6) / 20)
-            g = 0.89 / max(np.abs(mix).max(), np.abs(drums).max(), 1e-6) * 10 ** (rng.uniform(-12, 0) / 20)
-            sf.write(os.path.join(d, name + ".drums.flac"), drums * g, SR, subtype="PCM_16")
-            sf.write(os.path.join(d, name + ".mix.flac"), mix * g, SR, subtype="PCM_16")
-            with open(os.path.join(d, name + ".tsv"), "w") as f:
-                for t, note, vel in notes:
-                    f.write(f"{t:.6f}\t{note}\t{vel}\t{rc.CLASS.get(note, 'other')}\n")
+            write_clip(d, name, drums, acc, start, notes, rng, (-6, 6))
             print(kit, name, flush=True)
 
 

@@ -35,9 +35,13 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach):
+def batches(items, rng, batch, frames, reach, aug_share=None):
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     prob = lengths / lengths.sum()
+    aug = np.array([bool(i.get("augmented")) for i in items])
+    if aug_share is not None and aug.any() and (~aug).any():
+        # Augmented kits get this share of the batches, however many frames they have.
+        prob = np.where(aug, aug_share * prob / prob[aug].sum(), (1 - aug_share) * prob / prob[~aug].sum())
     while True:
         xs, ys = [], []
         for k in rng.choice(len(items), size=batch, p=prob):
@@ -118,6 +122,8 @@ def main():
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--aug-share", type=float, default=None,
+                    help="share of the batches drawn from the augmented kits (default: by frames)")
     ap.add_argument("--rare-boost", type=float, default=0.0,
                     help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--out", required=True)
@@ -132,7 +138,10 @@ def main():
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
     for d in a.aug:
-        items += load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit), a.tool, a.cache)
+        more = load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit), a.tool, a.cache)
+        for it in more:
+            it["augmented"] = True
+        items += more
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache) if a.val_kit else []
     for it in items + val:
         it["ys"] = soft_targets(it["y"])
@@ -148,7 +157,7 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach)
+    gen = batches(items, rng, 48, 256, net.reach, a.aug_share)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)
