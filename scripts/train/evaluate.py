@@ -2,9 +2,8 @@
 
 pick() mirrors PercussionDetector::Impl::network_frame(): per scored group the union
 activation 1 - prod(1 - p) must reach the group's threshold and be a local peak
-(>= previous frame, > next frame); the group's most active class is named (a tom onset
-whose kick or snare activation is higher is named kick or snare); hits of one class closer
-than the minimum interval are dropped.
+(>= previous frame, > next frame); the group's most active class is named; hits of one
+class closer than the minimum interval are dropped.
 """
 import numpy as np
 import mir_eval
@@ -12,7 +11,6 @@ import mir_eval
 import dataset
 
 GROUP_NAMES = ["KD", "SD", "HH", "TT", "CY"]
-KICK_GROUP, SNARE_GROUP, TOM_GROUP = 0, 1, 3
 
 
 def union(p):
@@ -34,15 +32,10 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
         nxt = np.concatenate([a[1:], [0.0]])
         peaks = np.nonzero((a >= thresholds[g]) & (a >= prev) & (a > nxt))[0]
         for j in peaks:
-            named = g
-            if g == TOM_GROUP:  # a tom onset that looks more like a kick or a snare is named that
-                for other in (KICK_GROUP, SNARE_GROUP):
-                    if u[j, other] > u[j, named]:
-                        named = other
-            members = dataset.GROUPS[named]
+            members = dataset.GROUPS[g]
             c = members[int(np.argmax(p[j, members]))]
             t = (j + offset_hops) * hop_s
-            out.append((t, c, named))
+            out.append((t, c, g))
     out.sort()
     kept = []
     for t, c, g in out:

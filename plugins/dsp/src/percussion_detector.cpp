@@ -142,13 +142,7 @@ struct PercussionDetector::Impl {
       const float prev = joined[size_t(g)][0], here = joined[size_t(g)][1], next = joined[size_t(g)][2];
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
       if (here < thr || here < prev || here <= next) continue;
-      // On kits it never heard, the network's toms are mostly kicks and snares it is unsure
-      // of: a tom onset that looks more like a kick or a snare is named that instead.
-      int named = g;
-      if (g == kTomGroup)
-        for (int other : {kKickGroup, kSnareGroup})
-          if (joined[size_t(other)][1] > joined[size_t(named)][1]) named = other;
-      const DrumGroup grp = kDrumGroups[named];
+      const DrumGroup grp = kDrumGroups[g];
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;

@@ -21,7 +21,6 @@ struct DrumGroup {
   int first, count;  // a run of DrumClass values
 };
 inline constexpr std::array<DrumGroup, kGroupCount> kDrumGroups{{{0, 1}, {1, 1}, {2, 3}, {5, 3}, {8, 2}}};
-inline constexpr int kKickGroup = 0, kSnareGroup = 1, kTomGroup = 3;
 
 class OnsetNetwork {
  public:
