@@ -122,6 +122,8 @@ def main():
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--aug-no-synth", type=lambda v: [r for r in v.split(",") if r], default=[],
+                    help="leave out augmented kits whose PIECES (kick,toms,...) are synthesised")
     ap.add_argument("--aug-share", type=float, default=None,
                     help="share of the batches drawn from the augmented kits (default: by frames)")
     ap.add_argument("--rare-boost", type=float, default=0.0,
@@ -138,7 +140,7 @@ def main():
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
     for d in a.aug:
-        more = load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit), a.tool, a.cache)
+        more = load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit, a.aug_no_synth), a.tool, a.cache)
         for it in more:
             it["augmented"] = True
         items += more
