@@ -14,6 +14,7 @@ with each kit's recipe (source kit per piece, and the one development kit it nev
 usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
+--normalise-levels brings every piece of every source kit to one peak level first.
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -91,6 +92,16 @@ def h2_bank(name, rng, max_layers=4):
             layers = [(edges[i], edges[i + 1], l[2], l[3]) for i, l in enumerate(layers)]
         bank[n] = [(lo, hi, trim(x * (g * vol) * pan)) for lo, hi, g, x in layers]
     return bank
+
+
+def normalise_levels(src_banks, peak=0.5):
+    """Each piece's loudest layer peaks at `peak`, its softer layers keep their ratio to it:
+    the soundfonts' one-shots come out of fluidsynth about 14 dB below the Hydrogen kits'."""
+    for bank in src_banks.values():
+        for note, layers in bank.items():
+            top = max(float(np.abs(x).max()) for _, _, x in layers) + 1e-9
+            bank[note] = [(lo, hi, x * (peak / top)) for lo, hi, x in layers]
+    return src_banks
 
 
 def banks(dev_kits, cache):
@@ -373,17 +384,23 @@ def main():
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
     src_banks = banks(split["kits"], out)
+    if "--normalise-levels" in sys.argv:
+        src_banks = normalise_levels(src_banks)
     accs = rp.accompaniments(split["songs"], out)
     manifest_path = os.path.join(out, "kits.json")
     manifest = json.load(open(manifest_path)) if os.path.exists(manifest_path) else {}
     for i in range(first, first + count):
         name = f"aug_{i:04d}"
         d = os.path.join(out, name)
-        if os.path.exists(os.path.join(d, "song.tsv")):
+        done = os.path.exists(os.path.join(d, "song.tsv"))
+        if done and name in manifest:
             continue
         rng = np.random.default_rng(seed * 1000003 + i)
         kit, recipe = make_kit(rng, src_banks, allowed)
         recipe["excludes"] = exclude
+        if done:  # rendered by a run whose kits.json another run overwrote: the recipe again
+            manifest[name] = recipe
+            continue
         os.makedirs(d, exist_ok=True)
         si = int(rng.integers(len(split["songs"])))
         ex = song_excerpt(split["songs"][si], rng)
