@@ -24,7 +24,7 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
     out = []
     last = np.full(len(dataset.CLASSES), -1e9)
     hop_s = dataset.HOP / dataset.RATE
-    for g in range(len(dataset.GROUPS)):
+    for g, members in enumerate(dataset.GROUPS):
         if only_group is not None and g != only_group:
             continue
         a = u[:, g]
@@ -32,7 +32,6 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
         nxt = np.concatenate([a[1:], [0.0]])
         peaks = np.nonzero((a >= thresholds[g]) & (a >= prev) & (a > nxt))[0]
         for j in peaks:
-            members = dataset.GROUPS[g]
             c = members[int(np.argmax(p[j, members]))]
             t = (j + offset_hops) * hop_s
             out.append((t, c, g))

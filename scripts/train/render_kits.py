@@ -30,13 +30,13 @@ import scipy.signal as sig
 import soundfile as sf
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import kit_playable  # noqa: E402
 import render_corpus as rc  # noqa: E402
 import render_patterns as rp  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SR = rc.SR
-ROLES = {"kick": [35, 36], "snare": [37, 38, 40], "hihat": [42, 44, 46],
-         "toms": [41, 43, 45, 47, 48, 50], "crash": [49, 52, 55, 57], "ride": [51, 53, 59]}
+ROLES = kit_playable.ROLE_NOTES
 NOTES = sorted(n for ns in ROLES.values() for n in ns)
 SF2_VELS = [35, 70, 100, 127]
 

@@ -128,21 +128,19 @@ struct PercussionDetector::Impl {
     const bool full_mix = p(Param::Source) >= 0.5f;
     const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
     if (!gate_open(uint64_t(j))) return;
-    // Joined activation 1 - prod(1 - p) of each group at frames j - 1, j, j + 1.
-    std::array<std::array<float, 3>, kGroupCount> joined{};
+    std::array<float, kHistory> joined{};
     for (int g = 0; g < kGroupCount; ++g) {
       const DrumGroup grp = kDrumGroups[g];
-      for (int k = 0; k < 3; ++k) {
+      // Joined activation of the group at frames j - 1, j, j + 1.
+      for (int64_t k = j - 1; k <= j + 1; ++k) {
         float none = 1.f;
-        for (int c = grp.first; c < grp.first + grp.count; ++c) none *= 1.f - activation[c][(j - 1 + k) & (kHistory - 1)];
-        joined[size_t(g)][size_t(k)] = 1.f - none;
+        for (int c = grp.first; c < grp.first + grp.count; ++c) none *= 1.f - activation[c][k & (kHistory - 1)];
+        joined[k & (kHistory - 1)] = 1.f - none;
       }
-    }
-    for (int g = 0; g < kGroupCount; ++g) {
-      const float prev = joined[size_t(g)][0], here = joined[size_t(g)][1], next = joined[size_t(g)][2];
+      const float prev = joined[(j - 1) & (kHistory - 1)], here = joined[j & (kHistory - 1)],
+                  next = joined[(j + 1) & (kHistory - 1)];
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
       if (here < thr || here < prev || here <= next) continue;
-      const DrumGroup grp = kDrumGroups[g];
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;

@@ -1,5 +1,7 @@
 #include "shaders.hpp"
 
+#include <string>
+
 namespace vdrum::render::shaders {
 
 // Lighting is split for llvmpipe's sake: everything smooth (hemisphere ambient, fill and rim
@@ -158,15 +160,33 @@ void main() {
 }
 )";
 
+// What both FXAA variants share: the edge direction scaled by its smaller component, two
+// bilinear taps along it, and the centre pixel kept where the contrast is no edge.
+namespace {
+const char* const kFxaaBlend = R"(
+vec3 fxaa_blend(vec3 m, ivec2 ip, vec2 texel, vec2 dir, float luma_sum, float lo, float hi) {
+  vec2 uv = (vec2(ip) + 0.5) * texel;
+  float reduce = max(luma_sum * 0.03125, 1.0 / 128.0);
+  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  return mix(m, a, edge);
+}
+)";
+}  // namespace
+
 // FXAA (after Lottes' FXAA 3.11 "console" variant, the cheap half): luma from the scene pass's
 // alpha around the pixel, an edge direction from it, and two bilinear taps along the edge.
 // llvmpipe runs every branch of a shader (early exits save nothing), and a texture fetch is its
-// dearest operation: so two gathers of luma, the centre and two filtered taps, no more. It also turns the picture top row first, so it can be read back and piped out as is.
-const char* const kPostFragment = R"(#version 330 core
+// dearest operation: so two gathers of luma, the centre and two filtered taps, no more. It also
+// turns the picture top row first, so it can be read back and piped out as is.
+static const std::string kPostFragmentText = std::string(R"(#version 330 core
 #extension GL_ARB_gpu_shader5 : require
 uniform sampler2D u_scene;
 uniform int u_height;
 out vec4 frag_color;
+)") + kFxaaBlend + R"(
 void main() {
   ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
   vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
@@ -178,23 +198,18 @@ void main() {
   float lm = a0.y, w = a0.x, n = a0.z, nw = a0.w, s = a1.x, se = a1.y, e = a1.z;
   float lo = min(min(min(lm, w), min(n, nw)), min(min(s, se), e));
   float hi = max(max(max(lm, w), max(n, nw)), max(max(s, se), e));
-  vec2 uv = (vec2(ip) + 0.5) * texel;
   vec2 dir = vec2((s + se) - (nw + n), (nw + w) - (e + se));
-  float reduce = max((n + s + e + w) * 0.03125, 1.0 / 128.0);
-  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
-  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
-  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
-  // Flat areas (contrast under the threshold) keep the centre pixel.
-  float edge = step(max(0.04, hi * 0.125), hi - lo);
-  frag_color = vec4(mix(m, a, edge), 1.0);
+  frag_color = vec4(fxaa_blend(m, ip, texel, dir, n + s + e + w, lo, hi), 1.0);
 }
 )";
+const char* const kPostFragment = kPostFragmentText.c_str();
 
 // The same without textureGather (drivers without ARB_gpu_shader5): four point fetches of luma.
-const char* const kPostFragmentNoGather = R"(#version 330 core
+static const std::string kPostFragmentNoGatherText = std::string(R"(#version 330 core
 uniform sampler2D u_scene;
 uniform int u_height;
 out vec4 frag_color;
+)") + kFxaaBlend + R"(
 void main() {
   ivec2 ip = ivec2(int(gl_FragCoord.x), u_height - 1 - int(gl_FragCoord.y));
   vec3 m = texelFetch(u_scene, ip, 0).rgb;
@@ -206,16 +221,10 @@ void main() {
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
   vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
-  vec2 uv = (vec2(ip) + 0.5) * texel;
   vec2 dir = vec2((sw + se) - (nw + ne), (nw + sw) - (ne + se));
-  float reduce = max((nw + ne + sw + se) * 0.03125, 1.0 / 128.0);
-  float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
-  dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
-  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
-  // Flat areas (contrast under the threshold) keep the centre pixel.
-  float edge = step(max(0.04, hi * 0.125), hi - lo);
-  frag_color = vec4(mix(m, a, edge), 1.0);
+  frag_color = vec4(fxaa_blend(m, ip, texel, dir, nw + ne + sw + se, lo, hi), 1.0);
 }
 )";
+const char* const kPostFragmentNoGather = kPostFragmentNoGatherText.c_str();
 
 }  // namespace vdrum::render::shaders

@@ -111,10 +111,8 @@ inline constexpr std::array<Preset, 2> kPresets{{
     {"full_mix", "Full mix", {{{"source", 1.f}, {"sensitivity", 0.45f}, {"silence_gate", -50.f}, {"min_interval", 40.f}}}},
 }};
 
-// Names by index: the table entry and the symbol a user types (LV2 port symbol,
+// A parameter index's table entry, and the symbol a user types (LV2 port symbol,
 // vdrum-transcribe --param): sensitivity, enable_kick, note_kick.
-
-// The table entry of a parameter index, and the port symbol made from it.
 inline constexpr ParamInfo param_info(int index) {
   if (index < kGlobalParamCount) return kGlobalParams[index];
   if (index < kGlobalParamCount + kDrumClassCount) return enable_param(index - kGlobalParamCount);
