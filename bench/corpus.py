@@ -121,7 +121,8 @@ class H2Kit:
             gm = gm_of(nm)
             if gm is None or gm in self.inst: continue
             layers = []
-            for l in i.iter(ns + "layer"):
+            # Old kits (Millo-Drums_v.1) name one sample on the instrument itself, with no <layer>.
+            for l in list(i.iter(ns + "layer")) or [i]:
                 fn = l.findtext(ns + "filename")
                 if not fn: continue
                 p = os.path.join(root, fn)
@@ -136,6 +137,8 @@ class H2Kit:
             if not layers: continue
             pl = float(i.findtext(ns + "pan_L") or 1); pr = float(i.findtext(ns + "pan_R") or 1)
             self.inst[gm] = (layers, np.array([pl, pr], dtype="float32"), float(i.findtext(ns + "volume") or 1))
+        if not self.inst:
+            raise SystemExit(f"corpus.py: no playable sample in the kit {name}")
 
     def voice(self, note):
         while note not in self.inst and note in FALLBACK: note = FALLBACK[note]

@@ -35,7 +35,7 @@ def kit_notes(kit):
     own = set()
     for i in r.iter(ns + "instrument"):
         gm = rc.gm_of(i.findtext(ns + "name") or "")
-        files = [l.findtext(ns + "filename") for l in i.iter(ns + "layer")]
+        files = [l.findtext(ns + "filename") for l in list(i.iter(ns + "layer")) or [i]]
         if gm is not None and any(f and os.path.exists(os.path.join(root, f)) for f in files):
             own.add(gm)
     return frozenset(_closure(own))
