@@ -18,9 +18,27 @@ def union(p):
     return np.stack([1 - np.prod(1 - p[:, g], axis=1) for g in dataset.GROUPS], axis=1)
 
 
-def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
-    """p [T, classes] activations aligned to frames -> [(time_s, class, group)]."""
+# PercussionDetector's rise gate: an onset at frame j against the loudest of j-8 .. j-3.
+RISE_FROM_HOPS, RISE_TO_HOPS = 8, 3
+NO_MIN_RISE_DB = -100.0
+
+
+def bands_level_db(x, first, last):
+    """x [T, bands] in dB -> [T] energy of bands first..last in dB."""
+    return 10 * np.log10(np.sum(10 ** (x[:, first:last + 1] / 10), axis=1) + 1e-12)
+
+
+def rise_db(level, j):
+    before = level[max(0, j - RISE_FROM_HOPS):max(0, j - RISE_TO_HOPS) + 1].max()
+    return level[j:j + 3].max() - before
+
+
+def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None, x=None, min_rise=None, vbands=None):
+    """p [T, classes] activations aligned to frames -> [(time_s, class, group)]. With x (the
+    band energies), min_rise (dB per class) and vbands ((first, last) band per class), a hit
+    whose bands rise less than its class's min_rise over the frames before it is dropped."""
     u = union(p)
+    levels = {}
     out = []
     last = np.full(len(dataset.CLASSES), -1e9)
     hop_s = dataset.HOP / dataset.RATE
@@ -33,6 +51,11 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None):
         peaks = np.nonzero((a >= thresholds[g]) & (a >= prev) & (a > nxt))[0]
         for j in peaks:
             c = members[int(np.argmax(p[j, members]))]
+            if min_rise is not None and min_rise[c] > NO_MIN_RISE_DB:
+                if c not in levels:
+                    levels[c] = bands_level_db(x, *vbands[c])
+                if rise_db(levels[c], j) < min_rise[c]:
+                    continue
             t = (j + offset_hops) * hop_s
             out.append((t, c, g))
     out.sort()

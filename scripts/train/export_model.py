@@ -3,6 +3,7 @@
 import numpy as np
 
 import dataset
+import evaluate
 from model import FLOOR_DB, LOOKAHEAD
 
 # Bands (Hz) whose energy gives each class's velocity.
@@ -31,11 +32,12 @@ def fmt(values):
     return " ".join(f"{float(v):.9g}" for v in values)
 
 
-def export(net, path, thr_drums, thr_mix, offset_hops):
+def export(net, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
     lines = ["vdrum-onset-net 1", "feature_version 1", f"bands {dataset.BANDS}",
              f"classes {len(dataset.CLASSES)}", f"lookahead {LOOKAHEAD}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
+             "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)),
              "norm_mean " + fmt(net.mean.numpy()), "norm_scale " + fmt(net.scale.numpy()),
              f"layers {len(net.convs)}"]
     for (cin, cout, k, d, act), conv in zip(net.spec, net.convs):

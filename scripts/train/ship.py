@@ -23,6 +23,9 @@ import model  # noqa: E402
 import train  # noqa: E402
 
 
+RISE_GRID_DB = [evaluate.NO_MIN_RISE_DB, 0.0, 3.0, 6.0]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("final")
@@ -54,8 +57,30 @@ def main():
         r = train.score([s[0] for s in sel], [s[1] for s in sel], thr[kind], offset, 0.05)
         print(kind, "pooled folds:", {k: round(v, 3) for k, v in r["F"].items()}, "F3", round(r["F3"], 3),
               "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
+    # The rise gate per group: the value that gives the best F summed over both pools.
+    vbands = export_model.velocity_bands()
+    min_rise = [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)
+    for g, members in enumerate(dataset.GROUPS):
+        scores = {}
+        for gate in RISE_GRID_DB:
+            trial = list(min_rise)
+            for c in members:
+                trial[c] = gate
+            f = 0.0
+            for kind in ("drums", "mix"):
+                c3 = np.zeros(3)
+                for it, p in zip(val, acts):
+                    if it["kind"] == kind:
+                        est = evaluate.pick(p, thr[kind], offset, only_group=g, x=it["x"], min_rise=trial, vbands=vbands)
+                        c3 += evaluate.counts(it["hits"], est)[0][g]
+                f += evaluate.fscores(c3[None])[0]
+            scores[gate] = f / 2
+        best = max(RISE_GRID_DB, key=lambda v: scores[v])
+        for c in members:
+            min_rise[c] = best
+        print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()}, "->", best)
     final = model.load(a.final)
-    export_model.export(final, a.out, thr["drums"], thr["mix"], offset)
+    export_model.export(final, a.out, thr["drums"], thr["mix"], offset, min_rise)
     print("offset", round(offset, 3), "hops; wrote", a.out)
 
 

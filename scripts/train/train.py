@@ -35,7 +35,7 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, aug_share=None):
+def batches(items, rng, batch, frames, reach, aug_share=None, eq_db=0.0):
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     prob = lengths / lengths.sum()
     aug = np.array([bool(i.get("augmented")) for i in items])
@@ -54,10 +54,17 @@ def batches(items, rng, batch, frames, reach, aug_share=None):
                 continue
             # Level and colour: any gain, a tilt across the bands.
             tilt = rng.uniform(-8, 8) * np.linspace(-1, 1, dataset.BANDS, dtype=np.float32)
+            if eq_db > 0:  # an unknown kit's or room's colour: a few broad boosts and cuts
+                for _ in range(3):
+                    centre, width = rng.uniform(0, dataset.BANDS), rng.uniform(2, 10)
+                    tilt += rng.uniform(-eq_db, eq_db) * np.exp(-0.5 * ((BAND_INDEX - centre) / width) ** 2)
             x = np.maximum(x + rng.uniform(-20, 8) + tilt, -120.0)
             xs.append(x)
             ys.append(y)
         yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
+
+
+BAND_INDEX = np.arange(dataset.BANDS, dtype=np.float32)
 
 
 def group_union_logp(logits):
@@ -128,6 +135,8 @@ def main():
                     help="share of the batches drawn from the augmented kits (default: by frames)")
     ap.add_argument("--rare-boost", type=float, default=0.0,
                     help="positive weight of a class grows as (most frequent / its count) ** this")
+    ap.add_argument("--eq-db", type=float, default=0.0,
+                    help="random broad equaliser bumps of up to this many dB on every training crop")
     ap.add_argument("--out", required=True)
     ap.add_argument("--report", default=None)
     a = ap.parse_args()
@@ -159,7 +168,7 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, a.aug_share)
+    gen = batches(items, rng, 48, 256, net.reach, a.aug_share, a.eq_db)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)

@@ -25,7 +25,7 @@ nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import load_corpus; k =
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
 AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3"
-COMMON="--corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5"
+COMMON="--corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --aug-share 0.25 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.

@@ -38,6 +38,29 @@ int matches(const std::vector<double>& ref, const std::vector<double>& est, doub
   }
   return m;
 }
+// (time_s with the latency compensated, note) of every hit the detector finds with this model.
+std::vector<std::pair<double, int>> detect(const std::string& model, const tools::AudioFile& audio) {
+  PercussionDetector det;
+  det.load_model(model);
+  det.init(audio.sample_rate);
+  std::vector<DrumHit> hits(256);
+  std::vector<std::pair<double, int>> out;
+  for (size_t pos = 0; pos < audio.frames(); pos += 256) {
+    const uint32_t n = uint32_t(std::min<size_t>(256, audio.frames() - pos));
+    const float* in[1] = {audio.channels[0].data() + pos};
+    const uint32_t got = det.process(in, 1, n, hits.data(), uint32_t(hits.size()));
+    for (uint32_t i = 0; i < got; ++i)
+      out.emplace_back((double(pos + hits[i].frame) - det.latency_frames()) / audio.sample_rate, hits[i].note);
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
 }  // namespace
 
 TEST_CASE("shipped model: kick, snare and hi-hat of a rendered pattern, on time", "[dsp][model]") {
@@ -58,29 +81,46 @@ TEST_CASE("shipped model: kick, snare and hi-hat of a rendered pattern, on time"
     const int g = group_of_note(note);
     if (g >= 0 && (ref[g].empty() || t - ref[g].back() > 0.015)) ref[g].push_back(t);
   }
-  PercussionDetector det;
-  det.load_model(model);
-  det.init(audio.sample_rate);
-  std::vector<DrumHit> hits(256);
-  for (size_t pos = 0; pos < audio.frames(); pos += 256) {
-    const uint32_t n = uint32_t(std::min<size_t>(256, audio.frames() - pos));
-    const float* in[1] = {audio.channels[0].data() + pos};
-    const uint32_t got = det.process(in, 1, n, hits.data(), uint32_t(hits.size()));
-    for (uint32_t i = 0; i < got; ++i) {
-      const int g = group_of_note(hits[i].note);
-      if (g >= 0) est[g].push_back((double(pos + hits[i].frame) - det.latency_frames()) / audio.sample_rate);
-    }
+  for (const auto& [t, note] : detect(model, audio)) {
+    const int g = group_of_note(note);
+    if (g >= 0) est[g].push_back(t);
   }
   std::vector<double> offsets;
   for (int g = 0; g < 3; ++g) {
     CAPTURE(g, ref[g].size(), est[g].size());
     const int m = matches(ref[g], est[g], 0.05, &offsets);
     const double f = 2.0 * m / double(ref[g].size() + est[g].size());
-    // Measured with the shipped model: kick 0.63, snare >= 0.9, hi-hat 0.61 (the model
-    // doubles some kicks and hats on this kit). A floor against regressions, not a goal.
-    CHECK(f >= (g == 1 ? 0.85 : 0.55));
+    // Measured with the shipped model (2026-12-15): kick 0.75, snare 0.83 (5 of 7), hi-hat
+    // 0.75; the model before it had 0.63, 0.92, 0.61. A floor against regressions, not a goal.
+    CHECK(f >= (g == 1 ? 0.80 : 0.70));
   }
   std::sort(offsets.begin(), offsets.end());
   REQUIRE_FALSE(offsets.empty());
   CHECK(std::abs(offsets[offsets.size() / 2]) < 0.005);
+}
+
+TEST_CASE("the rise gate drops the kicks that add no low end, and nothing else", "[dsp][model]") {
+  const std::string model = VDRUM_DETECTOR_MODEL_PATH;
+  if (model.empty()) return;
+  const auto audio = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
+  // The shipped model's own text, with the kick's gate set: off, and absurdly strict.
+  std::string text = read_text(model);
+  const size_t at = text.find("\nmin_rise_db ");
+  REQUIRE(at != std::string::npos);
+  const size_t end = text.find('\n', at + 1);
+  auto with_kick_gate = [&](const char* kick_db) {
+    const std::string path = std::string(VDRUM_DSP_TEST_OUT_DIR) + "/gate_" + kick_db + ".txt";
+    std::ofstream(path) << text.substr(0, at) << "\nmin_rise_db " << kick_db << " -100 -100 -100 -100 -100 -100 -100 -100 -100"
+                        << text.substr(end);
+    return path;
+  };
+  auto count = [](const std::vector<std::pair<double, int>>& hits, bool kicks) {
+    return std::count_if(hits.begin(), hits.end(), [&](const auto& h) { return (h.second == 36) == kicks; });
+  };
+  const auto off = detect(with_kick_gate("-100"), audio), strict = detect(with_kick_gate("60"), audio);
+  CAPTURE(count(off, true), count(strict, true));
+  CHECK(count(off, true) >= 12);  // of 16
+  // Kicks rarely rise 60 dB over the frames before them: only out of near-silence.
+  CHECK(count(strict, true) < count(off, true) / 2);
+  CHECK(count(strict, false) == count(off, false));
 }

@@ -11,6 +11,13 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 7", "m"), Catch::Contains("unsupported format version"));
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 1\nfeature_version 1\nbands 12", "m"), Catch::Contains("line 3: band count"));
   CHECK_THROWS_AS(net.load("/nonexistent/model.txt"), std::runtime_error);
+  const std::string head =
+      "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead 2\nfloor_db -80\nonset_offset_hops 0.5\n"
+      "thresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\nthresholds_full_mix 0.5 0.5 0.5 0.5 0.5\n"
+      "velocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n";
+  CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0 0 0 0 0 0 0 99\n", "m"), Catch::Contains("line 11: min_rise_db must be in -100..60"));
+  CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));
+  CHECK_THROWS_WITH(net.parse(head + "min_rise 0\n", "m"), Catch::Contains("expected 'norm_mean', got 'min_rise'"));
   CHECK_FALSE(net.loaded());
 }
 

@@ -350,12 +350,9 @@ TEST_CASE("input: white-noise bursts give a bounded number of notes, none outsid
   for (int n : per_burst) CHECK(n <= dsp::kDrumClassCount);
 }
 
-// Known defect of the learnt engine (issue 3 stays open on it): inside 300 ms of white noise
-// the network fires again once its 93 ms context is full of noise. The case runs and
-// reports every stray note; [!mayfail] keeps the suite green until the engine is fixed.
-// Two gates were tried: a 2 dB rise of the whole spectrum silenced the noise but lost real
-// kicks in the rendered patterns; a rise in the named drum's own bands lost more and still fired.
-TEST_CASE("input: steady noise inside a burst does not retrigger notes", "[plugin][!mayfail]") {
+// Inside 300 ms of white noise the network must not fire again once its 93 ms context is
+// full of noise (the model before 2026-12-15 did; see scripts/train/README.md).
+TEST_CASE("input: steady noise inside a burst does not retrigger notes", "[plugin]") {
   const NoiseBursts bursts;
   Lv2TestHost host(kRate);
   const RunResult r = host.run(bursts.audio, fixed_blocks(256));

@@ -103,8 +103,18 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
     v[0] = t.integer(0, bands - 1);
     v[1] = t.integer(v[0], bands - 1);
   }
+  std::array<float, kDrumClassCount> min_rise{};
+  min_rise.fill(kNoMinRiseDb);
+  auto next = t.word();
+  if (next == "min_rise_db") {  // optional: models before it have no rise gate
+    for (auto& v : min_rise) {
+      v = float(t.number());
+      if (v < kNoMinRiseDb || v > 60.f) t.fail("min_rise_db must be in -100..60");
+    }
+    next = t.word();
+  }
+  if (next != "norm_mean") t.fail("expected 'norm_mean', got '" + std::string(next) + "'");
   std::vector<float> mean(bands), scale(bands);
-  t.expect("norm_mean");
   for (auto& v : mean) v = float(t.number());
   t.expect("norm_scale");
   for (auto& v : scale) v = float(t.number());
@@ -150,6 +160,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   onset_offset_hops_ = offset;
   thresholds_ = thr;
   velocity_bands_ = vb;
+  min_rise_db_ = min_rise;
   reset();
 }
 

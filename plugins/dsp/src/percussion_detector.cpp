@@ -14,7 +14,10 @@
 namespace vdrum::dsp {
 namespace {
 constexpr int kBands = BandFrontend::kBandCount;
-constexpr int kHistory = 8;  // frames of band energies kept (power of two)
+constexpr int kHistory = 16;  // frames of band energies kept (power of two)
+// The rise gate compares an onset with the loudest of these frames before it (onset frame j):
+// j - 3 is the last whose window ends before the onset's hop.
+constexpr int kRiseFromHops = 8, kRiseToHops = 3;
 constexpr uint32_t kLatencyHops = 4;  // onset hop + 3 hops of look-ahead: 512 frames at 44.1 kHz
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
 
@@ -71,15 +74,21 @@ struct PercussionDetector::Impl {
     queue.clear();
   }
 
-  // Velocity from the loudest of the frames around the onset, in the bands of its class.
-  uint8_t velocity_for(uint64_t onset_frame, int first_band, int last_band) const {
+  // Energy (dB) of bands first..last, the loudest of frames from..to (inclusive, all in history).
+  float bands_level_db(uint64_t from, uint64_t to, int first_band, int last_band) const {
     float best = BandFrontend::kFloorDb;
-    for (uint64_t f = onset_frame; f <= onset_frame + 2 && f < step; ++f) {
+    for (uint64_t f = from; f <= to; ++f) {
       const auto& b = bands_db[f & (kHistory - 1)];
       float sum = 0.f;
       for (int i = first_band; i <= last_band; ++i) sum += std::pow(10.f, b[i] * 0.1f);
       best = std::max(best, 10.f * std::log10(sum + 1e-12f));
     }
+    return best;
+  }
+
+  // Velocity from the loudest of the frames around the onset, in the bands of its class.
+  uint8_t velocity_for(uint64_t onset_frame, int first_band, int last_band) const {
+    const float best = bands_level_db(onset_frame, std::min(onset_frame + 2, step - 1), first_band, last_band);
     const float norm = clampf((best + 60.f) / 55.f, 0.f, 1.f);
     const float curved = std::pow(norm, p(Param::VelocityCurve));
     return uint8_t(clampf(1.f + std::round(curved * 126.f), 1.f, 127.f));
@@ -145,6 +154,12 @@ struct PercussionDetector::Impl {
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
       const auto [lo, hi] = network.velocity_bands(best);
+      // A kick that adds no low end is the tail of the last one under a hi-hat or snare.
+      if (network.min_rise_db(best) > OnsetNetwork::kNoMinRiseDb) {
+        const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
+        const float rise = bands_level_db(uint64_t(j), std::min(uint64_t(j) + 2, step - 1), lo, hi) - bands_level_db(from, to, lo, hi);
+        if (rise < network.min_rise_db(best)) continue;
+      }
       emit(best, uint64_t(j), network.onset_offset_hops(), velocity_for(uint64_t(j), lo, hi));
     }
   }

@@ -46,6 +46,10 @@ class OnsetNetwork {
   int lookahead_frames() const { return lookahead_; }
   float threshold(int group, bool full_mix) const { return thresholds_[full_mix ? 1 : 0][group]; }
   std::array<int, 2> velocity_bands(int cls) const { return velocity_bands_[cls]; }
+  // A hit of this class must raise the energy of its velocity bands by at least this much
+  // over the frames before it; kNoMinRiseDb or less: no such condition.
+  static constexpr float kNoMinRiseDb = -100.f;
+  float min_rise_db(int cls) const { return min_rise_db_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
   const std::vector<Layer>& layers() const { return layers_; }
 
@@ -58,6 +62,7 @@ class OnsetNetwork {
   double onset_offset_hops_ = 0.5;
   std::array<std::array<float, kGroupCount>, 2> thresholds_{};
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
+  std::array<float, kDrumClassCount> min_rise_db_{};
 };
 
 }  // namespace vdrum::dsp
