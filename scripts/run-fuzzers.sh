@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (build-fuzz/) and runs each for SECONDS,
-# starting from the seed corpus in tests/fuzz/corpus. Fails on any crash.
+# starting from the seed corpus in tests/fuzz/corpus. Fails on any crash. A unit may take
+# 30 s: solving a whole kit takes about 5 s of CPU in this unoptimised build, more on a busy machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -16,7 +17,7 @@ for target in build-fuzz/bin/fuzz_*; do
   mkdir -p "$work"
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true
   log="build-fuzz/$name.log"
-  if "$target" -max_total_time="$seconds" -rss_limit_mb=1024 -malloc_limit_mb=512 -timeout=10 \
+  if "$target" -max_total_time="$seconds" -rss_limit_mb=1024 -malloc_limit_mb=512 -timeout=30 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/$name-" "$work" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
     echo "fuzz $name: no crash in ${seconds} s, $runs executions"

@@ -229,7 +229,8 @@ void OnsetNetwork::step(const float* bands, float* out) {
     if (l.act == Activation::Relu)
       for (int o = 0; o < l.out; ++o) y[o] = std::max(0.f, y[o]);
     else if (l.act == Activation::Sigmoid)
-      for (int o = 0; o < l.out; ++o) y[o] = 1.f / (1.f + std::exp(-std::clamp(y[o], -30.f, 30.f)));
+      // A model with absurd weights can overflow to inf - inf: NaN reads as no onset.
+      for (int o = 0; o < l.out; ++o) y[o] = 1.f / (1.f + std::exp(-(std::isnan(y[o]) ? -30.f : std::clamp(y[o], -30.f, 30.f))));
     std::swap(x, y);
   }
   std::copy(x, x + kDrumClassCount, out);
