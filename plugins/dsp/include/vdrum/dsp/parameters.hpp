@@ -96,7 +96,9 @@ inline constexpr int kParamCount = kGlobalParamCount + 2 * kDrumClassCount;
 inline constexpr int enable_index(int cls) { return kGlobalParamCount + cls; }
 inline constexpr int note_index(int cls) { return kGlobalParamCount + kDrumClassCount + cls; }
 
-// Presets: values that differ from the defaults.
+// Presets: values that differ from the defaults. The model's thresholds for each source are
+// chosen (scripts/train/ship.py) at sensitivity 0.5 and a 30 ms minimum interval, so the
+// Full mix preset changes the source and the silence gate, not them.
 struct PresetValue {
   std::string_view symbol;
   float value;
@@ -108,7 +110,7 @@ struct Preset {
 };
 inline constexpr std::array<Preset, 2> kPresets{{
     {"drum_bus", "Drum bus", {{{"source", 0.f}, {"sensitivity", 0.5f}, {"silence_gate", -60.f}, {"min_interval", 30.f}}}},
-    {"full_mix", "Full mix", {{{"source", 1.f}, {"sensitivity", 0.45f}, {"silence_gate", -50.f}, {"min_interval", 40.f}}}},
+    {"full_mix", "Full mix", {{{"source", 1.f}, {"sensitivity", 0.5f}, {"silence_gate", -50.f}, {"min_interval", 30.f}}}},
 }};
 
 // A parameter index's table entry, and the symbol a user types (LV2 port symbol,
