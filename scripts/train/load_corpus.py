@@ -40,3 +40,15 @@ def augmented_kits(aug_dir, without=None, no_synth=()):
         if without not in sources and all(r[role]["source"] != "synth" for role in no_synth):
             out.append(name)
     return out
+
+
+def held_songs(split, every=3):
+    """Dev songs a fold also leaves out (every third, sorted), so that its validation sees
+    songs it never heard as well as a kit: a network that learns the dev songs' grooves
+    then looks no better than it is."""
+    return set(sorted(split["songs"])[::every])
+
+
+def without_songs(items, songs):
+    """Items not of these corpus songs, nor augmented-kit excerpts of unknown dev songs."""
+    return [it for it in items if it["song"] not in songs and not (it.get("augmented") and it["song"] == "song")]

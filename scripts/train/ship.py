@@ -9,6 +9,7 @@ maximise F on the pool, as is the onset offset. Pooling weighs every hit alike, 
 averaging each fold's own choice let one odd kit pull a group's threshold far off.
 """
 import argparse
+import json
 import os
 import sys
 
@@ -23,6 +24,7 @@ import model  # noqa: E402
 import train  # noqa: E402
 
 
+SPLIT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dev-split.json")
 RISE_GRID_DB = [evaluate.NO_MIN_RISE_DB, 0.0, 3.0, 6.0]
 
 
@@ -34,12 +36,15 @@ def main():
     ap.add_argument("--corpus", required=True)
     ap.add_argument("--tool", required=True)
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
+    ap.add_argument("--hold-songs", action="store_true", help="the folds were trained with train.py --hold-songs")
     a = ap.parse_args()
     val, acts = [], []
     for spec in a.folds:
         path, kit = spec.rsplit(":", 1)
         net = model.load(path)
         items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
+        if a.hold_songs:
+            items = [it for it in items if it["song"] in load_corpus.held_songs(json.load(open(SPLIT)))]
         for it in items:
             it["hits"] = dataset.onsets(it["tsv"], it["playable"])
             val.append(it)

@@ -137,6 +137,8 @@ def main():
                     help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--eq-db", type=float, default=0.0,
                     help="random broad equaliser bumps of up to this many dB on every training crop")
+    ap.add_argument("--hold-songs", action="store_true",
+                    help="also leave out every third dev song (load_corpus.held_songs); validate on those")
     ap.add_argument("--out", required=True)
     ap.add_argument("--report", default=None)
     a = ap.parse_args()
@@ -154,6 +156,10 @@ def main():
             it["augmented"] = True
         items += more
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache) if a.val_kit else []
+    if a.hold_songs:
+        held = load_corpus.held_songs(split)
+        items = load_corpus.without_songs(items, held)
+        val = [it for it in val if it["song"] in held]
     for it in items + val:
         it["ys"] = soft_targets(it["y"])
         it["hits"] = dataset.onsets(it["tsv"])
