@@ -77,14 +77,19 @@ int main(int argc, char** argv) {
     int samples;
     bool fxaa;
     int shadow;
+    bool yuv = false;
   };
   const int shadow = render::RenderOptions{}.shadow_size;
-  for (const Setting s : {Setting{"FXAA (default)", 0, true, shadow}, Setting{"no anti-aliasing", 1, false, shadow},
+  const char* only = std::getenv("STAGE_ONLY");  // run only the settings whose name starts so
+  for (const Setting s : {Setting{"FXAA, YUV (video)", 0, true, shadow, true}, Setting{"FXAA, RGB (PNG)", 0, true, shadow},
+                          Setting{"no anti-aliasing", 1, false, shadow},
                           Setting{"MSAA 4x", 4, false, shadow}, Setting{"FXAA, shadow 1024", 0, true, 1024}}) {
+    if (only && std::string(s.name).rfind(only, 0) != 0) continue;
     render::RenderOptions ro;
     ro.samples = s.samples;
     ro.fxaa = s.fxaa;
     ro.shadow_size = s.shadow;
+    ro.yuv420 = s.yuv;
     render::Renderer r(scene, ro);
     r.set_offscreen_size(w, h);
     auto draw = [&](int i) {
@@ -95,8 +100,8 @@ int main(int argc, char** argv) {
     };
     draw(0);  // compiles the shaders' variants, draws the fixed shadow
     const Cost d = measure(frames, draw);
-    const Cost rb = measure(frames, [&](int) { r.read_rgb(rgb.data()); });
-    std::printf("  %-18s draw %6.2f ms cpu %6.2f ms wall, read back %5.2f ms cpu %5.2f ms wall\n", s.name, d.cpu_ms,
+    const Cost rb = measure(frames, [&](int) { s.yuv ? r.read_yuv420(rgb.data()) : r.read_rgb(rgb.data()); });
+    std::printf("  %-19s draw %6.2f ms cpu %6.2f ms wall, read back %5.2f ms cpu %5.2f ms wall\n", s.name, d.cpu_ms,
                 d.wall_ms, rb.cpu_ms, rb.wall_ms);
   }
   return 0;

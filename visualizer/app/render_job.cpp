@@ -124,6 +124,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
   render::RenderOptions ro;
   ro.samples = job.picture.samples;
   ro.fxaa = job.picture.samples == 0;
+  ro.yuv420 = static_cast<bool>(out);  // the video's frames as YUV 4:2:0 where the size allows; PNGs RGB
   render::Renderer renderer(scene, ro);
   renderer.set_offscreen_size(job.picture.width, job.picture.height);
   const render::CameraDirector director = make_director(a, job.picture.camera);
@@ -137,6 +138,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     vo.audio_path = job.audio;
     vo.duration_s = static_cast<double>(frames) / job.fps;
     vo.x264_preset = job.x264_preset;
+    vo.yuv420_input = renderer.yuv420();
     enc = std::make_unique<media::VideoEncoder>(out->temp_path(), job.output, vo);
   }
   if (!job.quiet)
@@ -156,7 +158,8 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     scene.pose(frame, items);
     renderer.draw_offscreen(items, director.at(t));
     if (enc) {  // read straight into the encoder's next free buffer; its thread feeds ffmpeg
-      renderer.read_rgb(enc->frame_buffer());
+      uint8_t* buf = enc->frame_buffer();
+      renderer.yuv420() ? renderer.read_yuv420(buf) : renderer.read_rgb(buf);
       enc->submit_frame();
     } else {
       renderer.read_rgb(rgb.data());

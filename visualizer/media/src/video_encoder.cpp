@@ -30,14 +30,17 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& container
   if (container.empty()) throw std::runtime_error(container_path + ": unsupported video file type (use .mp4, .mkv or .mov)");
   std::signal(SIGPIPE, SIG_IGN);  // a dead ffmpeg must give EPIPE, not kill us
   std::vector<std::string> args{opt.ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
-                                "-f", "rawvideo", "-pix_fmt", "rgb24",
+                                "-f", "rawvideo", "-pix_fmt", opt.yuv420_input ? "yuv420p" : "rgb24",
                                 "-s", std::to_string(opt.width) + "x" + std::to_string(opt.height),
                                 "-framerate", std::to_string(opt.fps), "-i", "pipe:0"};
   if (!opt.audio_path.empty()) args.insert(args.end(), {"-i", opt.audio_path});
   args.insert(args.end(), {"-map", "0:v:0"});
   if (!opt.audio_path.empty()) args.insert(args.end(), {"-map", "1:a:0", "-c:a", "aac", "-b:a", "192k", "-af", "apad"});
+  // RGB is converted with the BT.709 matrix to the limited range: the picture is tagged so either way.
+  if (!opt.yuv420_input) args.insert(args.end(), {"-vf", "scale=out_color_matrix=bt709:out_range=tv"});
   args.insert(args.end(), {"-c:v", "libx264", "-preset", opt.x264_preset, "-crf", std::to_string(opt.crf),
-                           "-pix_fmt", "yuv420p"});
+                           "-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709",
+                           "-color_trc", "bt709", "-color_range", "tv"});
   if (opt.duration_s > 0) args.insert(args.end(), {"-t", std::to_string(opt.duration_s)});
   if (container == "mp4" || container == "mov") args.insert(args.end(), {"-movflags", "+faststart"});
   args.insert(args.end(), {"-f", container, path});
@@ -71,7 +74,8 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& container
     while ((n = read(err_fd_, buf, sizeof buf)) > 0)
       if (err_.size() < 16384) err_.append(buf, static_cast<size_t>(n));
   });
-  for (auto& b : buffers_) b.resize(static_cast<size_t>(opt.width) * opt.height * 3);
+  const size_t pixels = static_cast<size_t>(opt.width) * opt.height;
+  for (auto& b : buffers_) b.resize(opt.yuv420_input ? pixels * 3 / 2 : pixels * 3);
   writer_ = std::thread([this] { write_loop(); });
 }
 
@@ -144,8 +148,8 @@ void VideoEncoder::submit_frame() {
   changed_.notify_all();
 }
 
-void VideoEncoder::write_frame(const uint8_t* rgb) {
-  std::memcpy(frame_buffer(), rgb, buffers_[0].size());
+void VideoEncoder::write_frame(const uint8_t* frame) {
+  std::memcpy(frame_buffer(), frame, buffers_[0].size());
   submit_frame();
 }
 

@@ -87,7 +87,17 @@ void draw_item(const DrawItem& it) {
 }  // namespace
 
 Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_(scene), opt_(opt) {
-  scene_prog_ = link(shaders::kSceneVertex, shaders::kSceneFragment);
+  for (int k = 0; k < kSceneKinds; ++k) {
+    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define FLOOR\n"};
+    const std::string head = std::string("#version 330 core\n") + kDefines[k];
+    SceneProgram& sp = scene_progs_[k];
+    sp.prog = link((head + shaders::kSceneVertex).c_str(), (head + shaders::kSceneFragment).c_str());
+    auto loc = [&](const char* n) { return glGetUniformLocation(sp.prog, n); };
+    sp.u = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
+            loc("u_eye"), loc("u_key_dir"), loc("u_fill_dir"), loc("u_rim_dir"), loc("u_pool_centre"),
+            loc("u_fog_color"), loc("u_base_color"), loc("u_metal"), loc("u_key_diffuse"), loc("u_key_specular"),
+            loc("u_shininess4"), loc("u_shadow_map")};
+  }
   shadow_prog_ = link(shaders::kShadowVertex, shaders::kShadowFragment);
   id_prog_ = link(shaders::kShadowVertex, shaders::kIdFragment);
   backdrop_prog_ = link(shaders::kBackdropVertex, shaders::kBackdropFragment);
@@ -96,13 +106,26 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   } catch (const GlError&) {  // no textureGather with a component (ARB_gpu_shader5)
     post_prog_ = link(shaders::kPostVertex, shaders::kPostFragmentNoGather);
   }
+  if (opt_.yuv420) {
+    try {
+      const std::string head = std::string("#version 330 core\n#extension GL_ARB_gpu_shader5 : require\n") +
+                               (opt_.samples <= 1 && opt_.fxaa ? "#define FXAA\n" : "");
+      yuv_luma_prog_ = link(shaders::kPostVertex, (head + shaders::kYuvLumaFragment).c_str());
+      yuv_chroma_prog_ = link(shaders::kPostVertex, shaders::kYuvChromaFragment);
+    } catch (const GlError&) {  // no textureGather with a component: RGB only
+      glDeleteProgram(yuv_luma_prog_);
+      yuv_luma_prog_ = yuv_chroma_prog_ = 0;
+    }
+    yuv_luma_scene_ = glGetUniformLocation(yuv_luma_prog_, "u_scene");
+    yuv_luma_height_ = glGetUniformLocation(yuv_luma_prog_, "u_height");
+    yuv_chroma_scene_ = glGetUniformLocation(yuv_chroma_prog_, "u_scene");
+    yuv_chroma_height_ = glGetUniformLocation(yuv_chroma_prog_, "u_height");
+    yuv_half_width_ = glGetUniformLocation(yuv_chroma_prog_, "u_half_width");
+    yuv_first_row_ = glGetUniformLocation(yuv_chroma_prog_, "u_first_row");
+    yuv_weights_ = glGetUniformLocation(yuv_chroma_prog_, "u_weights");
+  }
   post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
   post_height_ = glGetUniformLocation(post_prog_, "u_height");
-  auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };
-  u_ = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
-        loc("u_eye"), loc("u_base_color"), loc("u_specular"), loc("u_shininess"), loc("u_metal"),
-        loc("u_key_dir"), loc("u_fill_dir"), loc("u_rim_dir"), loc("u_pool_centre"), loc("u_fog_color"),
-        loc("u_shadow_map"), loc("u_shadow_texel")};
   shadow_model_ = glGetUniformLocation(shadow_prog_, "u_model");
   shadow_vp_ = glGetUniformLocation(shadow_prog_, "u_view_projection");
   id_model_ = glGetUniformLocation(id_prog_, "u_model");
@@ -137,8 +160,11 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
                  GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Outside the map nothing casts a shadow: a border at the far plane passes every comparison.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float far_border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far_border);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     glGenFramebuffers(1, &fbo);
@@ -174,14 +200,17 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &ebo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
-  for (unsigned p : {scene_prog_, shadow_prog_, id_prog_, backdrop_prog_, post_prog_}) glDeleteProgram(p);
+  for (const SceneProgram& sp : scene_progs_) glDeleteProgram(sp.prog);
+  for (unsigned p : {shadow_prog_, id_prog_, backdrop_prog_, post_prog_, yuv_luma_prog_, yuv_chroma_prog_})
+    glDeleteProgram(p);
 }
 
 void Renderer::release_targets() {
-  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_}) glDeleteFramebuffers(1, fbo);
-  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_}) glDeleteRenderbuffers(1, rb);
+  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_, &yuv_fbo_}) glDeleteFramebuffers(1, fbo);
+  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_, &yuv_color_}) glDeleteRenderbuffers(1, rb);
   glDeleteTextures(1, &scene_color_);
   msaa_fbo_ = scene_fbo_ = out_fbo_ = msaa_color_ = msaa_depth_ = scene_color_ = scene_depth_ = out_color_ = 0;
+  yuv_fbo_ = yuv_color_ = 0;
 }
 
 void Renderer::set_offscreen_size(int w, int h) {
@@ -226,6 +255,15 @@ void Renderer::set_offscreen_size(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
   renderbuffer(out_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
   check();
+  if (yuv_luma_prog_ && yuv420_fits(w, h)) {
+    glGenFramebuffers(1, &yuv_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
+    glGenRenderbuffers(1, &yuv_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, yuv_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w / 4, h * 3 / 2);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, yuv_color_);
+    check();
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -274,6 +312,37 @@ void Renderer::post_pass() {
   glEnable(GL_DEPTH_TEST);
 }
 
+void Renderer::yuv_pass() {
+  glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
+  glDisable(GL_DEPTH_TEST);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, scene_color_);
+  glBindVertexArray(empty_vao_);
+  const int tw = width_ / 4;
+  glViewport(0, 0, tw, height_);
+  glUseProgram(yuv_luma_prog_);
+  glUniform1i(yuv_luma_scene_, 0);
+  glUniform1i(yuv_luma_height_, height_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glUseProgram(yuv_chroma_prog_);
+  glUniform1i(yuv_chroma_scene_, 0);
+  glUniform1i(yuv_chroma_height_, height_);
+  glUniform1i(yuv_half_width_, width_ / 2);
+  // BT.709: Cb = (B' - Y') / 1.8556, Cr = (R' - Y') / 1.5748; limited range: 128 + 224 C (of 255).
+  constexpr float kR = 0.2126f, kG = 0.7152f, kB = 0.0722f, kScale = 224.0f / 255.0f;
+  const glm::vec3 cb = glm::vec3(-kR, -kG, 1.0f - kB) * (kScale / 1.8556f);
+  const glm::vec3 cr = glm::vec3(1.0f - kR, -kG, -kB) * (kScale / 1.5748f);
+  for (int plane = 0; plane < 2; ++plane) {
+    const int first = height_ + plane * height_ / 4;
+    glViewport(0, first, tw, height_ / 4);
+    glUniform1i(yuv_first_row_, first);
+    glUniform3fv(yuv_weights_, 1, glm::value_ptr(plane == 0 ? cb : cr));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  glBindVertexArray(vao_);
+  glEnable(GL_DEPTH_TEST);
+}
+
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
   glViewport(0, 0, w, h);
   glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
@@ -281,39 +350,54 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
 
-  glUseProgram(scene_prog_);
   const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
-  glUniformMatrix4fv(u_.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
-  glUniformMatrix4fv(u_.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_vp_));
-  glUniform3fv(u_.eye, 1, glm::value_ptr(cam.eye));
-  glUniform3fv(u_.key_dir, 1, glm::value_ptr(key_dir_));
-  glUniform3fv(u_.fill_dir, 1, glm::value_ptr(fill_dir_));
-  glUniform3fv(u_.rim_dir, 1, glm::value_ptr(rim_dir_));
   const glm::vec3 pool = scene_.kit_centre();
-  glUniform3fv(u_.pool_centre, 1, glm::value_ptr(pool));
-  glUniform3fv(u_.fog_color, 1, glm::value_ptr(kFogColor));
-  glUniform1f(u_.shadow_texel, 1.0f / static_cast<float>(opt_.shadow_size));
+  for (const SceneProgram& sp : scene_progs_) {
+    glUseProgram(sp.prog);
+    glUniformMatrix4fv(sp.u.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
+    glUniformMatrix4fv(sp.u.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_vp_));
+    glUniform3fv(sp.u.eye, 1, glm::value_ptr(cam.eye));
+    glUniform3fv(sp.u.key_dir, 1, glm::value_ptr(key_dir_));
+    glUniform3fv(sp.u.fill_dir, 1, glm::value_ptr(fill_dir_));
+    glUniform3fv(sp.u.rim_dir, 1, glm::value_ptr(rim_dir_));
+    glUniform3fv(sp.u.pool_centre, 1, glm::value_ptr(pool));
+    glUniform3fv(sp.u.fog_color, 1, glm::value_ptr(kFogColor));
+    glUniform1i(sp.u.shadow_map, 0);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
-  glUniform1i(u_.shadow_map, 0);
   // Back to front of the part list: the avatar, then the kit, then the floor, so that early depth
   // tests spare llvmpipe most of the floor's shading; the backdrop last, only where nothing is.
-  int last_material = -1;
+  int last_material = -1, last_kind = -1;
   for (auto rit = items.rbegin(); rit != items.rend(); ++rit) {
     const DrawItem& it = *rit;
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
+    const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
+    const int kind = it.material == Material::Floor || it.material == Material::Rug ? kFloorKind
+                     : ms.metal > 0.0f                                              ? kMetalKind
+                                                                                    : kPlainKind;
+    const SceneUniforms& u = scene_progs_[kind].u;
+    if (kind != last_kind) {
+      glUseProgram(scene_progs_[kind].prog);
+      last_kind = kind;
+      last_material = -1;
+    }
     if (mi != last_material) {
-      const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
-      glUniform3fv(u_.base_color, 1, glm::value_ptr(ms.color));
-      glUniform1f(u_.specular, ms.specular);
-      glUniform1f(u_.shininess, ms.shininess);
-      glUniform1f(u_.metal, ms.metal);
+      // The key light's colour folded into the material's constants.
+      const glm::vec3 key = glm::vec3(1.0f, 0.94f, 0.84f) * 2.3f;
+      const glm::vec3 diffuse = key * ms.color * (1.0f - 0.6f * ms.metal);
+      const glm::vec3 specular = key * ms.specular * glm::mix(glm::vec3(1.0f), ms.color, ms.metal);
+      glUniform3fv(u.base_color, 1, glm::value_ptr(ms.color));
+      glUniform1f(u.metal, ms.metal);
+      glUniform3fv(u.key_diffuse, 1, glm::value_ptr(diffuse));
+      glUniform3fv(u.key_specular, 1, glm::value_ptr(specular));
+      glUniform1f(u.shininess4, ms.shininess * 0.25f);
       last_material = mi;
     }
     const glm::mat3 nm = glm::inverseTranspose(glm::mat3(it.model));
-    glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(it.model));
-    glUniformMatrix3fv(u_.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
     draw_item(it);
   }
   glDepthFunc(GL_LEQUAL);
@@ -346,10 +430,27 @@ void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  if (fxaa()) post_pass();
+  rgb_ready_ = !fxaa();
+  if (yuv_fbo_) {
+    yuv_pass();
+  } else if (fxaa()) {
+    post_pass();
+    rgb_ready_ = true;
+  }
+}
+
+void Renderer::read_yuv420(uint8_t* dst) {
+  if (!yuv_fbo_) throw GlError("renderer: no YUV picture (RenderOptions::yuv420 off, or the size does not fit)");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, yuv_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_ / 4, height_ * 3 / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst);
 }
 
 void Renderer::read_rgb(uint8_t* dst) {
+  if (!rgb_ready_) {  // the YUV pass made the video's picture: the RGB one on demand
+    post_pass();
+    rgb_ready_ = true;
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fxaa() ? out_fbo_ : scene_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, dst);

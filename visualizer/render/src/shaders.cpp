@@ -4,10 +4,14 @@
 
 namespace vdrum::render::shaders {
 
-// Lighting is split for llvmpipe's sake: everything smooth (hemisphere ambient, fill and rim
-// lights, the stage pool, fog) per vertex; per fragment only the key light with its shadow, the
-// specular highlight, the metals' reflection and the tone map.
-const char* const kSceneVertex = R"(#version 330 core
+// Lighting is split for llvmpipe's sake, whose cost is close to linear in a fragment shader's
+// instructions, varyings and texture fetches: everything smooth (hemisphere ambient, fill and rim
+// lights, the stage pool, fog, the shadow map coordinates: the light's projection is orthographic,
+// so they interpolate exactly) per vertex; per fragment only the key light with one filtered shadow
+// comparison, the specular highlight, the metals' reflection and the tone map. Three variants of
+// one source: FLOOR (floor and rug: flat and dull, so the whole colour is per vertex up to the
+// shadow), METAL (the reflection of a soft studio) and the plain rest.
+const char* const kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
@@ -15,96 +19,116 @@ uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 uniform mat4 u_light_view_projection;
 uniform vec3 u_eye;
+uniform vec3 u_key_dir;
 uniform vec3 u_fill_dir;
 uniform vec3 u_rim_dir;
 uniform vec3 u_pool_centre;
-out vec3 v_world;
+uniform vec3 u_fog_color;
+uniform vec3 u_base_color;
+uniform float u_metal;
+uniform vec3 u_key_diffuse;   // key light colour * base * (1 - 0.6 metal)
+uniform vec3 u_key_specular;  // key light colour * specular * mix(1, base, metal)
+uniform float u_shininess4;   // shininess / 4
+out vec3 v_shadow;  // shadow map coordinates in [0, 1], the depth biased
+out vec3 v_base;    // ambient + fill + rim, fogged: the colour without the key light
+#ifdef FLOOR
+out vec3 v_key;     // the key light's diffuse and specular, fogged: scaled by the shadow
+#else
 out vec3 v_normal;
-out vec4 v_light;
-out vec3 v_soft;    // ambient + fill + rim, before the base colour
-out float v_pool;   // key light strength: 1 in the stage pool, dim outside
-out float v_fog;
+out vec3 v_view;    // towards the eye, not normalised (linear: interpolates exactly)
+out float v_key;    // key light strength: the stage pool, fogged
+#endif
+#ifdef METAL
+out float v_env;    // the studio reflection's strength
+#endif
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
-  v_world = world.xyz;
   vec3 n = normalize(u_normal_matrix * a_normal);
-  v_normal = n;
-  v_light = u_light_view_projection * world;
-  vec3 v = normalize(u_eye - world.xyz);
+  vec3 to_eye = u_eye - world.xyz;
+  vec3 v = normalize(to_eye);
   float r = length(world.xz - u_pool_centre.xz);
-  v_pool = mix(0.06, 1.0, 1.0 - smoothstep(0.9, 3.2, r));
+  float pool = mix(0.06, 1.0, 1.0 - smoothstep(0.9, 3.2, r));
   vec3 ns = dot(n, v) < 0.0 ? -n : n;
   float hemi = 0.5 + 0.5 * ns.y;
-  vec3 ambient = mix(vec3(0.10, 0.08, 0.07), vec3(0.20, 0.22, 0.28), hemi) * mix(0.55, 1.0, v_pool);
+  vec3 ambient = mix(vec3(0.10, 0.08, 0.07), vec3(0.20, 0.22, 0.28), hemi) * mix(0.55, 1.0, pool);
   ambient *= mix(0.55, 1.0, smoothstep(0.0, 0.35, world.y));  // creases near the floor get less sky
   vec3 fill = vec3(0.55, 0.65, 0.85) * 0.35 * max(dot(ns, u_fill_dir), 0.0);
   vec3 rim = vec3(0.9, 0.8, 1.0) * 0.35 * pow(max(dot(ns, u_rim_dir), 0.0), 2.0);
   float fres = pow(1.0 - max(dot(ns, v), 0.0), 3.0);
   rim += vec3(0.9, 0.8, 1.0) * 0.25 * fres * max(dot(ns, u_rim_dir) + 0.3, 0.0);
-  v_soft = ambient + fill + rim;
-  v_fog = clamp(1.0 - exp(-max(length(u_eye - world.xyz) - 4.0, 0.0) * 0.18), 0.0, 1.0);
+  float fog = clamp(1.0 - exp(-max(length(to_eye) - 4.0, 0.0) * 0.18), 0.0, 1.0);
+  v_base = mix(u_base_color * (ambient + fill + rim) * (1.0 - 0.6 * u_metal), u_fog_color, fog);
+  float ndl = dot(ns, u_key_dir);
+  vec3 l = (u_light_view_projection * world).xyz * 0.5 + 0.5;
+  v_shadow = vec3(l.xy, l.z - (0.0008 + 0.0015 * (1.0 - max(ndl, 0.0))));
+#ifdef FLOOR
+  float t = max(1.0 - u_shininess4 * (1.0 - max(dot(ns, normalize(u_key_dir + v)), 0.0)), 0.0);
+  t *= t;
+  v_key = (pool * (1.0 - fog) * step(0.0, ndl)) * (u_key_diffuse * ndl + u_key_specular * (t * t));
+#else
+  v_normal = n;
+  v_view = to_eye;
+  v_key = pool * (1.0 - fog);
+#endif
+#ifdef METAL
+  v_env = u_metal * 0.55 * mix(0.4, 1.0, pool) * (1.0 - fog);
+#endif
   gl_Position = u_view_projection * world;
 }
 )";
 
-const char* const kSceneFragment = R"(#version 330 core
-in vec3 v_world;
+const char* const kSceneFragment = R"(
+in vec3 v_shadow;
+in vec3 v_base;
+#ifdef FLOOR
+in vec3 v_key;
+#else
 in vec3 v_normal;
-in vec4 v_light;
-in vec3 v_soft;
-in float v_pool;
-in float v_fog;
-uniform vec3 u_eye;
+in vec3 v_view;
+in float v_key;
+#endif
+#ifdef METAL
+in float v_env;
+#endif
+uniform vec3 u_key_dir;
 uniform vec3 u_base_color;
-uniform float u_specular;
-uniform float u_shininess;
-uniform float u_metal;
-uniform vec3 u_key_dir;     // towards the key light
-uniform vec3 u_fog_color;
+uniform vec3 u_key_diffuse;
+uniform vec3 u_key_specular;
+uniform float u_shininess4;
 uniform sampler2DShadow u_shadow_map;
-uniform float u_shadow_texel;
 out vec4 frag_color;
 
-float shadow_factor(float ndl) {
-  vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
-  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
-  float z = p.z - (0.0008 + 0.0015 * (1.0 - ndl));
-  // Two bilinear-filtered comparisons a diagonal apart: a soft penumbra of about 3 texels for two
-  // fetches (texture fetches are what llvmpipe pays most for).
-  vec2 o = vec2(0.75, -0.75) * u_shadow_texel;
-  return 0.5 * (texture(u_shadow_map, vec3(p.xy + o, z)) + texture(u_shadow_map, vec3(p.xy - o, z)));
-}
-
 void main() {
+  // One bilinear-filtered comparison (a texel's penumbra); outside the map its border passes.
+  // An explicit level spares llvmpipe the derivatives.
+  float shadow = textureLod(u_shadow_map, v_shadow, 0.0);
+#ifdef FLOOR
+  vec3 color = v_base + v_key * shadow;
+#else
   vec3 n = normalize(v_normal);
-  vec3 v = normalize(u_eye - v_world);
-  if (dot(n, v) < 0.0) n = -n;  // thin parts seen from behind
-  vec3 base = u_base_color;
+  vec3 v = normalize(v_view);
+  float ndv = dot(n, v);
+  n = ndv < 0.0 ? -n : n;  // thin parts seen from behind
   float ndl = dot(n, u_key_dir);
-  vec3 key = vec3(1.0, 0.94, 0.84) * 2.3 * v_pool;
-  vec3 color = base * v_soft * (1.0 - 0.6 * u_metal);
-  if (ndl > 0.0) {
-    float shadow = shadow_factor(ndl);
-    vec3 h = normalize(u_key_dir + v);
-    // pow(x, shininess) ~ exp(-shininess (1 - x)) ~ (1 - shininess (1 - x) / 4)^4 near the
-    // highlight: two multiplies instead of llvmpipe's exp2/log2 per pixel.
-    float t = max(1.0 - u_shininess * (1.0 - max(dot(n, h), 0.0)) * 0.25, 0.0);
-    t *= t;
-    float spec = t * t * u_specular;
-    color += key * shadow * (base * ndl * (1.0 - 0.6 * u_metal) + spec * mix(vec3(1.0), base, u_metal));
-  }
-  // Metals mirror a soft studio: bright above, dark below, a band of light. (llvmpipe runs both
-  // sides of a branch, so no branch: u_metal = 0 adds nothing; the band is a cheap bump, not exp.)
-  float ry = reflect(-v, n).y;
+  // pow(x, shininess) ~ exp(-shininess (1 - x)) ~ (1 - shininess (1 - x) / 4)^4 near the
+  // highlight: two multiplies instead of llvmpipe's exp2/log2 per pixel.
+  float t = max(1.0 - u_shininess4 * (1.0 - max(dot(n, normalize(u_key_dir + v)), 0.0)), 0.0);
+  t *= t;
+  vec3 key = u_key_diffuse * max(ndl, 0.0) + u_key_specular * (t * t * step(0.0, ndl));
+  vec3 color = v_base + key * (v_key * shadow);
+#endif
+#ifdef METAL
+  // Metals mirror a soft studio: bright above, dark below, a band of light (a cheap bump, not exp).
+  float ry = 2.0 * abs(ndv) * n.y - v.y;  // reflect(-v, n).y
   float band = max(1.0 - abs(ry - 0.15) * 9.0, 0.0);
   vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, ry)) + vec3(1.2) * band * band;
-  color += u_metal * env * base * 0.55 * mix(0.4, 1.0, v_pool);
-  color = mix(color, u_fog_color, v_fog);
+  color += (v_env * env) * u_base_color;
+#endif
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);
   color = sqrt(color);
-  frag_color = vec4(color, dot(color, vec3(0.299, 0.587, 0.114)));  // luma in alpha, for FXAA
+  frag_color = vec4(color, dot(color, vec3(0.2126, 0.7152, 0.0722)));  // BT.709 luma in alpha: FXAA, Y
 }
 )";
 
@@ -149,7 +173,7 @@ void main() {
   c *= 0.75;
   c = clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
   c = sqrt(c);
-  frag_color = vec4(c, dot(c, vec3(0.299, 0.587, 0.114)));
+  frag_color = vec4(c, dot(c, vec3(0.2126, 0.7152, 0.0722)));
 }
 )";
 
@@ -169,8 +193,8 @@ vec3 fxaa_blend(vec3 m, ivec2 ip, vec2 texel, vec2 dir, float luma_sum, float lo
   float reduce = max(luma_sum * 0.03125, 1.0 / 128.0);
   float rcp_min = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
   dir = clamp(dir * rcp_min, vec2(-4.0), vec2(4.0)) * texel;
-  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
   float edge = step(max(0.04, hi * 0.125), hi - lo);
+  vec3 a = 0.5 * (texture(u_scene, uv - dir * (1.0 / 6.0)).rgb + texture(u_scene, uv + dir * (1.0 / 6.0)).rgb);
   return mix(m, a, edge);
 }
 )";
@@ -217,7 +241,7 @@ void main() {
   float ne = texelFetchOffset(u_scene, ip, 0, ivec2(1, -1)).a;
   float sw = texelFetchOffset(u_scene, ip, 0, ivec2(-1, 1)).a;
   float se = texelFetchOffset(u_scene, ip, 0, ivec2(1, 1)).a;
-  float lm = dot(m, vec3(0.299, 0.587, 0.114));
+  float lm = dot(m, vec3(0.2126, 0.7152, 0.0722));
   float lo = min(lm, min(min(nw, ne), min(sw, se)));
   float hi = max(lm, max(max(nw, ne), max(sw, se)));
   vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
@@ -226,5 +250,94 @@ void main() {
 }
 )";
 const char* const kPostFragmentNoGather = kPostFragmentNoGatherText.c_str();
+
+// The video's picture as planar YUV 4:2:0 (BT.709, limited range), so that ffmpeg needs no
+// conversion and half the bytes cross the pipe. One RGBA8 target, (width / 4) x (height * 3 / 2),
+// read back as is: the Y plane (four pixels a texel), then the U and the V plane (each row of the
+// target two chroma rows), top row first.
+//
+// Y: FXAA on the luma the scene pass keeps in alpha (the eye sees aliasing in luma; chroma is
+// averaged over 2x2 pixels anyway). Four pixels of a row a fragment: six gathers fetch their 3x3
+// neighbourhoods, and the two taps along the edge (within a texel of the pixel) are interpolated
+// from them: no texture fetch beyond the gathers (fetches are llvmpipe's dearest operation).
+const char* const kYuvLumaFragment = R"(
+uniform sampler2D u_scene;
+uniform int u_height;
+out vec4 frag_color;
+#ifdef FXAA
+float bilinear(float m, float h, float v, float d, vec2 w) { return mix(mix(m, h, w.x), mix(v, d, w.x), w.y); }
+// One pixel's anti-aliased luma from its neighbourhood: rows a (y - 1), b (y), c (y + 1), each
+// (x - 1, x, x + 1). As FXAA 3.11's console variant: the edge direction from the diagonals, scaled
+// by its smaller component, taps at +-1/6 of it; flat areas (low contrast) keep their luma.
+float fxaa_luma(vec3 a, vec3 b, vec3 c) {
+  float lo = min(min(min(a.x, a.y), min(a.z, b.x)), min(min(b.y, b.z), min(min(c.x, c.y), c.z)));
+  float hi = max(max(max(a.x, a.y), max(a.z, b.x)), max(max(b.y, b.z), max(max(c.x, c.y), c.z)));
+  vec2 dir = vec2((c.x + c.z) - (a.x + a.z), (a.x + c.x) - (a.z + c.z));
+  float reduce = max((a.x + a.z + c.x + c.z) * 0.03125, 1.0 / 128.0);
+  float edge = step(max(0.04, hi * 0.125), hi - lo);
+  vec2 o = clamp(dir / (min(abs(dir.x), abs(dir.y)) + reduce), vec2(-4.0), vec2(4.0)) * (edge / 6.0);
+  bool px = o.x >= 0.0, py = o.y >= 0.0;
+  float hp = px ? b.z : b.x, hn = px ? b.x : b.z;
+  float vp = py ? c.y : a.y, vn = py ? a.y : c.y;
+  float dp = py ? (px ? c.z : c.x) : (px ? a.z : a.x);
+  float dn = py ? (px ? a.x : a.z) : (px ? c.x : c.z);
+  vec2 w = abs(o);
+  return 0.5 * (bilinear(b.y, hp, vp, dp, w) + bilinear(b.y, hn, vn, dn, w));
+}
+#endif
+void main() {
+  int x0 = int(gl_FragCoord.x) * 4;
+  int y = u_height - 1 - int(gl_FragCoord.y);  // the scene is bottom row first
+  vec4 l;
+#ifdef FXAA
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  // A gather at a texel corner (px, py): x = (px-1, py), y = (px, py), z = (px, py-1), w = (px-1, py-1).
+  vec4 g0 = textureGather(u_scene, vec2(x0, y) * texel, 3);
+  vec4 g1 = textureGather(u_scene, vec2(x0 + 2, y) * texel, 3);
+  vec4 g2 = textureGather(u_scene, vec2(x0 + 4, y) * texel, 3);
+  vec4 h0 = textureGather(u_scene, vec2(x0, y + 1) * texel, 3);
+  vec4 h1 = textureGather(u_scene, vec2(x0 + 2, y + 1) * texel, 3);
+  vec4 h2 = textureGather(u_scene, vec2(x0 + 4, y + 1) * texel, 3);
+  // Columns x0 - 1 ... x0 + 4 of rows y - 1, y, y + 1.
+  float a0 = g0.w, a1 = g0.z, a2 = g1.w, a3 = g1.z, a4 = g2.w, a5 = g2.z;
+  float b0 = g0.x, b1 = g0.y, b2 = g1.x, b3 = g1.y, b4 = g2.x, b5 = g2.y;
+  float c0 = h0.x, c1 = h0.y, c2 = h1.x, c3 = h1.y, c4 = h2.x, c5 = h2.y;
+  l = vec4(fxaa_luma(vec3(a0, a1, a2), vec3(b0, b1, b2), vec3(c0, c1, c2)),
+           fxaa_luma(vec3(a1, a2, a3), vec3(b1, b2, b3), vec3(c1, c2, c3)),
+           fxaa_luma(vec3(a2, a3, a4), vec3(b2, b3, b4), vec3(c2, c3, c4)),
+           fxaa_luma(vec3(a3, a4, a5), vec3(b3, b4, b5), vec3(c3, c4, c5)));
+#else
+  l = vec4(texelFetch(u_scene, ivec2(x0, y), 0).a, texelFetch(u_scene, ivec2(x0 + 1, y), 0).a,
+           texelFetch(u_scene, ivec2(x0 + 2, y), 0).a, texelFetch(u_scene, ivec2(x0 + 3, y), 0).a);
+#endif
+  frag_color = (16.0 + 219.0 * l) * (1.0 / 255.0);
+}
+)";
+
+// U or V (drawn once each, into its rows of the target): four chroma samples a fragment, each the
+// mean of a 2x2 block of the scene, that is one bilinear fetch at the block's centre.
+const char* const kYuvChromaFragment = R"(#version 330 core
+uniform sampler2D u_scene;
+uniform int u_height;
+uniform int u_half_width;  // chroma samples a row
+uniform int u_first_row;   // the plane's first row in the target
+uniform vec3 u_weights;    // BT.709 Cb or Cr from R'G'B', scaled to the limited range
+out vec4 frag_color;
+void main() {
+  int r = int(gl_FragCoord.y) - u_first_row;  // a target row holds chroma rows 2r and 2r + 1
+  int byte0 = int(gl_FragCoord.x) * 4;
+  bool second = byte0 >= u_half_width;
+  int q = 2 * r + (second ? 1 : 0);
+  int col0 = second ? byte0 - u_half_width : byte0;
+  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
+  float y = float(u_height - 1 - 2 * q) * texel.y;  // between picture rows 2q and 2q + 1
+  vec4 c;
+  c.x = dot(textureLod(u_scene, vec2(float(2 * col0 + 1) * texel.x, y), 0.0).rgb, u_weights);
+  c.y = dot(textureLod(u_scene, vec2(float(2 * col0 + 3) * texel.x, y), 0.0).rgb, u_weights);
+  c.z = dot(textureLod(u_scene, vec2(float(2 * col0 + 5) * texel.x, y), 0.0).rgb, u_weights);
+  c.w = dot(textureLod(u_scene, vec2(float(2 * col0 + 7) * texel.x, y), 0.0).rgb, u_weights);
+  frag_color = c + 128.0 / 255.0;
+}
+)";
 
 }  // namespace vdrum::render::shaders

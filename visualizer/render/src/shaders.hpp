@@ -11,4 +11,6 @@ extern const char* const kBackdropFragment;
 extern const char* const kPostVertex;
 extern const char* const kPostFragment;
 extern const char* const kPostFragmentNoGather;
+extern const char* const kYuvLumaFragment;    // no #version line: FXAA or not
+extern const char* const kYuvChromaFragment;
 }  // namespace vdrum::render::shaders

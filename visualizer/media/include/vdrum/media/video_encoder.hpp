@@ -1,5 +1,6 @@
 #pragma once
-// Raw RGB frames piped into the ffmpeg command-line tool, which encodes H.264 and muxes the audio.
+// Raw frames (planar YUV 4:2:0 or RGB) piped into the ffmpeg command-line tool, which encodes H.264
+// (tagged BT.709, limited range) and muxes the audio.
 // A writer thread feeds the pipe from a few frame buffers, so the caller renders the next frame
 // while ffmpeg takes the last one (ffmpeg encodes in its own threads).
 #include <array>
@@ -20,6 +21,9 @@ struct VideoOptions {
   double duration_s = 0.0;     // the audio is cut (or padded with silence) to this length
   int crf = 20;
   std::string x264_preset = "ultrafast";  // a third of veryfast's CPU; files ~1.5x larger at crf 20
+  // Frames given as planar YUV 4:2:0 (BT.709, limited range: what is encoded, so ffmpeg converts
+  // nothing), width * height * 3 / 2 bytes; else RGB, width * height * 3 bytes.
+  bool yuv420_input = false;
   std::string ffmpeg = "ffmpeg";
 };
 
@@ -36,13 +40,14 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // The buffer to fill with the next frame (width * height * 3 bytes, RGB, top row first); waits
+  // The buffer to fill with the next frame (frame_bytes(), top row first); waits
   // while every buffer is still being written. Throws if ffmpeg has gone.
   uint8_t* frame_buffer();
+  size_t frame_bytes() const { return buffers_[0].size(); }
   // Queues the filled frame_buffer() for ffmpeg.
   void submit_frame();
-  // Copies one frame in and queues it.
-  void write_frame(const uint8_t* rgb);
+  // Copies one frame (frame_bytes()) in and queues it.
+  void write_frame(const uint8_t* frame);
   // Writes what is queued, closes the pipe and waits; throws with ffmpeg's last error line if it failed.
   void finish();
 

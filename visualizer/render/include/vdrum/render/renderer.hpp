@@ -17,6 +17,7 @@ struct RenderOptions {
   int samples = 0;         // MSAA samples of the offscreen target (clamped to what the driver offers); 0 or 1: none
   bool fxaa = true;        // FXAA post-process when there is no MSAA (a fraction of MSAA's cost on llvmpipe)
   int shadow_size = 512;   // shadow map texels per side (a small map stays in cache: llvmpipe samples it faster)
+  bool yuv420 = false;     // offscreen: also make the picture as planar YUV 4:2:0 for read_yuv420 (see yuv420())
 };
 
 class Renderer {
@@ -36,6 +37,13 @@ class Renderer {
   void draw_offscreen(const std::vector<DrawItem>& items, const Camera& cam);
   // The last offscreen picture, RGB, top row first: width * height * 3 bytes.
   void read_rgb(uint8_t* dst);
+  // Whether draw_offscreen makes the YUV picture: asked for, the width a multiple of 8 and the
+  // height of 4, and the driver has textureGather (ARB_gpu_shader5).
+  bool yuv420() const { return yuv_fbo_ != 0; }
+  static bool yuv420_fits(int w, int h) { return w % 8 == 0 && h % 4 == 0; }
+  // The last offscreen picture as planar YUV 4:2:0, BT.709 limited range ("tv"), top row first:
+  // the Y plane (width * height bytes), then U and V (width/2 * height/2 each). Needs yuv420().
+  void read_yuv420(uint8_t* dst);
   // Object ids (ObjectId / surface_id) and window-space depth (0..1) of each pixel, top row first.
   void draw_ids(const std::vector<DrawItem>& items, const Camera& cam);
   void read_ids(std::vector<uint8_t>& ids, std::vector<float>& depth);
@@ -46,13 +54,14 @@ class Renderer {
  private:
   void shadow_pass(const std::vector<DrawItem>& items);
   void post_pass();
+  void yuv_pass();
   void scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h);
   void release_targets();
 
   const DrummerScene& scene_;
   RenderOptions opt_;
   unsigned vao_ = 0, vbo_ = 0, ebo_ = 0, empty_vao_ = 0;
-  unsigned scene_prog_ = 0, shadow_prog_ = 0, id_prog_ = 0, backdrop_prog_ = 0;
+  unsigned shadow_prog_ = 0, id_prog_ = 0, backdrop_prog_ = 0;
   unsigned post_prog_ = 0;
   unsigned shadow_fbo_ = 0, shadow_tex_ = 0;
   unsigned fixed_shadow_fbo_ = 0, fixed_shadow_tex_ = 0;  // the fixed parts' shadow, drawn once
@@ -60,13 +69,24 @@ class Renderer {
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0;  // single-sample scene (texture: post input)
   unsigned out_fbo_ = 0, out_color_ = 0;                        // the finished picture, top row first
+  unsigned yuv_luma_prog_ = 0, yuv_chroma_prog_ = 0;  // 0: no textureGather, no YUV
+  unsigned yuv_fbo_ = 0, yuv_color_ = 0;               // the YUV planes, top row first
+  bool rgb_ready_ = false;                             // the RGB post pass has run for this picture
+  int yuv_luma_height_ = -1, yuv_chroma_height_ = -1, yuv_half_width_ = -1, yuv_first_row_ = -1,
+      yuv_weights_ = -1, yuv_luma_scene_ = -1, yuv_chroma_scene_ = -1;
   int width_ = 0, height_ = 0, samples_ = 0;
   glm::mat4 light_vp_{1.0f};
   glm::vec3 key_dir_{0.0f}, fill_dir_{0.0f}, rim_dir_{0.0f};
   struct SceneUniforms {
-    int model, normal_matrix, view_projection, light_view_projection, eye, base_color, specular, shininess,
-        metal, key_dir, fill_dir, rim_dir, pool_centre, fog_color, shadow_map, shadow_texel;
-  } u_{};
+    int model, normal_matrix, view_projection, light_view_projection, eye, key_dir, fill_dir, rim_dir,
+        pool_centre, fog_color, base_color, metal, key_diffuse, key_specular, shininess4, shadow_map;
+  };
+  // The scene shader's variants: the plain materials, the metals, the floor and rug.
+  static constexpr int kPlainKind = 0, kMetalKind = 1, kFloorKind = 2, kSceneKinds = 3;
+  struct SceneProgram {
+    unsigned prog = 0;
+    SceneUniforms u{};
+  } scene_progs_[kSceneKinds];
   int shadow_model_ = -1, shadow_vp_ = -1, id_model_ = -1, id_vp_ = -1, id_value_ = -1, backdrop_fog_ = -1;
   int post_scene_ = -1, post_height_ = -1;
   std::vector<uint8_t> row_;
