@@ -369,6 +369,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   // Back to front of the part list: the avatar, then the kit, then the floor, so that early depth
   // tests spare llvmpipe most of the floor's shading; the backdrop last, only where nothing is.
   int last_material = -1, last_kind = -1;
+  bool culling = false;
   for (auto rit = items.rbegin(); rit != items.rend(); ++rit) {
     const DrawItem& it = *rit;
     if (it.index_count == 0) continue;
@@ -378,6 +379,13 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
                      : ms.metal > 0.0f                                              ? kMetalKind
                                                                                     : kPlainKind;
     const SceneUniforms& u = scene_progs_[kind].u;
+    // Back faces are hidden behind front ones, but drawn first they would be shaded and then
+    // covered: culled, but for the shells (open tubes: their inside shows past the heads).
+    const bool cull = it.material != Material::Shell;
+    if (cull != culling) {
+      cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+      culling = cull;
+    }
     if (kind != last_kind) {
       glUseProgram(scene_progs_[kind].prog);
       last_kind = kind;
@@ -400,6 +408,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
     draw_item(it);
   }
+  glDisable(GL_CULL_FACE);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glUseProgram(backdrop_prog_);
