@@ -66,7 +66,9 @@ int main(int argc, char** argv) {
   anim::Frame frame;
   std::vector<render::DrawItem> items;
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
-  auto t_of = [&](int i) { return 2.0 + i / 30.0; };
+  // Frames spread over the first 20 s (what bench/render_speed.sh renders): every camera shot.
+  const double span_s = std::min(20.0, a.duration_s());
+  auto t_of = [&](int i) { return span_s * (i + 0.5) / frames; };
   const Cost pose = measure(frames, [&](int i) {
     a.sample(t_of(i), frame);
     scene.pose(frame, items);

@@ -110,19 +110,12 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
     try {
       const std::string head = std::string("#version 330 core\n#extension GL_ARB_gpu_shader5 : require\n") +
                                (opt_.samples <= 1 && opt_.fxaa ? "#define FXAA\n" : "");
-      yuv_luma_prog_ = link(shaders::kPostVertex, (head + shaders::kYuvLumaFragment).c_str());
-      yuv_chroma_prog_ = link(shaders::kPostVertex, shaders::kYuvChromaFragment);
+      yuv_prog_ = link(shaders::kPostVertex, (head + shaders::kYuvFragment).c_str());
     } catch (const GlError&) {  // no textureGather with a component: RGB only
-      glDeleteProgram(yuv_luma_prog_);
-      yuv_luma_prog_ = yuv_chroma_prog_ = 0;
+      yuv_prog_ = 0;
     }
-    yuv_luma_scene_ = glGetUniformLocation(yuv_luma_prog_, "u_scene");
-    yuv_luma_height_ = glGetUniformLocation(yuv_luma_prog_, "u_height");
-    yuv_chroma_scene_ = glGetUniformLocation(yuv_chroma_prog_, "u_scene");
-    yuv_chroma_height_ = glGetUniformLocation(yuv_chroma_prog_, "u_height");
-    yuv_half_width_ = glGetUniformLocation(yuv_chroma_prog_, "u_half_width");
-    yuv_first_row_ = glGetUniformLocation(yuv_chroma_prog_, "u_first_row");
-    yuv_weights_ = glGetUniformLocation(yuv_chroma_prog_, "u_weights");
+    yuv_scene_ = glGetUniformLocation(yuv_prog_, "u_scene");
+    yuv_height_ = glGetUniformLocation(yuv_prog_, "u_height");
   }
   post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
   post_height_ = glGetUniformLocation(post_prog_, "u_height");
@@ -201,16 +194,17 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
   for (const SceneProgram& sp : scene_progs_) glDeleteProgram(sp.prog);
-  for (unsigned p : {shadow_prog_, id_prog_, backdrop_prog_, post_prog_, yuv_luma_prog_, yuv_chroma_prog_})
-    glDeleteProgram(p);
+  for (unsigned p : {shadow_prog_, id_prog_, backdrop_prog_, post_prog_, yuv_prog_}) glDeleteProgram(p);
 }
 
 void Renderer::release_targets() {
   for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_, &yuv_fbo_}) glDeleteFramebuffers(1, fbo);
-  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_, &yuv_color_}) glDeleteRenderbuffers(1, rb);
+  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_}) glDeleteRenderbuffers(1, rb);
+  glDeleteRenderbuffers(4, yuv_planes_);
   glDeleteTextures(1, &scene_color_);
   msaa_fbo_ = scene_fbo_ = out_fbo_ = msaa_color_ = msaa_depth_ = scene_color_ = scene_depth_ = out_color_ = 0;
-  yuv_fbo_ = yuv_color_ = 0;
+  yuv_fbo_ = 0;
+  for (unsigned& rb : yuv_planes_) rb = 0;
 }
 
 void Renderer::set_offscreen_size(int w, int h) {
@@ -255,13 +249,20 @@ void Renderer::set_offscreen_size(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
   renderbuffer(out_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
   check();
-  if (yuv_luma_prog_ && yuv420_fits(w, h)) {
+  if (yuv_prog_ && yuv420_fits(w, h)) {
+    // Y of the even and of the odd rows (four pixels a texel), U and V (two samples a texel).
     glGenFramebuffers(1, &yuv_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
-    glGenRenderbuffers(1, &yuv_color_);
-    glBindRenderbuffer(GL_RENDERBUFFER, yuv_color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w / 4, h * 3 / 2);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, yuv_color_);
+    glGenRenderbuffers(4, yuv_planes_);
+    const GLenum formats[4] = {GL_RGBA8, GL_RGBA8, GL_RG8, GL_RG8};
+    GLenum buffers[4];
+    for (int i = 0; i < 4; ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, yuv_planes_[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], w / 4, h / 2);
+      buffers[i] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, buffers[i], GL_RENDERBUFFER, yuv_planes_[i]);
+    }
+    glDrawBuffers(4, buffers);
     check();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -314,31 +315,15 @@ void Renderer::post_pass() {
 
 void Renderer::yuv_pass() {
   glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
+  glViewport(0, 0, width_ / 4, height_ / 2);
   glDisable(GL_DEPTH_TEST);
+  glUseProgram(yuv_prog_);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, scene_color_);
+  glUniform1i(yuv_scene_, 0);
+  glUniform1i(yuv_height_, height_);
   glBindVertexArray(empty_vao_);
-  const int tw = width_ / 4;
-  glViewport(0, 0, tw, height_);
-  glUseProgram(yuv_luma_prog_);
-  glUniform1i(yuv_luma_scene_, 0);
-  glUniform1i(yuv_luma_height_, height_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glUseProgram(yuv_chroma_prog_);
-  glUniform1i(yuv_chroma_scene_, 0);
-  glUniform1i(yuv_chroma_height_, height_);
-  glUniform1i(yuv_half_width_, width_ / 2);
-  // BT.709: Cb = (B' - Y') / 1.8556, Cr = (R' - Y') / 1.5748; limited range: 128 + 224 C (of 255).
-  constexpr float kR = 0.2126f, kG = 0.7152f, kB = 0.0722f, kScale = 224.0f / 255.0f;
-  const glm::vec3 cb = glm::vec3(-kR, -kG, 1.0f - kB) * (kScale / 1.8556f);
-  const glm::vec3 cr = glm::vec3(1.0f - kR, -kG, -kB) * (kScale / 1.5748f);
-  for (int plane = 0; plane < 2; ++plane) {
-    const int first = height_ + plane * height_ / 4;
-    glViewport(0, first, tw, height_ / 4);
-    glUniform1i(yuv_first_row_, first);
-    glUniform3fv(yuv_weights_, 1, glm::value_ptr(plane == 0 ? cb : cr));
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
   glBindVertexArray(vao_);
   glEnable(GL_DEPTH_TEST);
 }
@@ -450,9 +435,21 @@ void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& 
 
 void Renderer::read_yuv420(uint8_t* dst) {
   if (!yuv_fbo_) throw GlError("renderer: no YUV picture (RenderOptions::yuv420 off, or the size does not fit)");
+  const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, yuv_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_ / 4, height_ * 3 / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst);
+  // The even and the odd rows' Y interleave in the Y plane: each target row lands every other row.
+  glPixelStorei(GL_PACK_ROW_LENGTH, width_ / 2);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst + w);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RG, GL_UNSIGNED_BYTE, dst + w * h);
+  glReadBuffer(GL_COLOR_ATTACHMENT3);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RG, GL_UNSIGNED_BYTE, dst + w * h + w * h / 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
 }
 
 void Renderer::read_rgb(uint8_t* dst) {

@@ -252,18 +252,23 @@ void main() {
 const char* const kPostFragmentNoGather = kPostFragmentNoGatherText.c_str();
 
 // The video's picture as planar YUV 4:2:0 (BT.709, limited range), so that ffmpeg needs no
-// conversion and half the bytes cross the pipe. One RGBA8 target, (width / 4) x (height * 3 / 2),
-// read back as is: the Y plane (four pixels a texel), then the U and the V plane (each row of the
-// target two chroma rows), top row first.
+// conversion and half the bytes cross the pipe. One fragment makes a block of 4x2 pixels: its Y
+// (the picture's even and odd row, four bytes each, into two targets of (width / 4) x (height / 2))
+// and its two chroma samples (U and V into two RG targets of the same size): read back, the
+// targets are the planes, top row first.
 //
 // Y: FXAA on the luma the scene pass keeps in alpha (the eye sees aliasing in luma; chroma is
-// averaged over 2x2 pixels anyway). Four pixels of a row a fragment: six gathers fetch their 3x3
-// neighbourhoods, and the two taps along the edge (within a texel of the pixel) are interpolated
-// from them: no texture fetch beyond the gathers (fetches are llvmpipe's dearest operation).
-const char* const kYuvLumaFragment = R"(
+// averaged over 2x2 pixels anyway). Six gathers fetch the block's 6x4 neighbourhood, and the two
+// taps along an edge (within a texel of the pixel) are interpolated from it: 0.75 texture fetch a
+// pixel for the luma, 0.25 for the chroma (one bilinear fetch at the centre of each 2x2 block is
+// its mean), where fetches are llvmpipe's dearest operation.
+const char* const kYuvFragment = R"(
 uniform sampler2D u_scene;
 uniform int u_height;
-out vec4 frag_color;
+layout(location = 0) out vec4 y_even;  // picture row 2r
+layout(location = 1) out vec4 y_odd;   // picture row 2r + 1
+layout(location = 2) out vec2 cb;
+layout(location = 3) out vec2 cr;
 #ifdef FXAA
 float bilinear(float m, float h, float v, float d, vec2 w) { return mix(mix(m, h, w.x), mix(v, d, w.x), w.y); }
 // One pixel's anti-aliased luma from its neighbourhood: rows a (y - 1), b (y), c (y + 1), each
@@ -284,59 +289,47 @@ float fxaa_luma(vec3 a, vec3 b, vec3 c) {
   vec2 w = abs(o);
   return 0.5 * (bilinear(b.y, hp, vp, dp, w) + bilinear(b.y, hn, vn, dn, w));
 }
+// Four pixels of a row (columns 1 to 4 of the rows a, b, c, each columns 0 to 5).
+vec4 fxaa_row(float a[6], float b[6], float c[6]) {
+  return vec4(fxaa_luma(vec3(a[0], a[1], a[2]), vec3(b[0], b[1], b[2]), vec3(c[0], c[1], c[2])),
+              fxaa_luma(vec3(a[1], a[2], a[3]), vec3(b[1], b[2], b[3]), vec3(c[1], c[2], c[3])),
+              fxaa_luma(vec3(a[2], a[3], a[4]), vec3(b[2], b[3], b[4]), vec3(c[2], c[3], c[4])),
+              fxaa_luma(vec3(a[3], a[4], a[5]), vec3(b[3], b[4], b[5]), vec3(c[3], c[4], c[5])));
+}
 #endif
 void main() {
   int x0 = int(gl_FragCoord.x) * 4;
-  int y = u_height - 1 - int(gl_FragCoord.y);  // the scene is bottom row first
-  vec4 l;
-#ifdef FXAA
+  int s0 = u_height - 1 - 2 * int(gl_FragCoord.y);  // the scene row of picture row 2r (the scene is bottom up)
   vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
   // A gather at a texel corner (px, py): x = (px-1, py), y = (px, py), z = (px, py-1), w = (px-1, py-1).
-  vec4 g0 = textureGather(u_scene, vec2(x0, y) * texel, 3);
-  vec4 g1 = textureGather(u_scene, vec2(x0 + 2, y) * texel, 3);
-  vec4 g2 = textureGather(u_scene, vec2(x0 + 4, y) * texel, 3);
-  vec4 h0 = textureGather(u_scene, vec2(x0, y + 1) * texel, 3);
-  vec4 h1 = textureGather(u_scene, vec2(x0 + 2, y + 1) * texel, 3);
-  vec4 h2 = textureGather(u_scene, vec2(x0 + 4, y + 1) * texel, 3);
-  // Columns x0 - 1 ... x0 + 4 of rows y - 1, y, y + 1.
-  float a0 = g0.w, a1 = g0.z, a2 = g1.w, a3 = g1.z, a4 = g2.w, a5 = g2.z;
-  float b0 = g0.x, b1 = g0.y, b2 = g1.x, b3 = g1.y, b4 = g2.x, b5 = g2.y;
-  float c0 = h0.x, c1 = h0.y, c2 = h1.x, c3 = h1.y, c4 = h2.x, c5 = h2.y;
-  l = vec4(fxaa_luma(vec3(a0, a1, a2), vec3(b0, b1, b2), vec3(c0, c1, c2)),
-           fxaa_luma(vec3(a1, a2, a3), vec3(b1, b2, b3), vec3(c1, c2, c3)),
-           fxaa_luma(vec3(a2, a3, a4), vec3(b2, b3, b4), vec3(c2, c3, c4)),
-           fxaa_luma(vec3(a3, a4, a5), vec3(b3, b4, b5), vec3(c3, c4, c5)));
+#ifdef FXAA
+  vec4 g0 = textureGather(u_scene, vec2(x0, s0 - 1) * texel, 3);
+  vec4 g1 = textureGather(u_scene, vec2(x0 + 2, s0 - 1) * texel, 3);
+  vec4 g2 = textureGather(u_scene, vec2(x0 + 4, s0 - 1) * texel, 3);
+  vec4 h0 = textureGather(u_scene, vec2(x0, s0 + 1) * texel, 3);
+  vec4 h1 = textureGather(u_scene, vec2(x0 + 2, s0 + 1) * texel, 3);
+  vec4 h2 = textureGather(u_scene, vec2(x0 + 4, s0 + 1) * texel, 3);
+  // Scene rows s0 - 2 ... s0 + 1, columns x0 - 1 ... x0 + 4.
+  float r_m2[6] = float[6](g0.w, g0.z, g1.w, g1.z, g2.w, g2.z);
+  float r_m1[6] = float[6](g0.x, g0.y, g1.x, g1.y, g2.x, g2.y);
+  float r_0[6] = float[6](h0.w, h0.z, h1.w, h1.z, h2.w, h2.z);
+  float r_p1[6] = float[6](h0.x, h0.y, h1.x, h1.y, h2.x, h2.y);
+  vec4 l_even = fxaa_row(r_m1, r_0, r_p1), l_odd = fxaa_row(r_m2, r_m1, r_0);
 #else
-  l = vec4(texelFetch(u_scene, ivec2(x0, y), 0).a, texelFetch(u_scene, ivec2(x0 + 1, y), 0).a,
-           texelFetch(u_scene, ivec2(x0 + 2, y), 0).a, texelFetch(u_scene, ivec2(x0 + 3, y), 0).a);
+  vec4 g0 = textureGather(u_scene, vec2(x0 + 1, s0) * texel, 3);
+  vec4 g1 = textureGather(u_scene, vec2(x0 + 3, s0) * texel, 3);
+  vec4 l_even = vec4(g0.x, g0.y, g1.x, g1.y), l_odd = vec4(g0.w, g0.z, g1.w, g1.z);
 #endif
-  frag_color = (16.0 + 219.0 * l) * (1.0 / 255.0);
-}
-)";
-
-// U or V (drawn once each, into its rows of the target): four chroma samples a fragment, each the
-// mean of a 2x2 block of the scene, that is one bilinear fetch at the block's centre.
-const char* const kYuvChromaFragment = R"(#version 330 core
-uniform sampler2D u_scene;
-uniform int u_height;
-uniform int u_half_width;  // chroma samples a row
-uniform int u_first_row;   // the plane's first row in the target
-uniform vec3 u_weights;    // BT.709 Cb or Cr from R'G'B', scaled to the limited range
-out vec4 frag_color;
-void main() {
-  int r = int(gl_FragCoord.y) - u_first_row;  // a target row holds chroma rows 2r and 2r + 1
-  int byte0 = int(gl_FragCoord.x) * 4;
-  bool second = byte0 >= u_half_width;
-  int q = 2 * r + (second ? 1 : 0);
-  int col0 = second ? byte0 - u_half_width : byte0;
-  vec2 texel = 1.0 / vec2(textureSize(u_scene, 0));
-  float y = float(u_height - 1 - 2 * q) * texel.y;  // between picture rows 2q and 2q + 1
-  vec4 c;
-  c.x = dot(textureLod(u_scene, vec2(float(2 * col0 + 1) * texel.x, y), 0.0).rgb, u_weights);
-  c.y = dot(textureLod(u_scene, vec2(float(2 * col0 + 3) * texel.x, y), 0.0).rgb, u_weights);
-  c.z = dot(textureLod(u_scene, vec2(float(2 * col0 + 5) * texel.x, y), 0.0).rgb, u_weights);
-  c.w = dot(textureLod(u_scene, vec2(float(2 * col0 + 7) * texel.x, y), 0.0).rgb, u_weights);
-  frag_color = c + 128.0 / 255.0;
+  y_even = (16.0 + 219.0 * l_even) * (1.0 / 255.0);
+  y_odd = (16.0 + 219.0 * l_odd) * (1.0 / 255.0);
+  // BT.709: Cb = (B' - Y') / 1.8556, Cr = (R' - Y') / 1.5748; limited range 128 + 224 C (of 255).
+  vec3 m0 = textureLod(u_scene, vec2(x0 + 1, s0) * texel, 0.0).rgb;
+  vec3 m1 = textureLod(u_scene, vec2(x0 + 3, s0) * texel, 0.0).rgb;
+  const vec3 kY = vec3(0.2126, 0.7152, 0.0722);
+  const vec3 kCb = (vec3(0.0, 0.0, 1.0) - kY) * (224.0 / 255.0 / 1.8556);
+  const vec3 kCr = (vec3(1.0, 0.0, 0.0) - kY) * (224.0 / 255.0 / 1.5748);
+  cb = vec2(dot(m0, kCb), dot(m1, kCb)) + 128.0 / 255.0;
+  cr = vec2(dot(m0, kCr), dot(m1, kCr)) + 128.0 / 255.0;
 }
 )";
 

@@ -11,6 +11,5 @@ extern const char* const kBackdropFragment;
 extern const char* const kPostVertex;
 extern const char* const kPostFragment;
 extern const char* const kPostFragmentNoGather;
-extern const char* const kYuvLumaFragment;    // no #version line: FXAA or not
-extern const char* const kYuvChromaFragment;
+extern const char* const kYuvFragment;  // no #version line: FXAA or not
 }  // namespace vdrum::render::shaders

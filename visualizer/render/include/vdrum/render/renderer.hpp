@@ -37,10 +37,10 @@ class Renderer {
   void draw_offscreen(const std::vector<DrawItem>& items, const Camera& cam);
   // The last offscreen picture, RGB, top row first: width * height * 3 bytes.
   void read_rgb(uint8_t* dst);
-  // Whether draw_offscreen makes the YUV picture: asked for, the width a multiple of 8 and the
-  // height of 4, and the driver has textureGather (ARB_gpu_shader5).
+  // Whether draw_offscreen makes the YUV picture: asked for, the width a multiple of 4 and the
+  // height of 2, and the driver has textureGather (ARB_gpu_shader5).
   bool yuv420() const { return yuv_fbo_ != 0; }
-  static bool yuv420_fits(int w, int h) { return w % 8 == 0 && h % 4 == 0; }
+  static bool yuv420_fits(int w, int h) { return w % 4 == 0 && h % 2 == 0; }
   // The last offscreen picture as planar YUV 4:2:0, BT.709 limited range ("tv"), top row first:
   // the Y plane (width * height bytes), then U and V (width/2 * height/2 each). Needs yuv420().
   void read_yuv420(uint8_t* dst);
@@ -69,11 +69,10 @@ class Renderer {
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0;  // single-sample scene (texture: post input)
   unsigned out_fbo_ = 0, out_color_ = 0;                        // the finished picture, top row first
-  unsigned yuv_luma_prog_ = 0, yuv_chroma_prog_ = 0;  // 0: no textureGather, no YUV
-  unsigned yuv_fbo_ = 0, yuv_color_ = 0;               // the YUV planes, top row first
-  bool rgb_ready_ = false;                             // the RGB post pass has run for this picture
-  int yuv_luma_height_ = -1, yuv_chroma_height_ = -1, yuv_half_width_ = -1, yuv_first_row_ = -1,
-      yuv_weights_ = -1, yuv_luma_scene_ = -1, yuv_chroma_scene_ = -1;
+  unsigned yuv_prog_ = 0;                            // 0: no textureGather, no YUV
+  unsigned yuv_fbo_ = 0, yuv_planes_[4] = {};         // Y even rows, Y odd rows, U, V
+  bool rgb_ready_ = false;                            // the RGB post pass has run for this picture
+  int yuv_scene_ = -1, yuv_height_ = -1;
   int width_ = 0, height_ = 0, samples_ = 0;
   glm::mat4 light_vp_{1.0f};
   glm::vec3 key_dir_{0.0f}, fill_dir_{0.0f}, rim_dir_{0.0f};
