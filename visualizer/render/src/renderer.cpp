@@ -330,7 +330,7 @@ void Renderer::yuv_pass() {
 
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
   glViewport(0, 0, w, h);
-  glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);  // no colour: the backdrop covers every pixel nothing else does
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
@@ -399,7 +399,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   glUseProgram(backdrop_prog_);
   glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
   glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDrawArrays(GL_TRIANGLES, 0, shaders::kBackdropVertices);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);

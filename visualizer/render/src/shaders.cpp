@@ -30,9 +30,14 @@ uniform vec3 u_key_diffuse;   // key light colour * base * (1 - 0.6 metal)
 uniform vec3 u_key_specular;  // key light colour * specular * mix(1, base, metal)
 uniform float u_shininess4;   // shininess / 4
 out vec3 v_shadow;  // shadow map coordinates in [0, 1], the depth biased
-out vec3 v_base;    // ambient + fill + rim, fogged: the colour without the key light
+out vec3 v_base;    // ambient + fill + rim, fogged: the colour without the key light (FLOOR: tone mapped)
 #ifdef FLOOR
-out vec3 v_key;     // the key light's diffuse and specular, fogged: scaled by the shadow
+out vec3 v_lit;     // v_base with the key light (diffuse, specular, fogged), both tone mapped:
+                    // the pixel's colour lies between them as the shadow says
+vec3 tone_map(vec3 c) {  // as the fragment shader's
+  c *= 0.75;
+  return sqrt(clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0));
+}
 #else
 out vec3 v_normal;
 out vec3 v_view;    // towards the eye, not normalised (linear: interpolates exactly)
@@ -64,7 +69,9 @@ void main() {
 #ifdef FLOOR
   float t = max(1.0 - u_shininess4 * (1.0 - max(dot(ns, normalize(u_key_dir + v)), 0.0)), 0.0);
   t *= t;
-  v_key = (pool * (1.0 - fog) * step(0.0, ndl)) * (u_key_diffuse * ndl + u_key_specular * (t * t));
+  vec3 key = (pool * (1.0 - fog) * step(0.0, ndl)) * (u_key_diffuse * ndl + u_key_specular * (t * t));
+  v_lit = tone_map(v_base + key);
+  v_base = tone_map(v_base);
 #else
   v_normal = n;
   v_view = to_eye;
@@ -81,7 +88,7 @@ const char* const kSceneFragment = R"(
 in vec3 v_shadow;
 in vec3 v_base;
 #ifdef FLOOR
-in vec3 v_key;
+in vec3 v_lit;
 #else
 in vec3 v_normal;
 in vec3 v_view;
@@ -103,7 +110,7 @@ void main() {
   // An explicit level spares llvmpipe the derivatives.
   float shadow = textureLod(u_shadow_map, v_shadow, 0.0);
 #ifdef FLOOR
-  vec3 color = v_base + v_key * shadow;
+  vec3 color = mix(v_base, v_lit, shadow);  // tone mapped per vertex
 #else
   vec3 n = normalize(v_normal);
   vec3 v = normalize(v_view);
@@ -124,10 +131,12 @@ void main() {
   vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, ry)) + vec3(1.2) * band * band;
   color += (v_env * env) * u_base_color;
 #endif
+#ifndef FLOOR
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);
   color = sqrt(color);
+#endif
   frag_color = vec4(color, dot(color, vec3(0.2126, 0.7152, 0.0722)));  // BT.709 luma in alpha: FXAA, Y
 }
 )";
@@ -149,32 +158,35 @@ out vec4 frag_color;
 void main() { frag_color = vec4(u_id / 255.0, 0.0, 0.0, 1.0); }
 )";
 
+// A dark studio backdrop with a soft glow behind the kit and a vignette: all of it smooth, so
+// computed at the corners of a 32x18 grid of cells (drawn as kBackdropVertices vertices, from
+// gl_VertexID alone) and only interpolated per pixel.
 const char* const kBackdropVertex = R"(#version 330 core
-out vec2 v_uv;
-void main() {
-  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
-  v_uv = p * 0.5 + 0.5;
-  gl_Position = vec4(p, 1.0, 1.0);
-}
-)";
-
-// A dark studio backdrop with a soft glow behind the kit and a vignette.
-const char* const kBackdropFragment = R"(#version 330 core
-in vec2 v_uv;
 uniform vec3 u_fog_color;
-out vec4 frag_color;
+out vec4 v_color;
 void main() {
+  const ivec2 cells = ivec2(32, 18);
+  const ivec2 corner[6] = ivec2[6](ivec2(0, 0), ivec2(1, 0), ivec2(1, 1), ivec2(0, 0), ivec2(1, 1), ivec2(0, 1));
+  int cell = gl_VertexID / 6;
+  vec2 uv = vec2(ivec2(cell % cells.x, cell / cells.x) + corner[gl_VertexID % 6]) / vec2(cells);
   vec3 top = vec3(0.015, 0.018, 0.03);
-  vec3 c = mix(u_fog_color, top, smoothstep(0.2, 1.0, v_uv.y));
-  float glow = exp(-pow(length((v_uv - vec2(0.5, 0.55)) * vec2(1.2, 1.6)), 2.0) * 3.0);
+  vec3 c = mix(u_fog_color, top, smoothstep(0.2, 1.0, uv.y));
+  float glow = exp(-pow(length((uv - vec2(0.5, 0.55)) * vec2(1.2, 1.6)), 2.0) * 3.0);
   c += vec3(0.05, 0.045, 0.06) * glow;
-  float vig = smoothstep(1.05, 0.35, length(v_uv - 0.5));
+  float vig = smoothstep(1.05, 0.35, length(uv - 0.5));
   c *= mix(0.55, 1.0, vig);
   c *= 0.75;
   c = clamp(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
   c = sqrt(c);
-  frag_color = vec4(c, dot(c, vec3(0.2126, 0.7152, 0.0722)));
+  v_color = vec4(c, dot(c, vec3(0.2126, 0.7152, 0.0722)));
+  gl_Position = vec4(uv * 2.0 - 1.0, 1.0, 1.0);
 }
+)";
+
+const char* const kBackdropFragment = R"(#version 330 core
+in vec4 v_color;
+out vec4 frag_color;
+void main() { frag_color = v_color; }
 )";
 
 const char* const kPostVertex = R"(#version 330 core

@@ -8,6 +8,7 @@ extern const char* const kShadowFragment;
 extern const char* const kIdFragment;
 extern const char* const kBackdropVertex;
 extern const char* const kBackdropFragment;
+inline constexpr int kBackdropVertices = 32 * 18 * 6;
 extern const char* const kPostVertex;
 extern const char* const kPostFragment;
 extern const char* const kPostFragmentNoGather;
