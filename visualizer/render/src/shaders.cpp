@@ -108,7 +108,14 @@ out vec4 frag_color;
 void main() {
   // One bilinear-filtered comparison (a texel's penumbra); outside the map its border passes.
   // An explicit level spares llvmpipe the derivatives.
+#ifdef FLOOR
+  // The floor, where the big shadows fall (and whose shading is otherwise all per vertex): two
+  // comparisons a diagonal apart, a penumbra of about three texels.
+  vec3 o = vec3(vec2(0.75, -0.75) / vec2(textureSize(u_shadow_map, 0)), 0.0);
+  float shadow = 0.5 * (textureLod(u_shadow_map, v_shadow + o, 0.0) + textureLod(u_shadow_map, v_shadow - o, 0.0));
+#else
   float shadow = textureLod(u_shadow_map, v_shadow, 0.0);
+#endif
 #ifdef FLOOR
   vec3 color = mix(v_base, v_lit, shadow);  // tone mapped per vertex
 #else
