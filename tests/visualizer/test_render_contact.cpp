@@ -3,6 +3,7 @@
 // under Mesa (EGL surfaceless), against the animation's own strike points.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "render_fixture.hpp"
@@ -222,4 +223,80 @@ TEST_CASE("FXAA softens edges and leaves flat areas as they are", "[render]") {
   CHECK(energy(fxaa) < 0.85 * energy(plain));
   CHECK(same > w * h * 7 / 10);                                  // flat areas untouched
   CHECK(std::abs(mean_fxaa - mean_plain) < 0.02 * mean_plain);   // no overall blur or shift of tone
+}
+
+namespace {
+// BT.709 limited range ("tv") from 8-bit R'G'B', as ffmpeg decodes a tagged video.
+struct Ycc {
+  double y, cb, cr;
+};
+Ycc bt709_tv(double r, double g, double b) {
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  return {16.0 + 219.0 * y / 255.0, 128.0 + 224.0 * (b - y) / 1.8556 / 255.0, 128.0 + 224.0 * (r - y) / 1.5748 / 255.0};
+}
+}  // namespace
+
+TEST_CASE("the video's YUV 4:2:0 picture is the RGB picture in BT.709 limited range, top row first", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  constexpr int w = 320, h = 180;
+  for (const auto& [name, samples] : {std::pair{"fxaa", 0}, std::pair{"msaa", 4}}) {
+    INFO(name);
+    render::RenderOptions ro = aa(samples, samples == 0);
+    ro.yuv420 = true;
+    render::Renderer r(scene, ro);
+    r.set_offscreen_size(w, h);
+    REQUIRE(r.yuv420());
+    anim::Frame f;
+    a.sample(0.5, f);
+    std::vector<render::DrawItem> items;
+    scene.pose(f, items);
+    r.draw_offscreen(items, render::preset_camera(render::CameraPreset::Front, scene.kit_centre()));
+    std::vector<uint8_t> yuv(w * h * 3 / 2), rgb(w * h * 3);
+    r.read_yuv420(yuv.data());
+    r.read_rgb(rgb.data());  // the RGB picture of the same frame (its own FXAA pass)
+    auto at = [&](int x, int y) {
+      const uint8_t* p = &rgb[(static_cast<size_t>(y) * w + x) * 3];
+      return bt709_tv(p[0], p[1], p[2]);
+    };
+    double y_err = 0, y_err_flipped = 0, c_err = 0;
+    int y_far = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double d = std::abs(yuv[y * w + x] - at(x, y).y);
+        y_err += d;
+        y_far += d > 6;
+        y_err_flipped += std::abs(yuv[y * w + x] - at(x, h - 1 - y).y);
+      }
+    const uint8_t* u = &yuv[w * h];
+    const uint8_t* v = u + w * h / 4;
+    int red_blocks = 0;
+    for (int y = 0; y < h / 2; ++y)
+      for (int x = 0; x < w / 2; ++x) {
+        double cb = 0, cr = 0;  // the 2x2 block's mean
+        for (int k = 0; k < 4; ++k) {
+          const Ycc c = at(2 * x + k % 2, 2 * y + k / 2);
+          cb += c.cb / 4;
+          cr += c.cr / 4;
+        }
+        c_err += std::abs(u[y * w / 2 + x] - cb) + std::abs(v[y * w / 2 + x] - cr);
+        red_blocks += v[y * w / 2 + x] > 160;  // the wine-red shells: Cr well above neutral
+      }
+    y_err /= w * h;
+    y_err_flipped /= w * h;
+    c_err /= w * h / 2;
+    CHECK(y_err < 1.5);              // FXAA on luma alone differs from FXAA on RGB only at edges
+    CHECK(y_far < w * h / 20);      // (edges are a few percent of a small picture)
+    CHECK(y_err_flipped > 4 * y_err);
+    CHECK(c_err < 1.5);
+    CHECK(red_blocks > 200);
+  }
+  // A size the YUV pass does not fit: RGB only.
+  render::RenderOptions ro;
+  ro.yuv420 = true;
+  render::Renderer r(scene, ro);
+  r.set_offscreen_size(322, 180);
+  CHECK_FALSE(r.yuv420());
+  CHECK_THROWS_AS(r.read_yuv420(nullptr), render::GlError);
 }

@@ -2,6 +2,7 @@
 // ffprobe, and bad input giving a one-line error, a non-zero exit and no output file.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -143,6 +145,50 @@ TEST_CASE("render writes a video with the audio's duration, every frame, and an 
   std::vector<std::string> f = s.files();
   std::sort(f.begin(), f.end());
   CHECK(f == std::vector<std::string>{"out.mp4", "song.wav"});
+}
+
+// A picture as 8-bit RGB, decoded by ffmpeg (a PNG, or frame `frame` of a video, converted as its
+// colour tags say).
+std::vector<uint8_t> decode_rgb(const fs::path& in, int frame, const Scratch& s) {
+  const fs::path raw = s / "decoded.rgb";
+  const std::string select = frame < 0 ? "" : " -vf 'select=eq(n\\," + std::to_string(frame) + ")' -frames:v 1";
+  REQUIRE(std::system(("ffmpeg -loglevel error -y -i " + quote(in.string()) + select + " -f rawvideo -pix_fmt rgb24 " +
+                       quote(raw.string()))
+                          .c_str()) == 0);
+  const std::string data = slurp(raw);
+  fs::remove(raw);
+  return {data.begin(), data.end()};
+}
+
+TEST_CASE("render's video has the snapshot's colours: tagged BT.709 limited range (YUV from the GPU, or RGB converted)", "[cli][render]") {
+  // 320 wide: the renderer's YUV 4:2:0 pass; 318 (not a multiple of 4): RGB converted by ffmpeg.
+  for (const std::string size : {"320x180", "318x180"}) {
+    INFO(size);
+    Scratch s;
+    const fs::path mp4 = s / "out.mp4", png = s / "frame.png";
+    Result r = vis("render " + quote(kMidi) + " -o " + quote(mp4.string()) + " --size " + size +
+                       " --fps 10 --duration 2 --camera front -q",
+                   s);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    r = vis("snapshot " + quote(kMidi) + " --at 1.5 --camera front --size " + size + " -o " + quote(png.string()) + " -q", s);
+    REQUIRE(r.status == 0);
+    CHECK(ffprobe(mp4, "-select_streams v:0 -show_entries stream=pix_fmt,color_range,color_space,color_transfer,color_primaries") ==
+          "yuv420p\ntv\nbt709\nbt709\nbt709\n");
+    const std::vector<uint8_t> want = decode_rgb(png, -1, s), got = decode_rgb(mp4, 15, s);  // frame 15: 1.5 s
+    REQUIRE(want.size() == got.size());
+    REQUIRE(want.size() == static_cast<size_t>(std::stoi(size.substr(0, 3))) * 180 * 3);
+    double abs_err = 0, mean_err[3] = {0, 0, 0};
+    for (size_t i = 0; i < want.size(); ++i) {
+      abs_err += std::abs(got[i] - want[i]);
+      mean_err[i % 3] += got[i] - want[i];
+    }
+    const double n = static_cast<double>(want.size() / 3);
+    abs_err /= 3 * n;
+    // Mistagged (BT.601, full range) the same video decodes ~9 levels off, the means 6-8 off.
+    CHECK(abs_err < 3.5);  // x264 at crf 20 and chroma subsampling
+    for (double e : mean_err) CHECK(std::abs(e / n) < 2.5);
+  }
 }
 
 TEST_CASE("render --png-dir writes one PNG per frame", "[cli][render]") {
