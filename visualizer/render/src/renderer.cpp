@@ -127,6 +127,15 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   backdrop_fog_ = glGetUniformLocation(backdrop_prog_, "u_fog_color");
 
   const MeshData& m = scene.mesh();
+  // Each part's middle (of its bounding box, in its own frame): the lit pass sorts by distance.
+  for (const Part& part : scene.parts()) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i) {
+      lo = glm::min(lo, m.vertices[m.indices[i]].position);
+      hi = glm::max(hi, m.vertices[m.indices[i]].position);
+    }
+    part_middle_.push_back(part.index_count ? (lo + hi) * 0.5f : glm::vec3(0.0f));
+  }
   glGenVertexArrays(1, &vao_);
   glGenVertexArrays(1, &empty_vao_);
   glBindVertexArray(vao_);
@@ -351,12 +360,23 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
-  // Back to front of the part list: the avatar, then the kit, then the floor, so that early depth
-  // tests spare llvmpipe most of the floor's shading; the backdrop last, only where nothing is.
+  // Nearest part first, the floor and rug last, so that early depth tests spare llvmpipe the
+  // shading of what is hidden; the backdrop last of all, only where nothing is.
+  draw_order_.clear();
+  auto is_floor = [](const DrawItem& it) { return it.material == Material::Floor || it.material == Material::Rug; };
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (is_floor(items[i])) continue;
+    const glm::vec3 middle =
+        i < part_middle_.size() ? glm::vec3(items[i].model * glm::vec4(part_middle_[i], 1.0f)) : cam.eye;
+    draw_order_.push_back({glm::dot(middle - cam.eye, middle - cam.eye), static_cast<uint32_t>(i)});
+  }
+  std::sort(draw_order_.begin(), draw_order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t i = items.size(); i-- > 0;)  // the rug, then the floor under it
+    if (is_floor(items[i])) draw_order_.push_back({0.0f, static_cast<uint32_t>(i)});
   int last_material = -1, last_kind = -1;
   bool culling = false;
-  for (auto rit = items.rbegin(); rit != items.rend(); ++rit) {
-    const DrawItem& it = *rit;
+  for (const auto& [d2, index] : draw_order_) {
+    const DrawItem& it = items[index];
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
     const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];

@@ -6,6 +6,7 @@
 // anti-aliasing) lets tests check what is where.
 // Needs a current OpenGL 3.3 core context (OffscreenContext or WindowContext).
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "vdrum/render/camera.hpp"
@@ -89,6 +90,8 @@ class Renderer {
   int shadow_model_ = -1, shadow_vp_ = -1, id_model_ = -1, id_vp_ = -1, id_value_ = -1, backdrop_fog_ = -1;
   int post_scene_ = -1, post_height_ = -1;
   std::vector<uint8_t> row_;
+  std::vector<glm::vec3> part_middle_;                   // per scene part, in its own frame
+  std::vector<std::pair<float, uint32_t>> draw_order_;  // (squared distance, item), per frame
 };
 
 }  // namespace vdrum::render
