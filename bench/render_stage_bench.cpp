@@ -1,9 +1,11 @@
 // Where a rendered video frame's time goes, at 1280x720 on this machine's OpenGL (llvmpipe):
-// sampling and posing, drawing (shadow, scene, anti-aliasing) and reading the picture back, for
-// each anti-aliasing setting. CPU time counts every thread of the process (llvmpipe's too), so
+// sampling and posing, drawing (shadow, scene, anti-aliasing; the video's YUV pass or the PNGs'
+// RGB one) and reading the picture back, for each setting, over frames spread across the first
+// 20 s (every camera shot). CPU time counts every thread of the process (llvmpipe's too), so
 // it is the figure that holds on a shared machine; wall time shows what the threads overlap.
 // Build: cmake --build build --target render_stage_bench
-// Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary)
+// Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary;
+//        STAGE_ONLY=PREFIX runs only the settings whose name starts so, e.g. STAGE_ONLY="FXAA, Y")
 #include <malloc.h>
 #include <time.h>
 
