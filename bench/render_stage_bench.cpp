@@ -1,9 +1,11 @@
 // Where a rendered video frame's time goes, at 1280x720 on this machine's OpenGL (llvmpipe):
-// sampling and posing, drawing (shadow, scene, anti-aliasing) and reading the picture back, for
-// each anti-aliasing setting. CPU time counts every thread of the process (llvmpipe's too), so
+// sampling and posing, drawing (shadow, scene, anti-aliasing; the video's YUV pass or the PNGs'
+// RGB one) and reading the picture back, for each setting, over frames spread across the first
+// 20 s (every camera shot). CPU time counts every thread of the process (llvmpipe's too), so
 // it is the figure that holds on a shared machine; wall time shows what the threads overlap.
 // Build: cmake --build build --target render_stage_bench
-// Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary)
+// Run:   build/bin/render_stage_bench [MIDI] [FRAMES] [WIDTHxHEIGHT]   (LP_NUM_THREADS=N to vary;
+//        STAGE_ONLY=PREFIX runs only the settings whose name starts so, e.g. STAGE_ONLY="FXAA, Y")
 #include <malloc.h>
 #include <time.h>
 
@@ -66,7 +68,9 @@ int main(int argc, char** argv) {
   anim::Frame frame;
   std::vector<render::DrawItem> items;
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
-  auto t_of = [&](int i) { return 2.0 + i / 30.0; };
+  // Frames spread over the first 20 s (what bench/render_speed.sh renders): every camera shot.
+  const double span_s = std::min(20.0, a.duration_s());
+  auto t_of = [&](int i) { return span_s * (i + 0.5) / frames; };
   const Cost pose = measure(frames, [&](int i) {
     a.sample(t_of(i), frame);
     scene.pose(frame, items);
@@ -77,14 +81,19 @@ int main(int argc, char** argv) {
     int samples;
     bool fxaa;
     int shadow;
+    bool yuv = false;
   };
   const int shadow = render::RenderOptions{}.shadow_size;
-  for (const Setting s : {Setting{"FXAA (default)", 0, true, shadow}, Setting{"no anti-aliasing", 1, false, shadow},
+  const char* only = std::getenv("STAGE_ONLY");  // run only the settings whose name starts so
+  for (const Setting s : {Setting{"FXAA, YUV (video)", 0, true, shadow, true}, Setting{"FXAA, RGB (PNG)", 0, true, shadow},
+                          Setting{"no anti-aliasing", 1, false, shadow},
                           Setting{"MSAA 4x", 4, false, shadow}, Setting{"FXAA, shadow 1024", 0, true, 1024}}) {
+    if (only && std::string(s.name).rfind(only, 0) != 0) continue;
     render::RenderOptions ro;
     ro.samples = s.samples;
     ro.fxaa = s.fxaa;
     ro.shadow_size = s.shadow;
+    ro.yuv420 = s.yuv;
     render::Renderer r(scene, ro);
     r.set_offscreen_size(w, h);
     auto draw = [&](int i) {
@@ -95,8 +104,8 @@ int main(int argc, char** argv) {
     };
     draw(0);  // compiles the shaders' variants, draws the fixed shadow
     const Cost d = measure(frames, draw);
-    const Cost rb = measure(frames, [&](int) { r.read_rgb(rgb.data()); });
-    std::printf("  %-18s draw %6.2f ms cpu %6.2f ms wall, read back %5.2f ms cpu %5.2f ms wall\n", s.name, d.cpu_ms,
+    const Cost rb = measure(frames, [&](int) { s.yuv ? r.read_yuv420(rgb.data()) : r.read_rgb(rgb.data()); });
+    std::printf("  %-19s draw %6.2f ms cpu %6.2f ms wall, read back %5.2f ms cpu %5.2f ms wall\n", s.name, d.cpu_ms,
                 d.wall_ms, rb.cpu_ms, rb.wall_ms);
   }
   return 0;

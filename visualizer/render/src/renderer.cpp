@@ -87,7 +87,17 @@ void draw_item(const DrawItem& it) {
 }  // namespace
 
 Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_(scene), opt_(opt) {
-  scene_prog_ = link(shaders::kSceneVertex, shaders::kSceneFragment);
+  for (int k = 0; k < kSceneKinds; ++k) {
+    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define FLOOR\n"};
+    const std::string head = std::string("#version 330 core\n") + kDefines[k];
+    SceneProgram& sp = scene_progs_[k];
+    sp.prog = link((head + shaders::kSceneVertex).c_str(), (head + shaders::kSceneFragment).c_str());
+    auto loc = [&](const char* n) { return glGetUniformLocation(sp.prog, n); };
+    sp.u = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
+            loc("u_eye"), loc("u_key_dir"), loc("u_fill_dir"), loc("u_rim_dir"), loc("u_pool_centre"),
+            loc("u_fog_color"), loc("u_base_color"), loc("u_metal"), loc("u_key_diffuse"), loc("u_key_specular"),
+            loc("u_shininess4"), loc("u_shadow_map")};
+  }
   shadow_prog_ = link(shaders::kShadowVertex, shaders::kShadowFragment);
   id_prog_ = link(shaders::kShadowVertex, shaders::kIdFragment);
   backdrop_prog_ = link(shaders::kBackdropVertex, shaders::kBackdropFragment);
@@ -96,13 +106,19 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   } catch (const GlError&) {  // no textureGather with a component (ARB_gpu_shader5)
     post_prog_ = link(shaders::kPostVertex, shaders::kPostFragmentNoGather);
   }
+  if (opt_.yuv420) {
+    try {
+      const std::string head = std::string("#version 330 core\n#extension GL_ARB_gpu_shader5 : require\n") +
+                               (opt_.samples <= 1 && opt_.fxaa ? "#define FXAA\n" : "");
+      yuv_prog_ = link(shaders::kPostVertex, (head + shaders::kYuvFragment).c_str());
+    } catch (const GlError&) {  // no textureGather with a component: RGB only
+      yuv_prog_ = 0;
+    }
+    yuv_scene_ = glGetUniformLocation(yuv_prog_, "u_scene");
+    yuv_height_ = glGetUniformLocation(yuv_prog_, "u_height");
+  }
   post_scene_ = glGetUniformLocation(post_prog_, "u_scene");
   post_height_ = glGetUniformLocation(post_prog_, "u_height");
-  auto loc = [&](const char* n) { return glGetUniformLocation(scene_prog_, n); };
-  u_ = {loc("u_model"), loc("u_normal_matrix"), loc("u_view_projection"), loc("u_light_view_projection"),
-        loc("u_eye"), loc("u_base_color"), loc("u_specular"), loc("u_shininess"), loc("u_metal"),
-        loc("u_key_dir"), loc("u_fill_dir"), loc("u_rim_dir"), loc("u_pool_centre"), loc("u_fog_color"),
-        loc("u_shadow_map"), loc("u_shadow_texel")};
   shadow_model_ = glGetUniformLocation(shadow_prog_, "u_model");
   shadow_vp_ = glGetUniformLocation(shadow_prog_, "u_view_projection");
   id_model_ = glGetUniformLocation(id_prog_, "u_model");
@@ -111,6 +127,15 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   backdrop_fog_ = glGetUniformLocation(backdrop_prog_, "u_fog_color");
 
   const MeshData& m = scene.mesh();
+  // Each part's middle (of its bounding box, in its own frame): the lit pass sorts by distance.
+  for (const Part& part : scene.parts()) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i) {
+      lo = glm::min(lo, m.vertices[m.indices[i]].position);
+      hi = glm::max(hi, m.vertices[m.indices[i]].position);
+    }
+    part_middle_.push_back(part.index_count ? (lo + hi) * 0.5f : glm::vec3(0.0f));
+  }
   glGenVertexArrays(1, &vao_);
   glGenVertexArrays(1, &empty_vao_);
   glBindVertexArray(vao_);
@@ -137,8 +162,11 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
                  GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // Outside the map nothing casts a shadow: a border at the far plane passes every comparison.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float far_border[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far_border);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     glGenFramebuffers(1, &fbo);
@@ -174,14 +202,18 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &ebo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &empty_vao_);
-  for (unsigned p : {scene_prog_, shadow_prog_, id_prog_, backdrop_prog_, post_prog_}) glDeleteProgram(p);
+  for (const SceneProgram& sp : scene_progs_) glDeleteProgram(sp.prog);
+  for (unsigned p : {shadow_prog_, id_prog_, backdrop_prog_, post_prog_, yuv_prog_}) glDeleteProgram(p);
 }
 
 void Renderer::release_targets() {
-  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_}) glDeleteFramebuffers(1, fbo);
+  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_, &yuv_fbo_}) glDeleteFramebuffers(1, fbo);
   for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_}) glDeleteRenderbuffers(1, rb);
+  glDeleteRenderbuffers(4, yuv_planes_);
   glDeleteTextures(1, &scene_color_);
   msaa_fbo_ = scene_fbo_ = out_fbo_ = msaa_color_ = msaa_depth_ = scene_color_ = scene_depth_ = out_color_ = 0;
+  yuv_fbo_ = 0;
+  for (unsigned& rb : yuv_planes_) rb = 0;
 }
 
 void Renderer::set_offscreen_size(int w, int h) {
@@ -226,6 +258,22 @@ void Renderer::set_offscreen_size(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
   renderbuffer(out_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
   check();
+  if (yuv_prog_ && yuv420_fits(w, h)) {
+    // Y of the even and of the odd rows (four pixels a texel), U and V (two samples a texel).
+    glGenFramebuffers(1, &yuv_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
+    glGenRenderbuffers(4, yuv_planes_);
+    const GLenum formats[4] = {GL_RGBA8, GL_RGBA8, GL_RG8, GL_RG8};
+    GLenum buffers[4];
+    for (int i = 0; i < 4; ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, yuv_planes_[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], w / 4, h / 2);
+      buffers[i] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, buffers[i], GL_RENDERBUFFER, yuv_planes_[i]);
+    }
+    glDrawBuffers(4, buffers);
+    check();
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
@@ -274,54 +322,104 @@ void Renderer::post_pass() {
   glEnable(GL_DEPTH_TEST);
 }
 
+void Renderer::yuv_pass() {
+  glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
+  glViewport(0, 0, width_ / 4, height_ / 2);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(yuv_prog_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, scene_color_);
+  glUniform1i(yuv_scene_, 0);
+  glUniform1i(yuv_height_, height_);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(vao_);
+  glEnable(GL_DEPTH_TEST);
+}
+
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
   glViewport(0, 0, w, h);
-  glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);  // no colour: the backdrop covers every pixel nothing else does
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
 
-  glUseProgram(scene_prog_);
   const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
-  glUniformMatrix4fv(u_.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
-  glUniformMatrix4fv(u_.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_vp_));
-  glUniform3fv(u_.eye, 1, glm::value_ptr(cam.eye));
-  glUniform3fv(u_.key_dir, 1, glm::value_ptr(key_dir_));
-  glUniform3fv(u_.fill_dir, 1, glm::value_ptr(fill_dir_));
-  glUniform3fv(u_.rim_dir, 1, glm::value_ptr(rim_dir_));
   const glm::vec3 pool = scene_.kit_centre();
-  glUniform3fv(u_.pool_centre, 1, glm::value_ptr(pool));
-  glUniform3fv(u_.fog_color, 1, glm::value_ptr(kFogColor));
-  glUniform1f(u_.shadow_texel, 1.0f / static_cast<float>(opt_.shadow_size));
+  for (const SceneProgram& sp : scene_progs_) {
+    glUseProgram(sp.prog);
+    glUniformMatrix4fv(sp.u.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
+    glUniformMatrix4fv(sp.u.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_vp_));
+    glUniform3fv(sp.u.eye, 1, glm::value_ptr(cam.eye));
+    glUniform3fv(sp.u.key_dir, 1, glm::value_ptr(key_dir_));
+    glUniform3fv(sp.u.fill_dir, 1, glm::value_ptr(fill_dir_));
+    glUniform3fv(sp.u.rim_dir, 1, glm::value_ptr(rim_dir_));
+    glUniform3fv(sp.u.pool_centre, 1, glm::value_ptr(pool));
+    glUniform3fv(sp.u.fog_color, 1, glm::value_ptr(kFogColor));
+    glUniform1i(sp.u.shadow_map, 0);
+  }
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
-  glUniform1i(u_.shadow_map, 0);
-  // Back to front of the part list: the avatar, then the kit, then the floor, so that early depth
-  // tests spare llvmpipe most of the floor's shading; the backdrop last, only where nothing is.
-  int last_material = -1;
-  for (auto rit = items.rbegin(); rit != items.rend(); ++rit) {
-    const DrawItem& it = *rit;
+  // Nearest part first, the floor and rug last, so that early depth tests spare llvmpipe the
+  // shading of what is hidden; the backdrop last of all, only where nothing is.
+  draw_order_.clear();
+  auto is_floor = [](const DrawItem& it) { return it.material == Material::Floor || it.material == Material::Rug; };
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (is_floor(items[i])) continue;
+    const glm::vec3 middle =
+        i < part_middle_.size() ? glm::vec3(items[i].model * glm::vec4(part_middle_[i], 1.0f)) : cam.eye;
+    draw_order_.push_back({glm::dot(middle - cam.eye, middle - cam.eye), static_cast<uint32_t>(i)});
+  }
+  std::sort(draw_order_.begin(), draw_order_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t i = items.size(); i-- > 0;)  // the rug, then the floor under it
+    if (is_floor(items[i])) draw_order_.push_back({0.0f, static_cast<uint32_t>(i)});
+  int last_material = -1, last_kind = -1;
+  bool culling = false;
+  for (const auto& [d2, index] : draw_order_) {
+    const DrawItem& it = items[index];
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
+    const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
+    const int kind = it.material == Material::Floor || it.material == Material::Rug ? kFloorKind
+                     : ms.metal > 0.0f                                              ? kMetalKind
+                                                                                    : kPlainKind;
+    const SceneUniforms& u = scene_progs_[kind].u;
+    // Back faces are hidden behind front ones, but drawn first they would be shaded and then
+    // covered: culled, but for the shells (open tubes: their inside shows past the heads).
+    const bool cull = it.material != Material::Shell;
+    if (cull != culling) {
+      cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+      culling = cull;
+    }
+    if (kind != last_kind) {
+      glUseProgram(scene_progs_[kind].prog);
+      last_kind = kind;
+      last_material = -1;
+    }
     if (mi != last_material) {
-      const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
-      glUniform3fv(u_.base_color, 1, glm::value_ptr(ms.color));
-      glUniform1f(u_.specular, ms.specular);
-      glUniform1f(u_.shininess, ms.shininess);
-      glUniform1f(u_.metal, ms.metal);
+      // The key light's colour folded into the material's constants.
+      const glm::vec3 key = glm::vec3(1.0f, 0.94f, 0.84f) * 2.3f;
+      const glm::vec3 diffuse = key * ms.color * (1.0f - 0.6f * ms.metal);
+      const glm::vec3 specular = key * ms.specular * glm::mix(glm::vec3(1.0f), ms.color, ms.metal);
+      glUniform3fv(u.base_color, 1, glm::value_ptr(ms.color));
+      glUniform1f(u.metal, ms.metal);
+      glUniform3fv(u.key_diffuse, 1, glm::value_ptr(diffuse));
+      glUniform3fv(u.key_specular, 1, glm::value_ptr(specular));
+      glUniform1f(u.shininess4, ms.shininess * 0.25f);
       last_material = mi;
     }
     const glm::mat3 nm = glm::inverseTranspose(glm::mat3(it.model));
-    glUniformMatrix4fv(u_.model, 1, GL_FALSE, glm::value_ptr(it.model));
-    glUniformMatrix3fv(u_.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniformMatrix4fv(u.model, 1, GL_FALSE, glm::value_ptr(it.model));
+    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
     draw_item(it);
   }
+  glDisable(GL_CULL_FACE);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glUseProgram(backdrop_prog_);
   glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
   glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDrawArrays(GL_TRIANGLES, 0, shaders::kBackdropVertices);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
@@ -346,10 +444,39 @@ void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& 
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  if (fxaa()) post_pass();
+  rgb_ready_ = !fxaa();
+  if (yuv_fbo_) {
+    yuv_pass();
+  } else if (fxaa()) {
+    post_pass();
+    rgb_ready_ = true;
+  }
+}
+
+void Renderer::read_yuv420(uint8_t* dst) {
+  if (!yuv_fbo_) throw GlError("renderer: no YUV picture (RenderOptions::yuv420 off, or the size does not fit)");
+  const size_t w = static_cast<size_t>(width_), h = static_cast<size_t>(height_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, yuv_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // The even and the odd rows' Y interleave in the Y plane: each target row lands every other row.
+  glPixelStorei(GL_PACK_ROW_LENGTH, width_ / 2);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RGBA, GL_UNSIGNED_BYTE, dst + w);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RG, GL_UNSIGNED_BYTE, dst + w * h);
+  glReadBuffer(GL_COLOR_ATTACHMENT3);
+  glReadPixels(0, 0, width_ / 4, height_ / 2, GL_RG, GL_UNSIGNED_BYTE, dst + w * h + w * h / 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
 }
 
 void Renderer::read_rgb(uint8_t* dst) {
+  if (!rgb_ready_) {  // the YUV pass made the video's picture: the RGB one on demand
+    post_pass();
+    rgb_ready_ = true;
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fxaa() ? out_fbo_ : scene_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, dst);
