@@ -154,7 +154,8 @@ struct PercussionDetector::Impl {
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
       const auto [lo, hi] = network.velocity_bands(best);
-      // A kick that adds no low end is the tail of the last one under a hi-hat or snare.
+      // A hit that adds nothing in its own bands is another drum's: a snare read as a tom, a
+      // kick's tail under a hi-hat (ship.py decides per class whether the gate pays).
       if (network.min_rise_db(best) > OnsetNetwork::kNoMinRiseDb) {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
         const float rise = bands_level_db(uint64_t(j), std::min(uint64_t(j) + 2, step - 1), lo, hi) - bands_level_db(from, to, lo, hi);
