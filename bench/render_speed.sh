@@ -21,8 +21,9 @@ for s in "${samples[@]}"; do
     -o "$out/v.mp4" --size 1280x720 --fps 30 --duration "$seconds" --samples "$s" -q
   read -r wall user sys < "$out/time"
   frames=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$out/v.mp4")
-  awk -v s="$s" -v w="$wall" -v u="$user" -v y="$sys" -v d="$seconds" -v f="$frames" -v c="$(nproc)" 'BEGIN {
-    cpu = u + y;
+  # The duration is what was rendered (the example may be shorter than asked for).
+  awk -v s="$s" -v w="$wall" -v u="$user" -v y="$sys" -v f="$frames" -v c="$(nproc)" 'BEGIN {
+    cpu = u + y; d = f / 30.0;
     printf "samples %d: %d frames, wall %.1f s (%.2fx real time), cpu %.1f s = %.1f ms/frame (%.2fx real time on %d idle cores)\n",
            s, f, w, d / w, cpu, 1000 * cpu / f, d / (cpu / c), c }'
 done
