@@ -38,13 +38,14 @@ def main():
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
     ap.add_argument("--hold-songs", action="store_true", help="the folds were trained with train.py --hold-songs")
     a = ap.parse_args()
+    held = load_corpus.held_songs(json.load(open(SPLIT))) if a.hold_songs else None
     val, acts = [], []
     for spec in a.folds:
         path, kit = spec.rsplit(":", 1)
         net = model.load(path)
         items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
-        if a.hold_songs:
-            items = [it for it in items if it["song"] in load_corpus.held_songs(json.load(open(SPLIT)))]
+        if held is not None:
+            items = [it for it in items if it["song"] in held]
         for it in items:
             it["hits"] = dataset.onsets(it["tsv"], it["playable"])
             val.append(it)

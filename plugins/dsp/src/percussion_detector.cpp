@@ -86,10 +86,14 @@ struct PercussionDetector::Impl {
     return best;
   }
 
-  // Velocity from the loudest of the frames around the onset, in the bands of its class.
-  uint8_t velocity_for(uint64_t onset_frame, int first_band, int last_band) const {
-    const float best = bands_level_db(onset_frame, std::min(onset_frame + 2, step - 1), first_band, last_band);
-    const float norm = clampf((best + 60.f) / 55.f, 0.f, 1.f);
+  // The loudest of the onset's frames (the onset frame and the two after it) in the given bands.
+  float onset_level_db(uint64_t onset_frame, int first_band, int last_band) const {
+    return bands_level_db(onset_frame, std::min(onset_frame + 2, step - 1), first_band, last_band);
+  }
+
+  // Velocity from the onset's level in the bands of its class.
+  uint8_t velocity_of(float onset_db) const {
+    const float norm = clampf((onset_db + 60.f) / 55.f, 0.f, 1.f);
     const float curved = std::pow(norm, p(Param::VelocityCurve));
     return uint8_t(clampf(1.f + std::round(curved * 126.f), 1.f, 127.f));
   }
@@ -154,14 +158,14 @@ struct PercussionDetector::Impl {
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
       const auto [lo, hi] = network.velocity_bands(best);
+      const float onset_db = onset_level_db(uint64_t(j), lo, hi);
       // A hit that adds nothing in its own bands is another drum's: a snare read as a tom, a
       // kick's tail under a hi-hat (ship.py decides per class whether the gate pays).
       if (network.min_rise_db(best) > OnsetNetwork::kNoMinRiseDb) {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
-        const float rise = bands_level_db(uint64_t(j), std::min(uint64_t(j) + 2, step - 1), lo, hi) - bands_level_db(from, to, lo, hi);
-        if (rise < network.min_rise_db(best)) continue;
+        if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
       }
-      emit(best, uint64_t(j), network.onset_offset_hops(), velocity_for(uint64_t(j), lo, hi));
+      emit(best, uint64_t(j), network.onset_offset_hops(), velocity_of(onset_db));
     }
   }
 
@@ -207,7 +211,7 @@ struct PercussionDetector::Impl {
     for (int g = 0; g < kBaselineGroupCount; ++g) {
       if (!peak[g]) continue;
       // The flux peaks about kBaselineLagHops after the onset hop.
-      emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, 0.5, velocity_for(j, group_bands[g][0], group_bands[g][1]));
+      emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, 0.5, velocity_of(onset_level_db(j, group_bands[g][0], group_bands[g][1])));
     }
   }
 };

@@ -42,6 +42,7 @@ constexpr std::array<MaterialSpec, kMaterialCount> kMaterials{{
 }};
 
 constexpr glm::vec3 kFogColor{0.035f, 0.038f, 0.05f};
+constexpr glm::vec3 kKeyLight = glm::vec3(1.0f, 0.94f, 0.84f) * 2.3f;  // folded into each material's constants
 
 unsigned compile(GLenum type, const char* src) {
   const unsigned s = glCreateShader(type);
@@ -380,9 +381,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
     const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
-    const int kind = it.material == Material::Floor || it.material == Material::Rug ? kFloorKind
-                     : ms.metal > 0.0f                                              ? kMetalKind
-                                                                                    : kPlainKind;
+    const int kind = is_floor(it) ? kFloorKind : ms.metal > 0.0f ? kMetalKind : kPlainKind;
     const SceneUniforms& u = scene_progs_[kind].u;
     // Back faces are hidden behind front ones, but drawn first they would be shaded and then
     // covered: culled, but for the shells (open tubes: their inside shows past the heads).
@@ -397,10 +396,8 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
       last_material = -1;
     }
     if (mi != last_material) {
-      // The key light's colour folded into the material's constants.
-      const glm::vec3 key = glm::vec3(1.0f, 0.94f, 0.84f) * 2.3f;
-      const glm::vec3 diffuse = key * ms.color * (1.0f - 0.6f * ms.metal);
-      const glm::vec3 specular = key * ms.specular * glm::mix(glm::vec3(1.0f), ms.color, ms.metal);
+      const glm::vec3 diffuse = kKeyLight * ms.color * (1.0f - 0.6f * ms.metal);
+      const glm::vec3 specular = kKeyLight * ms.specular * glm::mix(glm::vec3(1.0f), ms.color, ms.metal);
       glUniform3fv(u.base_color, 1, glm::value_ptr(ms.color));
       glUniform1f(u.metal, ms.metal);
       glUniform3fv(u.key_diffuse, 1, glm::value_ptr(diffuse));
