@@ -76,6 +76,14 @@ int main(int argc, char** argv) {
     scene.pose(frame, items);
   });
   std::printf("  sample + pose                 %6.2f ms cpu\n", pose.cpu_ms);
+  {
+    size_t fixed = 0, moving = 0, fixed_tri = 0, moving_tri = 0;
+    for (const render::DrawItem& it : items) {
+      (it.fixed ? fixed : moving)++;
+      (it.fixed ? fixed_tri : moving_tri) += it.index_count / 3;
+    }
+    std::printf("  parts: %zu fixed (%zu triangles), %zu moving (%zu triangles)\n", fixed, fixed_tri, moving, moving_tri);
+  }
   struct Setting {
     const char* name;
     int samples;

@@ -3,6 +3,7 @@
 // under Mesa (EGL surfaceless), against the animation's own strike points.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -189,6 +190,66 @@ TEST_CASE("the lit picture lines up with the ID pass with FXAA, MSAA and no anti
     CHECK(flipped_red < shell_red / 3);
     CHECK(back_dark > back * 9 / 10);
   }
+}
+
+TEST_CASE("the backdrop copied in under the scene is the backdrop drawn behind it (MSAA draws it)", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  constexpr int w = 320, h = 180;
+  test::IdRenderer ids(a, w, h);
+  const test::IdPicture pic = ids.at(0.5, render::preset_camera(render::CameraPreset::Front, ids.scene().kit_centre()));
+  const std::vector<uint8_t> copied = lit_picture(a, ids.scene(), aa(1, false), w, h, 0.5);
+  const std::vector<uint8_t> drawn = lit_picture(a, ids.scene(), aa(4, false), w, h, 0.5);
+  auto background = [&](int x, int y) {  // and its neighbours: no edge, which MSAA would blend
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int u = std::clamp(x + dx, 0, w - 1), v = std::clamp(y + dy, 0, h - 1);
+        if (pic.ids[v * w + u] != static_cast<uint8_t>(ObjectId::Background)) return false;
+      }
+    return true;
+  };
+  int n = 0, worst = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!background(x, y)) continue;
+      ++n;
+      for (int c = 0; c < 3; ++c) {
+        const size_t i = (static_cast<size_t>(y) * w + x) * 3 + c;
+        worst = std::max(worst, std::abs(copied[i] - drawn[i]));
+      }
+    }
+  REQUIRE(n > 5000);
+  CHECK(worst <= 1);
+  // And it is the backdrop, not black: brighter at the glow behind the kit than in the corner.
+  const size_t corner = 0, glow = (static_cast<size_t>(h) * 45 / 100 * w + w / 2) * 3;
+  CHECK(copied[corner] + copied[corner + 1] + copied[corner + 2] > 0);
+  if (background(w / 2, h * 45 / 100)) CHECK(copied[glow + 1] > copied[corner + 1]);
+}
+
+TEST_CASE("no shadow can fall on the far floor: the shadow map's footprint lies inside its inner ring", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  const render::Renderer r(scene);
+  // The far floor is drawn unshadowed: every floor point the shadow map covers must be nearer.
+  const glm::mat4 inv = glm::inverse(r.light_view_projection());
+  auto world = [&](float x, float y, float z) {
+    const glm::vec4 p = inv * glm::vec4(x, y, z, 1.0f);
+    return glm::vec3(p) / p.w;
+  };
+  // The inner ring is a polygon: its inscribed circle.
+  const float inner = render::kFarFloorRadius_m * std::cos(3.14159265f / render::kFloorSegments);
+  float farthest = 0.0f;
+  for (float x : {-1.0f, 1.0f})
+    for (float y : {-1.0f, 1.0f}) {  // a corner of the map: the light's ray through it meets the floor
+      const glm::vec3 p0 = world(x, y, -1.0f), p1 = world(x, y, 1.0f);
+      REQUIRE(std::abs(p1.y - p0.y) > 1e-3f);
+      const glm::vec3 hit = p0 + (p1 - p0) * (-p0.y / (p1.y - p0.y));
+      farthest = std::max(farthest, glm::length(glm::vec2(hit.x - render::kRugCentre.x, hit.z - render::kRugCentre.z)));
+    }
+  INFO("the map reaches " << farthest << " m from the rug's centre; the far floor starts at " << inner << " m");
+  CHECK(farthest > render::kRugRadius_m);  // the map covers the kit's floor at least
+  CHECK(farthest < inner);
 }
 
 TEST_CASE("FXAA softens edges and leaves flat areas as they are", "[render]") {

@@ -35,7 +35,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& container
                                 "-framerate", std::to_string(opt.fps), "-i", "pipe:0"};
   if (!opt.audio_path.empty()) args.insert(args.end(), {"-i", opt.audio_path});
   args.insert(args.end(), {"-map", "0:v:0"});
-  if (!opt.audio_path.empty()) args.insert(args.end(), {"-map", "1:a:0", "-c:a", "aac", "-b:a", "192k", "-af", "apad"});
+  if (!opt.audio_path.empty()) args.insert(args.end(), {"-map", "1:a:0", "-c:a", "aac", "-aac_coder", "fast", "-b:a", "192k", "-af", "apad"});
   // RGB is converted with the BT.709 matrix to the limited range: the picture is tagged so either way.
   if (!opt.yuv420_input) args.insert(args.end(), {"-vf", "scale=out_color_matrix=bt709:out_range=tv"});
   args.insert(args.end(), {"-c:v", "libx264", "-preset", opt.x264_preset, "-crf", std::to_string(opt.crf),

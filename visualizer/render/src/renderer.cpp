@@ -24,6 +24,7 @@ struct MaterialSpec {
 // Linear-space colours: a wine-red sparkle kit, bronze cymbals, a drummer in a grey t-shirt and jeans.
 constexpr std::array<MaterialSpec, kMaterialCount> kMaterials{{
     {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f},  // Floor (stage)
+    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f},  // FarFloor: the same
     {{0.09f, 0.03f, 0.035f}, 0.02f, 4.0f, 0.0f},   // Rug
     {{0.42f, 0.03f, 0.06f}, 0.9f, 60.0f, 0.0f},    // Shell: lacquered wine red
     {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f},   // Head: coated white
@@ -89,7 +90,8 @@ void draw_item(const DrawItem& it) {
 
 Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_(scene), opt_(opt) {
   for (int k = 0; k < kSceneKinds; ++k) {
-    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define FLOOR\n"};
+    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define FLOOR\n",
+                                                      "#define FLOOR\n#define UNSHADOWED\n"};
     const std::string head = std::string("#version 330 core\n") + kDefines[k];
     SceneProgram& sp = scene_progs_[k];
     sp.prog = link((head + shaders::kSceneVertex).c_str(), (head + shaders::kSceneFragment).c_str());
@@ -208,11 +210,13 @@ Renderer::~Renderer() {
 }
 
 void Renderer::release_targets() {
-  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_, &yuv_fbo_}) glDeleteFramebuffers(1, fbo);
-  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_}) glDeleteRenderbuffers(1, rb);
+  for (unsigned* fbo : {&msaa_fbo_, &scene_fbo_, &out_fbo_, &yuv_fbo_, &backdrop_fbo_}) glDeleteFramebuffers(1, fbo);
+  for (unsigned* rb : {&msaa_color_, &msaa_depth_, &scene_depth_, &out_color_, &backdrop_color_})
+    glDeleteRenderbuffers(1, rb);
   glDeleteRenderbuffers(4, yuv_planes_);
   glDeleteTextures(1, &scene_color_);
   msaa_fbo_ = scene_fbo_ = out_fbo_ = msaa_color_ = msaa_depth_ = scene_color_ = scene_depth_ = out_color_ = 0;
+  backdrop_fbo_ = backdrop_color_ = 0;
   yuv_fbo_ = 0;
   for (unsigned& rb : yuv_planes_) rb = 0;
 }
@@ -259,6 +263,18 @@ void Renderer::set_offscreen_size(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
   renderbuffer(out_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
   check();
+  if (samples_ <= 1) {
+    // The backdrop depends on the pixel alone: drawn once here and copied in under each frame.
+    // Drawn behind the scene instead, it would cost llvmpipe a depth test on every pixel.
+    glGenFramebuffers(1, &backdrop_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, backdrop_fbo_);
+    renderbuffer(backdrop_color_, 0, GL_RGBA8, GL_COLOR_ATTACHMENT0);
+    check();
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    draw_backdrop();
+    glEnable(GL_DEPTH_TEST);
+  }
   if (yuv_prog_ && yuv420_fits(w, h)) {
     // Y of the even and of the odd rows (four pixels a texel), U and V (two samples a texel).
     glGenFramebuffers(1, &yuv_fbo_);
@@ -338,8 +354,20 @@ void Renderer::yuv_pass() {
   glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
+void Renderer::draw_backdrop() {
+  glUseProgram(backdrop_prog_);
+  glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, shaders::kBackdropVertices);
+  glBindVertexArray(vao_);
+}
+
+void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h, bool copy_backdrop) {
   glViewport(0, 0, w, h);
+  if (copy_backdrop) {  // into the bound draw framebuffer
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, backdrop_fbo_);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   glClear(GL_DEPTH_BUFFER_BIT);  // no colour: the backdrop covers every pixel nothing else does
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -364,7 +392,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   // Nearest part first, the floor and rug last, so that early depth tests spare llvmpipe the
   // shading of what is hidden; the backdrop last of all, only where nothing is.
   draw_order_.clear();
-  auto is_floor = [](const DrawItem& it) { return it.material == Material::Floor || it.material == Material::Rug; };
+  auto is_floor = [](const DrawItem& it) { return render::is_floor(it.material); };
   for (size_t i = 0; i < items.size(); ++i) {
     if (is_floor(items[i])) continue;
     const glm::vec3 middle =
@@ -381,7 +409,10 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
     const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
-    const int kind = is_floor(it) ? kFloorKind : ms.metal > 0.0f ? kMetalKind : kPlainKind;
+    const int kind = it.material == Material::FarFloor ? kFarFloorKind
+                     : is_floor(it)                    ? kFloorKind
+                     : ms.metal > 0.0f                 ? kMetalKind
+                                                       : kPlainKind;
     const SceneUniforms& u = scene_progs_[kind].u;
     // Back faces are hidden behind front ones, but drawn first they would be shaded and then
     // covered: culled, but for the shells (open tubes: their inside shows past the heads).
@@ -411,15 +442,12 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     draw_item(it);
   }
   glDisable(GL_CULL_FACE);
-  glDepthFunc(GL_LEQUAL);
+  if (copy_backdrop) return;
+  glDepthFunc(GL_LEQUAL);  // where nothing is: at the far plane
   glDepthMask(GL_FALSE);
-  glUseProgram(backdrop_prog_);
-  glUniform3fv(backdrop_fog_, 1, glm::value_ptr(kFogColor));
-  glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, shaders::kBackdropVertices);
+  draw_backdrop();
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
-  glBindVertexArray(vao_);
 }
 
 void Renderer::draw_to_window(const std::vector<DrawItem>& items, const Camera& cam, int w, int h) {
@@ -427,7 +455,7 @@ void Renderer::draw_to_window(const std::vector<DrawItem>& items, const Camera& 
   shadow_pass(items);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glEnable(GL_MULTISAMPLE);
-  scene_pass(items, cam, w, h);
+  scene_pass(items, cam, w, h, false);  // a multisampled window takes no copy
 }
 
 void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& cam) {
@@ -435,7 +463,7 @@ void Renderer::draw_offscreen(const std::vector<DrawItem>& items, const Camera& 
   glBindVertexArray(vao_);
   shadow_pass(items);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : scene_fbo_);
-  scene_pass(items, cam, width_, height_);
+  scene_pass(items, cam, width_, height_, backdrop_fbo_ != 0);
   if (samples_ > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_fbo_);

@@ -105,18 +105,21 @@ glm::vec3 DrummerScene::kit_centre_of(const anim::Kit& kit) {
 void DrummerScene::build_kit(const anim::Kit& kit) {
   // Floor and rug: receive shadows, cast none.
   {
-    MeshData floor;
-    // Rings, so that the per-vertex stage pool and fog are smooth across the floor.
-    std::vector<glm::vec2> rings;
-    for (float r : {14.0f, 8.0f, 5.0f, 3.8f, 2.9f, 2.2f, 1.6f, 1.0f, 0.0f})
-      rings.push_back({r, 0.0f});
-    floor.append(lathe(rings, 20, true));
-    add(floor, Attach::World, 0, Material::Floor, ObjectId::Floor, false);
-  }
-  {
+    // Rings, so that the per-vertex stage pool and fog are smooth across the floor. Nothing of the
+    // floor lies under the rug, where llvmpipe would rasterise and depth-test it for nothing.
+    const glm::mat4 centre = translate(kRugCentre);
+    auto floor_rings = [&](std::vector<float> radii, Material m) {
+      std::vector<glm::vec2> rings;
+      for (float r : radii) rings.push_back({r, 0.0f});
+      MeshData floor;
+      floor.append(lathe(rings, kFloorSegments, true), centre);
+      add(floor, Attach::World, 0, m, ObjectId::Floor, false);
+    };
+    floor_rings({kFloorRadius_m, 8.0f, 5.0f, kFarFloorRadius_m}, Material::FarFloor);
+    floor_rings({kFarFloorRadius_m, 2.9f, 2.2f, 1.8f, kRugRadius_m}, Material::Floor);
     MeshData rug;
-    rug.append(lathe({{1.45f, 0.0f}, {1.45f, 0.004f}}, 24, true), translate({0, 0.0f, 0.25f}));
-    rug.append(lathe({{1.45f, 0.004f}, {1.0f, 0.004f}, {0.0f, 0.004f}}, 24, true), translate({0, 0.0f, 0.25f}));
+    rug.append(lathe({{kRugRadius_m, 0.0f}, {kRugRadius_m, 0.004f}}, kFloorSegments, true), centre);
+    rug.append(lathe({{kRugRadius_m, 0.004f}, {1.0f, 0.004f}, {0.0f, 0.004f}}, kFloorSegments, true), centre);
     add(rug, Attach::World, 0, Material::Rug, ObjectId::Floor, false);
   }
   MeshData chrome, dark, shell, felt, leather;

@@ -108,7 +108,9 @@ out vec4 frag_color;
 void main() {
   // One bilinear-filtered comparison (a texel's penumbra); outside the map its border passes.
   // An explicit level spares llvmpipe the derivatives.
-#ifdef FLOOR
+#if defined(UNSHADOWED)
+  float shadow = 1.0;  // the far floor: outside the shadow map's footprint, where its border passes
+#elif defined(FLOOR)
   // The floor, where the big shadows fall (and whose shading is otherwise all per vertex): two
   // comparisons a diagonal apart, a penumbra of about three texels.
   vec3 o = vec3(vec2(0.75, -0.75) / vec2(textureSize(u_shadow_map, 0)), 0.0);

@@ -50,13 +50,15 @@ class Renderer {
   void read_ids(std::vector<uint8_t>& ids, std::vector<float>& depth);
 
   int samples() const { return samples_; }
+  const glm::mat4& light_view_projection() const { return light_vp_; }  // the key light's shadow camera
   bool fxaa() const { return samples_ <= 1 && opt_.fxaa; }
 
  private:
   void shadow_pass(const std::vector<DrawItem>& items);
   void post_pass();
   void yuv_pass();
-  void scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h);
+  void scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h, bool copy_backdrop);
+  void draw_backdrop();
   void release_targets();
 
   const DrummerScene& scene_;
@@ -70,6 +72,7 @@ class Renderer {
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   unsigned scene_fbo_ = 0, scene_color_ = 0, scene_depth_ = 0;  // single-sample scene (texture: post input)
   unsigned out_fbo_ = 0, out_color_ = 0;                        // the finished picture, top row first
+  unsigned backdrop_fbo_ = 0, backdrop_color_ = 0;  // the backdrop (a screen-space picture), drawn once
   unsigned yuv_prog_ = 0;                            // 0: no textureGather, no YUV
   unsigned yuv_fbo_ = 0, yuv_planes_[4] = {};         // Y even rows, Y odd rows, U, V
   bool rgb_ready_ = false;                            // the RGB post pass has run for this picture
@@ -81,8 +84,8 @@ class Renderer {
     int model, normal_matrix, view_projection, light_view_projection, eye, key_dir, fill_dir, rim_dir,
         pool_centre, fog_color, base_color, metal, key_diffuse, key_specular, shininess4, shadow_map;
   };
-  // The scene shader's variants: the plain materials, the metals, the floor and rug.
-  static constexpr int kPlainKind = 0, kMetalKind = 1, kFloorKind = 2, kSceneKinds = 3;
+  // The scene shader's variants: the plain materials, the metals, the floor and rug, the far floor.
+  static constexpr int kPlainKind = 0, kMetalKind = 1, kFloorKind = 2, kFarFloorKind = 3, kSceneKinds = 4;
   struct SceneProgram {
     unsigned prog = 0;
     SceneUniforms u{};

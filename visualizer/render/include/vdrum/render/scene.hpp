@@ -14,10 +14,18 @@
 namespace vdrum::render {
 
 enum class Material : uint8_t {
-  Floor, Rug, Shell, Head, KickFrontHead, Chrome, DarkMetal, Bronze, Wood, Felt, Leather,
+  Floor, FarFloor, Rug, Shell, Head, KickFrontHead, Chrome, DarkMetal, Bronze, Wood, Felt, Leather,
   Skin, Shirt, Pants, Shoe, Hair, Count
 };
 inline constexpr int kMaterialCount = static_cast<int>(Material::Count);
+// FarFloor: the floor beyond where any shadow can fall (the renderer lights it per vertex alone).
+inline constexpr bool is_floor(Material m) { return m == Material::Floor || m == Material::FarFloor || m == Material::Rug; }
+
+// The stage: a rug around the kit, and the floor around the rug, from the rug's edge out to
+// the far floor's inner edge, then the far floor out to the horizon.
+inline constexpr glm::vec3 kRugCentre{0.0f, 0.0f, 0.25f};
+inline constexpr float kRugRadius_m = 1.45f, kFarFloorRadius_m = 3.8f, kFloorRadius_m = 14.0f;
+inline constexpr int kFloorSegments = 24;  // the floor's rings and the rug's edge, vertex for vertex
 
 // What a pixel of the ID buffer shows (tests look for sticks on drum heads with it).
 enum class ObjectId : uint8_t {
