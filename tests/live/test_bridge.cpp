@@ -63,13 +63,16 @@ TEST_CASE("JACK MIDI notes come out as OSC immediately or timetagged ahead", "[b
       CHECK(got[2 * i].osc.note.channel == 9);
       CHECK(got[2 * i + 1].osc.note_off);
       if (ahead_ms > 0) {
-        // The timetag says: the event's own time plus the agreed delay, so it lies ahead of
-        // the packet's arrival by at most that delay (plus the JACK period: a cycle's frames
-        // are stamped with the time they will sound), and the notes keep their spacing.
-        const double ahead_of_arrival = osc::timetag_diff_s(osc::timetag_now(), got[2 * i].osc.timetag) +
-                                        (now_s() - got[2 * i].arrival_s);
-        CHECK(ahead_of_arrival > 0.0);
-        CHECK(ahead_of_arrival <= ahead_ms * 1e-3 + 256.0 / 48000 + 0.002);
+        // The timetag says: the event's own time (when the source asked it to sound) plus the
+        // agreed delay. The source's frame and the bridge's stamp come from the same JACK clock,
+        // so they agree to well within a period (measured: 20 us, idle or loaded). It lies
+        // ahead of the packet's arrival, and the notes keep their spacing. (Measured against
+        // the arrival, a bound moves with how late the threads run on a loaded machine.)
+        const double tag_s = now_s() + osc::timetag_diff_s(osc::timetag_now(), got[2 * i].osc.timetag);
+        const double ahead_of_asked = tag_s - (t0 + i * 0.02);
+        constexpr double kPeriod_s = 256.0 / 48000;  // tests/jackd_fixture.sh
+        CHECK(tag_s > got[2 * i].arrival_s);
+        CHECK(ahead_of_asked == Approx(ahead_ms * 1e-3).margin(kPeriod_s));
         if (i > 0)
           CHECK(osc::timetag_diff_s(got[2 * i - 2].osc.timetag, got[2 * i].osc.timetag) ==
                 Approx(0.02).margin(0.006));
