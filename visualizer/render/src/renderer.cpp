@@ -390,7 +390,8 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex_);
   // Nearest part first, the floor and rug last, so that early depth tests spare llvmpipe the
-  // shading of what is hidden; the backdrop last of all, only where nothing is.
+  // shading of what is hidden; the backdrop (when it is not copied in first) last of all, only
+  // where nothing is.
   draw_order_.clear();
   auto is_floor = [](const DrawItem& it) { return render::is_floor(it.material); };
   for (size_t i = 0; i < items.size(); ++i) {
