@@ -324,35 +324,25 @@ void Renderer::shadow_pass(const std::vector<DrawItem>& items) {
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void Renderer::post_pass() {
-  glBindFramebuffer(GL_FRAMEBUFFER, out_fbo_);
-  glViewport(0, 0, width_, height_);
+// A full-screen triangle of `prog` over the scene picture into `fbo` (w x h): the FXAA/RGB and YUV passes.
+void Renderer::picture_pass(unsigned fbo, int w, int h, unsigned prog, int scene_loc, int height_loc) {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glViewport(0, 0, w, h);
   glDisable(GL_DEPTH_TEST);
-  glUseProgram(post_prog_);
+  glUseProgram(prog);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, scene_color_);
-  glUniform1i(post_scene_, 0);
-  glUniform1i(post_height_, height_);
+  glUniform1i(scene_loc, 0);
+  glUniform1i(height_loc, height_);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(vao_);
   glEnable(GL_DEPTH_TEST);
 }
 
-void Renderer::yuv_pass() {
-  glBindFramebuffer(GL_FRAMEBUFFER, yuv_fbo_);
-  glViewport(0, 0, width_ / 4, height_ / 2);
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(yuv_prog_);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, scene_color_);
-  glUniform1i(yuv_scene_, 0);
-  glUniform1i(yuv_height_, height_);
-  glBindVertexArray(empty_vao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(vao_);
-  glEnable(GL_DEPTH_TEST);
-}
+void Renderer::post_pass() { picture_pass(out_fbo_, width_, height_, post_prog_, post_scene_, post_height_); }
+
+void Renderer::yuv_pass() { picture_pass(yuv_fbo_, width_ / 4, height_ / 2, yuv_prog_, yuv_scene_, yuv_height_); }
 
 void Renderer::draw_backdrop() {
   glUseProgram(backdrop_prog_);

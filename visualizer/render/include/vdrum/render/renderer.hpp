@@ -55,6 +55,7 @@ class Renderer {
 
  private:
   void shadow_pass(const std::vector<DrawItem>& items);
+  void picture_pass(unsigned fbo, int w, int h, unsigned prog, int scene_loc, int height_loc);
   void post_pass();
   void yuv_pass();
   void scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h, bool copy_backdrop);
