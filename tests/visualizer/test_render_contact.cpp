@@ -8,6 +8,8 @@
 #include <cstdio>
 
 #include "render_fixture.hpp"
+#include "vdrum/render/director.hpp"
+#include "vdrum/render/floor_cover.hpp"
 
 using namespace vdrum;
 using vdrum::render::ObjectId;
@@ -360,4 +362,71 @@ TEST_CASE("the video's YUV 4:2:0 picture is the RGB picture in BT.709 limited ra
   r.set_offscreen_size(322, 180);
   CHECK_FALSE(r.yuv420());
   CHECK_THROWS_AS(r.read_yuv420(nullptr), render::GlError);
+}
+
+TEST_CASE("the rows said to be the floor's show no backdrop, from every camera preset and the director's shots", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38), drum_note(30.0, 49)});
+  constexpr int w = 320, h = 180;
+  test::IdRenderer ids(a, w, h);
+  std::vector<render::Camera> cams;
+  for (int p = 0; p < render::kCameraPresetCount; ++p)
+    cams.push_back(render::preset_camera(static_cast<render::CameraPreset>(p), ids.scene().kit_centre()));
+  const render::CameraDirector director(a.hits(), ids.scene().kit_centre(), a.duration_s());
+  for (double t = 0.0; t < a.duration_s(); t += 1.3) cams.push_back(director.at(t));
+  int covered_rows = 0, open_rows = 0;
+  for (const render::Camera& cam : cams) {
+    const test::IdPicture pic = ids.at(0.5, cam);
+    const render::RowSpan rows = render::rows_covered_by_floor(ids.scene().floor_outline(), pic.vp, cam.eye, h);
+    for (int gl_row = 0; gl_row < h; ++gl_row) {
+      const int y = h - 1 - gl_row;  // the ID picture is top row first
+      int backdrop = 0;
+      for (int x = 0; x < w; ++x) backdrop += pic.ids[y * w + x] == static_cast<uint8_t>(ObjectId::Background);
+      if (gl_row >= rows.first && gl_row < rows.end) {
+        INFO("eye " << cam.eye.x << " " << cam.eye.y << " " << cam.eye.z << ", row " << gl_row);
+        CHECK(backdrop == 0);
+        ++covered_rows;
+      } else if (backdrop > 0) {
+        ++open_rows;
+      }
+    }
+  }
+  // Both happen: most rows need no backdrop, the upper ones do.
+  CHECK(covered_rows > static_cast<int>(cams.size()) * h / 3);
+  CHECK(open_rows > 0);
+  // From below the floor (which is culled there) no row is covered.
+  render::Camera under = cams.front();
+  under.eye.y = -0.5f;
+  CHECK(render::rows_covered_by_floor(ids.scene().floor_outline(), under.view_projection(16.0f / 9.0f), under.eye, h).empty());
+}
+
+TEST_CASE("a picture drawn after another is the picture drawn alone (no row keeps the last frame's pixels)", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  constexpr int w = 320, h = 180;
+  anim::Frame f;
+  std::vector<render::DrawItem> items;
+  auto draw = [&](render::Renderer& r, render::CameraPreset p, double t, std::vector<uint8_t>& rgb) {
+    a.sample(t, f);
+    scene.pose(f, items);
+    r.draw_offscreen(items, render::preset_camera(p, scene.kit_centre()));
+    rgb.resize(static_cast<size_t>(w) * h * 3);
+    r.read_rgb(rgb.data());
+  };
+  std::vector<uint8_t> after, alone, first;
+  for (int p = 0; p < render::kCameraPresetCount; ++p)
+    for (int q = 0; q < render::kCameraPresetCount; ++q) {
+      if (p == q) continue;
+      INFO(render::preset_name(static_cast<render::CameraPreset>(p)) << " then "
+                                                                      << render::preset_name(static_cast<render::CameraPreset>(q)));
+      render::Renderer twice(scene), once(scene);
+      twice.set_offscreen_size(w, h);
+      once.set_offscreen_size(w, h);
+      draw(twice, static_cast<render::CameraPreset>(p), 0.3, first);
+      draw(twice, static_cast<render::CameraPreset>(q), 0.6, after);
+      draw(once, static_cast<render::CameraPreset>(q), 0.6, alone);
+      CHECK(after == alone);
+      CHECK(first != alone);  // the first picture differs: stale pixels would show
+    }
 }

@@ -11,6 +11,7 @@ add_library(vdrum_render STATIC
   src/scene.cpp
   src/shaders.cpp
   src/renderer.cpp
+  src/floor_cover.cpp
   src/camera.cpp
   src/director.cpp
 )

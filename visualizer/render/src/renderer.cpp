@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shaders.hpp"
+#include "vdrum/render/floor_cover.hpp"
 #include "vdrum/render/gl_context.hpp"
 
 namespace vdrum::render {
@@ -354,16 +355,19 @@ void Renderer::draw_backdrop() {
 
 void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam, int w, int h, bool copy_backdrop) {
   glViewport(0, 0, w, h);
-  if (copy_backdrop) {  // into the bound draw framebuffer
+  const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
+  if (copy_backdrop) {  // into the bound draw framebuffer, but for the rows the floor covers
     glBindFramebuffer(GL_READ_FRAMEBUFFER, backdrop_fbo_);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const RowSpan floor_rows = rows_covered_by_floor(scene_.floor_outline(), vp, cam.eye, h);
+    const int below = floor_rows.empty() ? h : floor_rows.first, above = floor_rows.empty() ? h : floor_rows.end;
+    if (below > 0) glBlitFramebuffer(0, 0, w, below, 0, 0, w, below, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (above < h) glBlitFramebuffer(0, above, w, h, 0, above, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  glClear(GL_DEPTH_BUFFER_BIT);  // no colour: the backdrop covers every pixel nothing else does
+  glClear(GL_DEPTH_BUFFER_BIT);  // no colour: the floor or the backdrop covers every pixel nothing else does
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glBindVertexArray(vao_);
 
-  const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
   const glm::vec3 pool = scene_.kit_centre();
   for (const SceneProgram& sp : scene_progs_) {
     glUseProgram(sp.prog);

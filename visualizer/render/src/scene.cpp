@@ -36,8 +36,8 @@ MeshData cymbal(float radius, float cup_h, float hit_radius, int segments) {
   m.append(lathe(bell, segments));
   m.append(lathe({bell[3] + down, bell[1] + down, bell[0] + down}, segments));
   m.append(lathe({{cup_r, base_y - thick}, {radius, bow_y(radius) - thick}}, segments, true));
-  // The edge: a thin band joining the two surfaces.
-  m.append(lathe({{radius, bow_y(radius) - thick}, {radius, bow_y(radius)}}, segments, true));
+  // No band along the edge: under 2 mm, less than a pixel from any camera, it cost llvmpipe a
+  // row of sliver triangles for nothing.
   return m;
 }
 
@@ -46,12 +46,9 @@ MeshData cymbal(float radius, float cup_h, float hit_radius, int segments) {
 void drum_hoops_and_lugs(MeshData& chrome, float r, float depth, int lugs, float dir) {
   const float tube = 0.0055f;
   auto hoop = [&](float y) {
-    std::vector<glm::vec2> p;
-    for (int i = 0; i <= 2; ++i) {
-      const float a = -kPi / 2 + kPi * static_cast<float>(i) / 2;
-      p.push_back({r + tube * std::cos(a), y + tube * std::sin(a)});
-    }
-    chrome.append(lathe(p, 14));
+    // The outside of the tube: one bevel from its outer bottom to its inner top. The tube is a few
+    // pixels thick from any camera: a rounder profile would only be slivers to llvmpipe.
+    chrome.append(lathe({{r + tube, y - tube}, {r, y + tube}}, 14, true));
     // the inner face of the hoop
     chrome.append(lathe({{r, y + tube}, {r, y - tube}}, 14, true));
   };
@@ -116,6 +113,9 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
       add(floor, Attach::World, 0, m, ObjectId::Floor, false);
     };
     floor_rings({kFloorRadius_m, 8.0f, 5.0f, kFarFloorRadius_m}, Material::FarFloor);
+    // The floor's edge: the far floor's outer ring, vertex for vertex (the same lathe's first ring).
+    const MeshData edge = lathe({{kFloorRadius_m, 0.0f}, {kFloorRadius_m, 0.0f}}, kFloorSegments, true);
+    for (int i = 0; i < kFloorSegments; ++i) floor_outline_.push_back(xform(centre, edge.vertices[i].position));
     floor_rings({kFarFloorRadius_m, 2.9f, 2.2f, 1.8f, kRugRadius_m}, Material::Floor);
     MeshData rug;
     rug.append(lathe({{kRugRadius_m, 0.0f}, {kRugRadius_m, 0.004f}}, kFloorSegments, true), centre);
@@ -267,7 +267,7 @@ void DrummerScene::build_kit(const anim::Kit& kit) {
     add(shaft, Attach::Beater, 0, Material::Chrome, ObjectId::Beater);
     // A felt ball whose surface touches the head at the beater tip.
     MeshData ball;
-    ball.append(sphere(0.028f, 14, 8), translate({0, len - 0.028f, 0}));
+    ball.append(sphere(0.028f, 10, 6), translate({0, len - 0.028f, 0}));
     add(ball, Attach::Beater, 0, Material::Felt, ObjectId::Beater);
   }
 
@@ -345,8 +345,9 @@ void DrummerScene::build_avatar(const anim::Skeleton& sk) {
     }
     {
       const glm::vec3 dir = glm::normalize(glm::vec3(0, -1, d.stick_spread));
-      MeshData s = capsule(-dir * d.stick_back, dir * (d.stick_front - 0.012f), 0.0075f, 0.0048f, 10, 4);
-      s.append(sphere(0.0062f, 8, 6), translate(dir * (d.stick_front - 0.0055f)));
+      // A few pixels thick: 6 sides are round enough, and fewer slivers cost llvmpipe less.
+      MeshData s = capsule(-dir * d.stick_back, dir * (d.stick_front - 0.012f), 0.0075f, 0.0048f, 6, 3);
+      s.append(sphere(0.0062f, 6, 4), translate(dir * (d.stick_front - 0.0055f)));
       on(stick, s, Material::Wood, static_cast<uint8_t>(left ? ObjectId::LeftStick : ObjectId::RightStick));
     }
 

@@ -63,6 +63,8 @@ class DrummerScene {
   const std::vector<Part>& parts() const { return parts_; }
   size_t triangle_count() const { return mesh_.triangle_count(); }
   glm::vec3 kit_centre() const { return centre_; }
+  // The floor's edge (the far floor's outer ring, y = 0), a convex polygon in order.
+  const std::vector<glm::vec3>& floor_outline() const { return floor_outline_; }
   static glm::vec3 kit_centre_of(const anim::Kit& kit);  // the middle of the pieces' bounding box
 
   // Fills `out` (resized once) with every part at the frame's pose.
@@ -77,6 +79,7 @@ class DrummerScene {
   MeshData mesh_;
   std::vector<Part> parts_;
   glm::vec3 centre_{0.0f};
+  std::vector<glm::vec3> floor_outline_;
 };
 
 }  // namespace vdrum::render
