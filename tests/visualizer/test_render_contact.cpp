@@ -228,30 +228,83 @@ TEST_CASE("the backdrop copied in under the scene is the backdrop drawn behind i
   if (background(w / 2, h * 45 / 100)) CHECK(copied[glow + 1] > copied[corner + 1]);
 }
 
-TEST_CASE("no shadow can fall on the far floor: the shadow map's footprint lies inside its inner ring", "[render]") {
+TEST_CASE("shadows fall on the rug alone, in every pose of a song on every drum: the renderer's reach is the casters' own", "[render]") {
   test::gl();
-  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
+  // Every drum and cymbal in turn, so that the arms reach every piece.
+  const int kNotes[] = {36, 38, 42, 46, 44, 50, 47, 45, 43, 41, 49, 57, 51, 59, 53, 55, 52, 37, 40};
+  std::vector<NoteEvent> notes;
+  for (int i = 0; i < 60; ++i) notes.push_back(drum_note(0.5 + 0.23 * i, kNotes[i % std::size(kNotes)]));
+  const anim::Animation a = anim::Animation::plan(test::drummer(), notes);
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   const render::Renderer r(scene);
-  // The far floor is drawn unshadowed: every floor point the shadow map covers must be nearer.
   const glm::mat4 inv = glm::inverse(r.light_view_projection());
-  auto world = [&](float x, float y, float z) {
-    const glm::vec4 p = inv * glm::vec4(x, y, z, 1.0f);
+  auto world = [&](float z) {
+    const glm::vec4 p = inv * glm::vec4(0.0f, 0.0f, z, 1.0f);
     return glm::vec3(p) / p.w;
   };
-  // The inner ring is a polygon: its inscribed circle.
-  const float inner = render::kFarFloorRadius_m * std::cos(3.14159265f / render::kFloorSegments);
-  float farthest = 0.0f;
-  for (float x : {-1.0f, 1.0f})
-    for (float y : {-1.0f, 1.0f}) {  // a corner of the map: the light's ray through it meets the floor
-      const glm::vec3 p0 = world(x, y, -1.0f), p1 = world(x, y, 1.0f);
-      REQUIRE(std::abs(p1.y - p0.y) > 1e-3f);
-      const glm::vec3 hit = p0 + (p1 - p0) * (-p0.y / (p1.y - p0.y));
-      farthest = std::max(farthest, glm::length(glm::vec2(hit.x - render::kRugCentre.x, hit.z - render::kRugCentre.z)));
+  const glm::vec3 ray = glm::normalize(world(1.0f) - world(-1.0f));  // the shadow camera's view: the key light's rays
+  REQUIRE(ray.y < -0.1f);
+  const render::MeshData& mesh = scene.mesh();
+  anim::Frame f;
+  std::vector<render::DrawItem> items;
+  float farthest = 0.0f, worst_mismatch = 0.0f;
+  for (double t = 0.0; t < a.duration_s(); t += 1.0 / 30.0) {
+    a.sample(t, f);
+    scene.pose(f, items);
+    float here = 0.0f;  // every caster's every triangle corner, along the light's rays onto the floor
+    for (const render::DrawItem& it : items) {
+      if (!it.casts_shadow) continue;
+      for (uint32_t i = it.first_index; i < it.first_index + it.index_count; ++i) {
+        const glm::vec3 p = glm::vec3(it.model * glm::vec4(mesh.vertices[mesh.indices[i]].position, 1.0f));
+        const glm::vec3 on_floor = p - ray * (p.y / ray.y);
+        here = std::max(here, glm::length(glm::vec2(on_floor.x - render::kRugCentre.x, on_floor.z - render::kRugCentre.z)));
+      }
     }
-  INFO("the map reaches " << farthest << " m from the rug's centre; the far floor starts at " << inner << " m");
-  CHECK(farthest > render::kRugRadius_m);  // the map covers the kit's floor at least
-  CHECK(farthest < inner);
+    worst_mismatch = std::max(worst_mismatch, std::abs(here - r.shadow_reach(items)));
+    farthest = std::max(farthest, here);
+  }
+  CHECK(worst_mismatch < 1e-3f);
+  // The rug is a polygon: its inscribed circle, less the shadow taps' filter.
+  const float rug = render::kRugRadius_m * std::cos(3.14159265f / render::kFloorSegments) - 0.03f;
+  INFO("shadows reach " << farthest << " m from the rug's centre; the rug's edge is at " << rug << " m");
+  CHECK(farthest > 1.0f);  // not nothing: the kit's shadows spread over the rug
+  CHECK(farthest < rug);   // so the floor around the rug is drawn unshadowed
+}
+
+TEST_CASE("the floor drawn without the shadow map where no shadow reaches is the floor drawn with it", "[render]") {
+  test::gl();
+  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(0.5, 49), drum_note(1.0, 38), drum_note(1.5, 43)});
+  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
+  constexpr int w = 320, h = 180;
+  render::RenderOptions exact;
+  exact.shadow_whole_floor = true;
+  const render::CameraDirector director(a.hits(), scene.kit_centre(), a.duration_s());
+  for (double t : {0.5, 1.0, 1.5}) {
+    for (int p = 0; p < render::kCameraPresetCount; ++p) {
+      INFO("t " << t << ", " << render::preset_name(static_cast<render::CameraPreset>(p)));
+      render::Renderer fast(scene), slow(scene, exact);
+      std::vector<uint8_t> a_rgb, b_rgb;
+      for (auto [r, rgb] : {std::pair{&fast, &a_rgb}, std::pair{&slow, &b_rgb}}) {
+        r->set_offscreen_size(w, h);
+        anim::Frame f;
+        a.sample(t, f);
+        std::vector<render::DrawItem> items;
+        scene.pose(f, items);
+        r->draw_offscreen(items, render::preset_camera(static_cast<render::CameraPreset>(p), scene.kit_centre()));
+        rgb->resize(static_cast<size_t>(w) * h * 3);
+        r->read_rgb(rgb->data());
+      }
+      REQUIRE(a_rgb.size() == b_rgb.size());
+      int differ = 0, worst = 0;
+      for (size_t i = 0; i < a_rgb.size(); ++i) {
+        differ += a_rgb[i] != b_rgb[i];
+        worst = std::max(worst, std::abs(a_rgb[i] - b_rgb[i]));
+      }
+      // The same but for a filtered tap's rounding (measured: one byte, one level, overhead).
+      CHECK(differ <= w * h / 1000);
+      CHECK(worst <= 1);
+    }
+  }
 }
 
 TEST_CASE("FXAA softens edges and leaves flat areas as they are", "[render]") {

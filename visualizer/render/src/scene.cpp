@@ -69,8 +69,10 @@ void drum_hoops_and_lugs(MeshData& chrome, float r, float depth, int lugs, float
 void DrummerScene::add(const MeshData& m, Attach a, int which, Material mat, uint8_t id, bool shadow) {
   Part p;
   p.first_index = static_cast<uint32_t>(mesh_.indices.size());
+  p.first_vertex = static_cast<uint32_t>(mesh_.vertices.size());
   mesh_.append(m);
   p.index_count = static_cast<uint32_t>(mesh_.indices.size()) - p.first_index;
+  p.vertex_count = static_cast<uint32_t>(mesh_.vertices.size()) - p.first_vertex;
   p.attach = a;
   p.which = static_cast<uint8_t>(which);
   p.material = mat;

@@ -19,6 +19,9 @@ struct RenderOptions {
   bool fxaa = true;        // FXAA post-process when there is no MSAA (a fraction of MSAA's cost on llvmpipe)
   int shadow_size = 512;   // shadow map texels per side (a small map stays in cache: llvmpipe samples it faster)
   bool yuv420 = false;     // offscreen: also make the picture as planar YUV 4:2:0 for read_yuv420 (see yuv420())
+  // The floor around the rug takes the shadow map's taps only in frames where a shadow can reach
+  // it (the renderer checks every caster); true: in every frame (the same picture, for tests).
+  bool shadow_whole_floor = false;
 };
 
 class Renderer {
@@ -51,6 +54,9 @@ class Renderer {
 
   int samples() const { return samples_; }
   const glm::mat4& light_view_projection() const { return light_vp_; }  // the key light's shadow camera
+  // How far from the rug's centre (kRugCentre, on the floor) the casters' shadows reach, posed as
+  // `items` (the scene's parts, in order): the fixed parts' reach is measured once.
+  float shadow_reach(const std::vector<DrawItem>& items) const;
   bool fxaa() const { return samples_ <= 1 && opt_.fxaa; }
 
  private:
@@ -77,6 +83,8 @@ class Renderer {
   unsigned yuv_prog_ = 0;                            // 0: no textureGather, no YUV
   unsigned yuv_fbo_ = 0, yuv_planes_[4] = {};         // Y even rows, Y odd rows, U, V
   bool rgb_ready_ = false;                            // the RGB post pass has run for this picture
+  float fixed_shadow_reach_ = 0.0f;                   // shadow_reach of the fixed parts
+  bool floor_unshadowed_ = false;                     // this frame, no shadow falls beyond the rug
   int yuv_scene_ = -1, yuv_height_ = -1;
   int width_ = 0, height_ = 0, samples_ = 0;
   glm::mat4 light_vp_{1.0f};

@@ -39,6 +39,7 @@ enum class Attach : uint8_t { World, Node, PieceBody, KickPedal, HiHatPedal, Bea
 
 struct Part {
   uint32_t first_index = 0, index_count = 0;
+  uint32_t first_vertex = 0, vertex_count = 0;  // its vertices in the mesh (in its own frame)
   Attach attach = Attach::World;
   uint8_t which = 0;  // node or piece index
   Material material = Material::Shell;
