@@ -13,7 +13,6 @@ import os
 import numpy as np
 
 import dataset
-import evaluate
 import load_corpus
 import model
 import train
@@ -22,12 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def fold_report(val, acts):
-    thr0 = [0.5] * 5
-    offs = []
-    for it, p in zip(val, acts):
-        if it["kind"] == "drums":
-            offs += evaluate.counts(it["hits"], evaluate.pick(p, thr0, 0.0))[1]
-    offset = float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+    offset = train.onset_offset(val, acts)
     out = {}
     for kind in ("drums", "mix"):
         sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]

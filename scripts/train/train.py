@@ -103,6 +103,16 @@ def choose(items, acts, offset_hops, grid=np.arange(0.1, 0.95, 0.05)):
     return best
 
 
+def onset_offset(items, acts):
+    """Timing: where in the hop the onsets are (in hops), from the hits matched on drums alone."""
+    thr0 = [0.5] * 5
+    offs = []
+    for it, p in zip(items, acts):
+        if it["kind"] == "drums":
+            offs += evaluate.counts(it["hits"], evaluate.pick(p, thr0, 0.0))[1]
+    return float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+
+
 def score(items, acts, thr, offset_hops, window):
     c = np.zeros((len(dataset.GROUPS), 3))
     offs = []
@@ -200,13 +210,7 @@ def main():
     offset = 0.5
     if val:
         acts = [activations(net, it["x"]) for it in val]
-        # Timing: where in the hop the onsets are, from matched hits (drums alone).
-        thr0 = [0.5] * 5
-        offs = []
-        for it, p in zip(val, acts):
-            if it["kind"] == "drums":
-                offs += evaluate.counts(it["hits"], evaluate.pick(p, thr0, 0.0))[1]
-        offset = float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+        offset = onset_offset(val, acts)
         for kind in ("drums", "mix"):
             sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
             th = choose([s[0] for s in sel], [s[1] for s in sel], offset)
