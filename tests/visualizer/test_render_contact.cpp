@@ -265,7 +265,7 @@ TEST_CASE("shadows fall on the rug alone, in every pose of a song on every drum:
   }
   CHECK(worst_mismatch < 1e-3f);
   // The rug is a polygon: its inscribed circle, less the shadow taps' filter.
-  const float rug = render::kRugRadius_m * std::cos(3.14159265f / render::kFloorSegments) - 0.03f;
+  const float rug = render::rug_inscribed_radius_m() - 0.03f;
   INFO("shadows reach " << farthest << " m from the rug's centre; the rug's edge is at " << rug << " m");
   CHECK(farthest > 1.0f);  // not nothing: the kit's shadows spread over the rug
   CHECK(farthest < rug);   // so the floor around the rug is drawn unshadowed

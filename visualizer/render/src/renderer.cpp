@@ -1,8 +1,8 @@
 #include "vdrum/render/renderer.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -195,30 +195,31 @@ Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_
   const glm::vec3 centre{c.x, 0.6f, c.z};
   const glm::mat4 light_view = glm::lookAt(centre + key_dir_ * 4.0f, centre, glm::vec3(0, 1, 0));
   light_vp_ = glm::ortho(-1.7f, 1.7f, -1.7f, 1.7f, 0.5f, 8.0f) * light_view;
-  std::vector<DrawItem> rest;
-  for (const Part& part : scene.parts())
-    rest.push_back({part.first_index, part.index_count, glm::mat4(1.0f), part.material, 0,
-                    part.casts_shadow && part.attach == Attach::World, true});
-  fixed_shadow_reach_ = shadow_reach(rest);
+  for (size_t i = 0; i < scene.parts().size(); ++i)
+    if (scene.parts()[i].casts_shadow && scene.parts()[i].attach == Attach::World)
+      fixed_shadow_reach_ = std::max(fixed_shadow_reach_, part_shadow_reach(i, glm::mat4(1.0f)));
+}
+
+// How far from the rug's centre the shadow of scene part `part`, placed by `model`, falls: its
+// vertices along the key light's rays onto the floor.
+float Renderer::part_shadow_reach(size_t part, const glm::mat4& model) const {
+  const MeshData& m = scene_.mesh();
+  const Part& p = scene_.parts()[part];
+  const glm::vec3 ray = -key_dir_;  // from the light, down
+  float reach = 0.0f;
+  for (uint32_t v = p.first_vertex; v < p.first_vertex + p.vertex_count; ++v) {
+    const glm::vec3 q = glm::vec3(model * glm::vec4(m.vertices[v].position, 1.0f));
+    const glm::vec3 on_floor = q - ray * (std::max(q.y, 0.0f) / ray.y);
+    reach = std::max(reach, glm::length(glm::vec2(on_floor.x - kRugCentre.x, on_floor.z - kRugCentre.z)));
+  }
+  return reach;
 }
 
 float Renderer::shadow_reach(const std::vector<DrawItem>& items) const {
-  const MeshData& m = scene_.mesh();
-  const std::vector<Part>& parts = scene_.parts();
-  const glm::vec3 ray = -key_dir_;  // from the light, down
   float reach = 0.0f;
-  for (size_t i = 0; i < items.size() && i < parts.size(); ++i) {
-    const DrawItem& it = items[i];
-    if (!it.casts_shadow) continue;
-    if (it.fixed && fixed_shadow_reach_ > 0.0f) {
-      reach = std::max(reach, fixed_shadow_reach_);
-      continue;
-    }
-    for (uint32_t v = parts[i].first_vertex; v < parts[i].first_vertex + parts[i].vertex_count; ++v) {
-      const glm::vec3 p = glm::vec3(it.model * glm::vec4(m.vertices[v].position, 1.0f));
-      const glm::vec3 on_floor = p - ray * (std::max(p.y, 0.0f) / ray.y);
-      reach = std::max(reach, glm::length(glm::vec2(on_floor.x - kRugCentre.x, on_floor.z - kRugCentre.z)));
-    }
+  for (size_t i = 0; i < items.size() && i < scene_.parts().size(); ++i) {
+    if (!items[i].casts_shadow) continue;
+    reach = std::max(reach, items[i].fixed ? fixed_shadow_reach_ : part_shadow_reach(i, items[i].model));
   }
   return reach;
 }
@@ -385,8 +386,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
   // Most frames no shadow reaches past the rug: the floor around it then skips the shadow map (a
   // fifth of a frame's cost on llvmpipe). The margin covers the taps' filter (two texels).
   constexpr float kFilterMargin_m = 0.03f;
-  const float rug_inside = kRugRadius_m * std::cos(3.14159265f / static_cast<float>(kFloorSegments));
-  floor_unshadowed_ = !opt_.shadow_whole_floor && shadow_reach(items) + kFilterMargin_m < rug_inside;
+  const bool floor_unshadowed = !opt_.shadow_whole_floor && shadow_reach(items) + kFilterMargin_m < rug_inscribed_radius_m();
   const glm::mat4 vp = cam.view_projection(static_cast<float>(w) / static_cast<float>(std::max(h, 1)));
   if (copy_backdrop) {  // into the bound draw framebuffer, but for the rows the floor covers
     glBindFramebuffer(GL_READ_FRAMEBUFFER, backdrop_fbo_);
@@ -436,11 +436,11 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     if (it.index_count == 0) continue;
     const int mi = static_cast<int>(it.material);
     const MaterialSpec& ms = kMaterials[static_cast<size_t>(mi)];
-    const bool unshadowed = it.material == Material::FarFloor || (it.material == Material::Floor && floor_unshadowed_);
-    const int kind = unshadowed     ? kFarFloorKind
-                     : is_floor(it) ? kFloorKind
-                     : ms.metal > 0.0f                 ? kMetalKind
-                                                       : kPlainKind;
+    const bool unshadowed = it.material == Material::FarFloor || (it.material == Material::Floor && floor_unshadowed);
+    const int kind = unshadowed        ? kFarFloorKind
+                     : is_floor(it)    ? kFloorKind
+                     : ms.metal > 0.0f ? kMetalKind
+                                       : kPlainKind;
     const SceneUniforms& u = scene_progs_[kind].u;
     // Back faces are hidden behind front ones, but drawn first they would be shaded and then
     // covered: culled, but for the shells (open tubes: their inside shows past the heads).

@@ -60,6 +60,7 @@ class Renderer {
   bool fxaa() const { return samples_ <= 1 && opt_.fxaa; }
 
  private:
+  float part_shadow_reach(size_t part, const glm::mat4& model) const;
   void shadow_pass(const std::vector<DrawItem>& items);
   void picture_pass(unsigned fbo, int w, int h, unsigned prog, int scene_loc, int height_loc);
   void post_pass();
@@ -84,7 +85,6 @@ class Renderer {
   unsigned yuv_fbo_ = 0, yuv_planes_[4] = {};         // Y even rows, Y odd rows, U, V
   bool rgb_ready_ = false;                            // the RGB post pass has run for this picture
   float fixed_shadow_reach_ = 0.0f;                   // shadow_reach of the fixed parts
-  bool floor_unshadowed_ = false;                     // this frame, no shadow falls beyond the rug
   int yuv_scene_ = -1, yuv_height_ = -1;
   int width_ = 0, height_ = 0, samples_ = 0;
   glm::mat4 light_vp_{1.0f};

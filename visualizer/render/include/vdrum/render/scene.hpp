@@ -3,6 +3,7 @@
 // (an avatar node, a kit piece's moving body, a pedal, the beater) or fixed in the world.
 // Built once from the kit and the skeleton; per frame `pose` only copies transforms from the
 // sampled Frame into the draw list (no allocation, no planning).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,8 @@ inline constexpr bool is_floor(Material m) { return m == Material::Floor || m ==
 inline constexpr glm::vec3 kRugCentre{0.0f, 0.0f, 0.25f};
 inline constexpr float kRugRadius_m = 1.45f, kFarFloorRadius_m = 3.8f, kFloorRadius_m = 14.0f;
 inline constexpr int kFloorSegments = 24;  // the floor's rings and the rug's edge, vertex for vertex
+// The rug's edge is a polygon of kFloorSegments sides: the radius of its inscribed circle.
+inline float rug_inscribed_radius_m() { return kRugRadius_m * std::cos(3.14159265f / static_cast<float>(kFloorSegments)); }
 
 // What a pixel of the ID buffer shows (tests look for sticks on drum heads with it).
 enum class ObjectId : uint8_t {
