@@ -205,6 +205,62 @@ TEST_CASE("render --png-dir writes one PNG per frame", "[cli][render]") {
   CHECK(fs::exists(s / "frames" / "frame_000005.png"));
 }
 
+// Every picture of a video or of a PNG sequence (ffmpeg's input pattern), as 8-bit RGB frames.
+std::vector<std::vector<uint8_t>> decode_frames(const std::string& input, size_t frame_bytes, const Scratch& s) {
+  const std::vector<uint8_t> all = decode_rgb(input, -1, s);
+  REQUIRE(all.size() % frame_bytes == 0);
+  std::vector<std::vector<uint8_t>> frames;
+  for (size_t at = 0; at < all.size(); at += frame_bytes) frames.emplace_back(all.begin() + at, all.begin() + at + frame_bytes);
+  return frames;
+}
+
+double squared_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i) d += (a[i] - b[i]) * (a[i] - b[i]);
+  return d;
+}
+
+TEST_CASE("render draws the same frames with two render threads as with one, and hands them on in order", "[cli][render]") {
+  Scratch s;
+  const std::string common = " --size 320x180 --fps 15 --duration 3 --camera auto -q";
+  for (const std::string threads : {"1", "2"}) {
+    const Result r = vis("render " + quote(kMidi) + " --png-dir " + quote((s / ("png" + threads)).string()) +
+                             " --render-threads " + threads + common,
+                         s);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+  }
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(s / "png1")) {
+    INFO(e.path().filename());
+    CHECK(slurp(e.path()) == slurp(s / "png2" / e.path().filename()));
+    ++compared;
+  }
+  CHECK(compared == 45);
+
+  // The video of two threads: each decoded frame is nearer its own picture than the pictures
+  // before and after it, wherever those differ from it by a tenth of the coding noise or more.
+  const Result r = vis("render " + quote(kMidi) + " -o " + quote((s / "v.mp4").string()) + " --render-threads 2" + common, s);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const size_t bytes = 320 * 180 * 3;
+  const auto want = decode_frames((s / "png1" / "frame_%06d.png").string(), bytes, s);
+  const auto got = decode_frames((s / "v.mp4").string(), bytes, s);
+  REQUIRE(want.size() == 45);
+  REQUIRE(got.size() == 45);
+  int distinct = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const double own = squared_difference(got[i], want[i]);
+    for (size_t j : {i - 1, i + 1}) {
+      if (j >= want.size() || squared_difference(want[i], want[j]) < own / 10) continue;
+      INFO("frame " << i << " against " << j);
+      CHECK(own < squared_difference(got[i], want[j]));
+      ++distinct;
+    }
+  }
+  CHECK(distinct > 60);  // of 88 pairs
+}
+
 TEST_CASE("bad input: one line, non-zero exit, no output file", "[cli]") {
   Scratch s;
   std::ofstream(s / "bad.mid") << "MThd\0\0\0\6garbage that is no MIDI file";

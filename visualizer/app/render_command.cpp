@@ -19,11 +19,9 @@ void register_render(CLI::App& app) {
   cmd->add_option("--audio", a->job.audio, "Audio to mux into the video (sets its length)")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", a->job.output, "OUT.mp4 (or .mkv, .mov)");
   cmd->add_option("--png-dir", a->job.png_dir, "Write the frames as PNG files into DIR instead of a video");
-  cmd->add_option("--fps", a->job.fps, "Frames per second")->default_val(30)->check(CLI::Range(1, 240));
-  cmd->add_option("--duration", a->job.max_duration_s, "Render at most this many seconds")->check(CLI::PositiveNumber);
   cmd->add_option("--x264-preset", a->job.x264_preset, "x264 speed preset: ultrafast (fastest, larger file) ... veryslow")
       ->default_val(a->job.x264_preset);
-  cmd->add_flag("-q,--quiet", a->job.quiet, "No progress output");
+  a->job.add_to(*cmd);
   a->job.picture.add_to(*cmd);
   a->drummer.add_to(*cmd);
   cmd->callback([a] {

@@ -1,10 +1,16 @@
 #include "render_job.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <malloc.h>
@@ -26,6 +32,16 @@ void PictureOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--camera", camera, "auto (cuts on the music's phrases), front, drummer, overhead or side")
       ->default_val(camera);
   cmd.add_option("--samples", samples, "Anti-aliasing: 0 = FXAA (fast), 1 = none, 2 to 16 = MSAA samples per pixel")->default_val(samples)->check(CLI::Range(0, 16));
+}
+
+void VideoJob::add_to(CLI::App& cmd) {
+  cmd.add_option("--fps", fps, "Frames per second")->default_val(30)->check(CLI::Range(1, 240));
+  cmd.add_option("--duration", max_duration_s, "Render at most this many seconds")->check(CLI::PositiveNumber);
+  cmd.add_option("--render-threads", render_threads,
+                 "Frames drawn at once by Mesa's software rasteriser, 1 or 2 (0: 2 on a machine of two cores or more)")
+      ->default_val(render_threads)
+      ->check(CLI::Range(0, 2));
+  cmd.add_flag("-q,--quiet", quiet, "No progress output");
 }
 
 void PictureOptions::resolve() {
@@ -99,6 +115,58 @@ void check_video_job(const VideoJob& job) {
   if (!job.output.empty()) media::AtomicOutput probe(job.output);
 }
 
+namespace {
+
+// Frames are drawn out of order by several threads and handed on in order: a frame waits for
+// its turn, which passes to the next frame once it has been handed on.
+class FrameTurns {
+ public:
+  // False once stopped (an error elsewhere): the caller gives up.
+  bool wait(long frame) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return next_ == frame || stopped_; });
+    return !stopped_;
+  }
+  void pass(long frame) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    next_ = frame + 1;
+    changed_.notify_all();
+  }
+  // Stops every thread at its next wait; the first error is kept for rethrow().
+  void stop(std::exception_ptr error) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = error;
+    stopped_ = true;
+    changed_.notify_all();
+  }
+  bool stopped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stopped_;
+  }
+  void rethrow() {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  long next_ = 0;
+  bool stopped_ = false;
+  std::exception_ptr error_;
+};
+
+int render_thread_count(int asked) {
+  if (asked > 0) return asked;
+  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+}
+
+bool software_rasteriser(const render::OffscreenContext& ctx) {
+  const std::string name = ctx.renderer_name();
+  return name.rfind("llvmpipe", 0) == 0 || name.rfind("softpipe", 0) == 0;
+}
+
+}  // namespace
+
 void render_video(const anim::Animation& a, const VideoJob& job) {
   namespace fs = std::filesystem;
   check_video_job(job);
@@ -119,7 +187,14 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+  // With Mesa's software rasteriser, two frames at once, each rasterised on the thread that draws
+  // it: llvmpipe's own threads leave cores idle while a frame is set up and read back. Its
+  // rasteriser serves one display, so the second frame goes to Mesa's software device (a display
+  // of its own). A GPU draws one frame at a time. A user's LP_NUM_THREADS stands.
+  int threads = static_cast<int>(std::min<long>(render_thread_count(job.render_threads), frames));
+  if (threads > 1) setenv("LP_NUM_THREADS", "0", 0);
   render::OffscreenContext ctx;
+  if (!software_rasteriser(ctx)) threads = 1;
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   render::RenderOptions ro;
   ro.samples = job.picture.samples;
@@ -139,6 +214,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     vo.duration_s = static_cast<double>(frames) / job.fps;
     vo.x264_preset = job.x264_preset;
     vo.yuv420_input = renderer.yuv420();
+    vo.threads = threads > 1 ? 1 : 0;  // the cores are busy drawing: x264 on one thread spends a fifth less CPU
     enc = std::make_unique<media::VideoEncoder>(out->temp_path(), job.output, vo);
   }
   if (!job.quiet)
@@ -146,28 +222,63 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
                  duration, job.fps, job.picture.width, job.picture.height, job.picture.camera.c_str(),
                  out ? job.output.c_str() : job.png_dir.c_str());
 
-  std::vector<uint8_t> rgb(enc ? 0 : static_cast<size_t>(job.picture.width) * job.picture.height * 3);
-  std::vector<render::DrawItem> items;
-  anim::Frame frame;
   Progress progress(frames, duration, job.quiet);
-  char name[64];
-  for (long i = 0; i < frames; ++i) {
-    if (media::interrupted()) throw std::runtime_error("interrupted: no output written");
-    const double t = static_cast<double>(i) / job.fps;
-    a.sample(t, frame);
-    scene.pose(frame, items);
-    renderer.draw_offscreen(items, director.at(t));
-    if (enc) {  // read straight into the encoder's next free buffer; its thread feeds ffmpeg
-      uint8_t* buf = enc->frame_buffer();
-      renderer.yuv420() ? renderer.read_yuv420(buf) : renderer.read_rgb(buf);
-      enc->submit_frame();
-    } else {
-      renderer.read_rgb(rgb.data());
-      std::snprintf(name, sizeof name, "frame_%06ld.png", i + 1);
-      media::write_png((fs::path(job.png_dir) / name).string(), rgb.data(), job.picture.width, job.picture.height);
+  FrameTurns turns;
+  std::atomic<long> next_frame{0};
+  // Each thread takes the next frame nobody has taken and reads it back before its turn (the
+  // drawing happens there); in its turn the frame goes to the encoder, or its PNG is counted.
+  auto draw_frames = [&](render::Renderer& r) {
+    const size_t bytes = enc ? enc->frame_bytes() : static_cast<size_t>(job.picture.width) * job.picture.height * 3;
+    std::vector<uint8_t> picture(bytes);
+    std::vector<render::DrawItem> items;
+    anim::Frame frame;
+    char name[64];
+    for (long i; (i = next_frame++) < frames;) {
+      if (media::interrupted()) throw std::runtime_error("interrupted: no output written");
+      if (turns.stopped()) return;
+      const double t = static_cast<double>(i) / job.fps;
+      a.sample(t, frame);
+      scene.pose(frame, items);
+      r.draw_offscreen(items, director.at(t));
+      if (enc) {
+        r.yuv420() ? r.read_yuv420(picture.data()) : r.read_rgb(picture.data());
+      } else {
+        r.read_rgb(picture.data());
+        std::snprintf(name, sizeof name, "frame_%06ld.png", i + 1);
+        media::write_png((fs::path(job.png_dir) / name).string(), picture.data(), job.picture.width, job.picture.height);
+      }
+      if (!turns.wait(i)) return;
+      if (enc) enc->write_frame(picture.data());
+      progress.frame(i + 1);
+      turns.pass(i);
     }
-    progress.frame(i + 1);
-  }
+  };
+  auto guarded = [&](render::Renderer& r) {
+    try {
+      draw_frames(r);
+    } catch (...) {
+      turns.stop(std::current_exception());
+    }
+  };
+  std::thread helper;
+  if (threads > 1)
+    helper = std::thread([&] {
+      std::unique_ptr<render::OffscreenContext> helper_ctx;
+      std::unique_ptr<render::Renderer> r;
+      try {  // without the second display, the first draws every frame
+        helper_ctx = std::make_unique<render::OffscreenContext>(render::OffscreenContext::Display::SoftwareDevice);
+        r = std::make_unique<render::Renderer>(scene, ro);
+        r->set_offscreen_size(job.picture.width, job.picture.height);
+        if (r->yuv420() != renderer.yuv420()) throw render::GlError("the second context makes other pictures");
+      } catch (const render::GlError& e) {
+        if (!job.quiet) std::fprintf(stderr, "vdrum-visualizer: drawing on one thread (%s)\n", e.what());
+        return;
+      }
+      guarded(*r);
+    });
+  guarded(renderer);
+  if (helper.joinable()) helper.join();
+  turns.rethrow();
   if (enc) {
     enc->finish();
     out->commit();

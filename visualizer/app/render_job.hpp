@@ -30,8 +30,10 @@ struct VideoJob {
   int fps = 30;
   std::string x264_preset = "ultrafast";  // ultrafast ... veryslow: CPU against file size
   double max_duration_s = 0.0;  // 0: the whole song
+  int render_threads = 0;       // frames drawn at once by a software rasteriser (1 or 2); 0: 2 with two cores
   PictureOptions picture;
   bool quiet = false;
+  void add_to(CLI::App& cmd);   // --fps, --duration, --render-threads, --quiet
 };
 
 // The checks render_video starts with (outputs writable, file type known, audio readable), to run
@@ -39,7 +41,8 @@ struct VideoJob {
 void check_video_job(const VideoJob& job);
 
 // Checks the outputs and the audio before any work, renders offscreen with EGL, encodes with
-// ffmpeg; the video appears under its name only when complete.
+// ffmpeg; the video appears under its name only when complete. On a software rasteriser, frames
+// are drawn by job.render_threads contexts side by side (every other frame each), handed on in order.
 void render_video(const anim::Animation& a, const VideoJob& job);
 
 // The output length: the audio's, else the animation's plus a short tail.

@@ -77,9 +77,7 @@ void register_video(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("video", "Audio in, music video out: transcribe the drums with vdrum-transcribe, then render");
   cmd->add_option("input", a->input, "Audio file (WAV, FLAC, ...)")->required();
   cmd->add_option("-o,--output", a->job.output, "OUT.mp4 (or .mkv, .mov)")->required();
-  cmd->add_option("--fps", a->job.fps, "Frames per second")->default_val(30)->check(CLI::Range(1, 240));
-  cmd->add_option("--duration", a->job.max_duration_s, "Render at most this many seconds")->check(CLI::PositiveNumber);
-  cmd->add_flag("-q,--quiet", a->job.quiet, "No progress output");
+  a->job.add_to(*cmd);
   a->job.picture.add_to(*cmd);
   a->drummer.add_to(*cmd);
   cmd->callback([a] {

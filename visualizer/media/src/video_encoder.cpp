@@ -38,6 +38,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const std::string& container
   if (!opt.audio_path.empty()) args.insert(args.end(), {"-map", "1:a:0", "-c:a", "aac", "-aac_coder", "fast", "-b:a", "192k", "-af", "apad"});
   // RGB is converted with the BT.709 matrix to the limited range: the picture is tagged so either way.
   if (!opt.yuv420_input) args.insert(args.end(), {"-vf", "scale=out_color_matrix=bt709:out_range=tv"});
+  if (opt.threads > 0) args.insert(args.end(), {"-threads", std::to_string(opt.threads)});
   args.insert(args.end(), {"-c:v", "libx264", "-preset", opt.x264_preset, "-crf", std::to_string(opt.crf),
                            "-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709",
                            "-color_trc", "bt709", "-color_range", "tv"});

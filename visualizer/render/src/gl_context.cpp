@@ -1,6 +1,8 @@
 #include "vdrum/render/gl_context.hpp"
 
 #include <cstdlib>
+#include <cstring>
+#include <mutex>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
@@ -22,8 +24,8 @@ const char* egl_error_name(EGLint e) {
   }
 }
 
-[[noreturn]] void egl_fail(const std::string& what) {
-  throw GlError("no OpenGL: " + what + " (" + egl_error_name(eglGetError()) + ")");
+std::string egl_failure(const std::string& what) {
+  return "no OpenGL: " + what + " (" + egl_error_name(eglGetError()) + ")";
 }
 
 void check_version() {
@@ -32,47 +34,86 @@ void check_version() {
                                              std::to_string(epoxy_gl_version() % 10));
 }
 
+// Each of the process's EGL displays is shared by the contexts made on it (eglGetPlatformDisplayEXT
+// gives the same handle each time, and eglTerminate is not counted): the last one terminates it.
+std::mutex g_display_mutex;
+int g_display_users[2] = {0, 0};
+
+void release_display(EGLDisplay dpy, int which) {
+  std::lock_guard<std::mutex> lock(g_display_mutex);
+  if (--g_display_users[which] == 0) eglTerminate(dpy);
+}
+
+// Mesa's software device, as a display of the device platform: a display apart from the
+// surfaceless one, so with a rasteriser of its own.
+EGLDisplay software_device_display() {
+  if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_platform_device") ||
+      !epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration"))
+    return EGL_NO_DISPLAY;
+  EGLDeviceEXT devices[16];
+  EGLint n = 0;
+  if (!eglQueryDevicesEXT(16, devices, &n)) return EGL_NO_DISPLAY;
+  for (EGLint i = 0; i < n; ++i) {
+    const char* ext = eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS);
+    if (ext && std::strstr(ext, "EGL_MESA_device_software"))
+      return eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+  }
+  return EGL_NO_DISPLAY;
+}
+
 }  // namespace
 
-OffscreenContext::OffscreenContext() {
+OffscreenContext::OffscreenContext(Display display) : which_(display == Display::SoftwareDevice ? 1 : 0) {
   setenv("EGL_LOG_LEVEL", "fatal", 0);  // our one-line error says it; Mesa need not add its own lines
   if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
     throw GlError("no OpenGL: EGL has no Mesa surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)");
-  EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (dpy == EGL_NO_DISPLAY) egl_fail("no surfaceless EGL display");
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(dpy, &major, &minor)) egl_fail("eglInitialize failed");
+  EGLDisplay dpy = which_ == 1 ? software_device_display()
+                                : eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (dpy == EGL_NO_DISPLAY) throw GlError(egl_failure(which_ == 1 ? "no software EGL device" : "no surfaceless EGL display"));
+  {
+    std::lock_guard<std::mutex> lock(g_display_mutex);
+    EGLint major = 0, minor = 0;
+    if (g_display_users[which_] == 0 && !eglInitialize(dpy, &major, &minor))
+      throw GlError(egl_failure("eglInitialize failed"));
+    ++g_display_users[which_];
+  }
   display_ = dpy;
-  if (!eglBindAPI(EGL_OPENGL_API)) egl_fail("EGL cannot bind desktop OpenGL");
-  const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
-  EGLConfig config = nullptr;
-  EGLint count = 0;
-  if (!eglChooseConfig(dpy, config_attribs, &config, 1, &count) || count < 1) {
-    // Surfaceless displays may offer configs without pbuffer support: any OpenGL config will do.
-    const EGLint any_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-    if (!eglChooseConfig(dpy, any_attribs, &config, 1, &count) || count < 1) egl_fail("no EGL config for OpenGL");
+  try {
+    if (!eglBindAPI(EGL_OPENGL_API)) throw GlError(egl_failure("EGL cannot bind desktop OpenGL"));  // per thread
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    if (!eglChooseConfig(dpy, config_attribs, &config, 1, &count) || count < 1) {
+      // Surfaceless displays may offer configs without pbuffer support: any OpenGL config will do.
+      const EGLint any_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      if (!eglChooseConfig(dpy, any_attribs, &config, 1, &count) || count < 1)
+        throw GlError(egl_failure("no EGL config for OpenGL"));
+    }
+    const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    context_ = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
+    if (context_ == EGL_NO_CONTEXT) {
+      context_ = nullptr;
+      throw GlError(egl_failure("cannot create an OpenGL 3.3 core context"));
+    }
+    if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      throw GlError(egl_failure("cannot make the context current without a surface"));
+    check_version();
+  } catch (...) {
+    release();
+    throw;
   }
-  const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctx_attribs);
-  if (ctx == EGL_NO_CONTEXT) {
-    eglTerminate(dpy);
-    egl_fail("cannot create an OpenGL 3.3 core context");
-  }
-  context_ = ctx;
-  if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
-    eglDestroyContext(dpy, ctx);
-    eglTerminate(dpy);
-    egl_fail("cannot make the context current without a surface");
-  }
-  check_version();
+}
+
+void OffscreenContext::release() {
+  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  if (context_) eglDestroyContext(display_, context_);
+  release_display(display_, which_);
+  context_ = display_ = nullptr;
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (!display_) return;
-  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  if (context_) eglDestroyContext(display_, context_);
-  eglTerminate(display_);
+  if (display_) release();
 }
 
 std::string OffscreenContext::renderer_name() const {

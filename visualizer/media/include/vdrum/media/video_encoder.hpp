@@ -21,6 +21,7 @@ struct VideoOptions {
   double duration_s = 0.0;     // the audio is cut (or padded with silence) to this length
   int crf = 20;
   std::string x264_preset = "ultrafast";  // a third of veryfast's CPU; files ~1.5x larger at crf 20
+  int threads = 0;  // x264's threads; 0: ffmpeg's choice (1.5 a core)
   // Frames given as planar YUV 4:2:0 (BT.709, limited range: what is encoded, so ffmpeg converts
   // nothing), width * height * 3 / 2 bytes; else RGB, width * height * 3 bytes.
   bool yuv420_input = false;

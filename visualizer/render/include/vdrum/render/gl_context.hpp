@@ -14,16 +14,22 @@ class GlError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// An EGL context with no surface: render into framebuffer objects and read the pixels back.
+// An EGL context with no surface: render into framebuffer objects and read the pixels back. It is
+// current on the thread that made it. Several may live at once, on several threads (the process
+// shares one EGL display among them).
 class OffscreenContext {
  public:
-  OffscreenContext();
+  // Contexts on different displays draw at once; on one display llvmpipe rasterises one at a time.
+  enum class Display { Surfaceless, SoftwareDevice };
+  explicit OffscreenContext(Display display = Display::Surfaceless);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
   std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:
+  void release();
+  int which_ = 0;
   void* display_ = nullptr;
   void* context_ = nullptr;
 };
