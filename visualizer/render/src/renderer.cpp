@@ -21,27 +21,28 @@ namespace {
 struct MaterialSpec {
   glm::vec3 color;  // linear RGB
   float specular, shininess, metal;
+  bool vertex_lit;  // dull (broad or no highlight): lit per vertex, shadowed per pixel
 };
 
 // Linear-space colours: a wine-red sparkle kit, bronze cymbals, a drummer in a grey t-shirt and jeans.
 constexpr std::array<MaterialSpec, kMaterialCount> kMaterials{{
-    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f},  // Floor (stage)
-    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f},  // FarFloor: the same
-    {{0.09f, 0.03f, 0.035f}, 0.02f, 4.0f, 0.0f},   // Rug
-    {{0.42f, 0.03f, 0.06f}, 0.9f, 60.0f, 0.0f},    // Shell: lacquered wine red
-    {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f},   // Head: coated white
-    {{0.03f, 0.03f, 0.035f}, 0.4f, 30.0f, 0.0f},   // KickFrontHead: black
-    {{0.75f, 0.76f, 0.78f}, 1.2f, 90.0f, 1.0f},    // Chrome
-    {{0.06f, 0.06f, 0.065f}, 0.5f, 40.0f, 0.3f},   // DarkMetal
-    {{0.62f, 0.40f, 0.12f}, 1.0f, 50.0f, 0.85f},   // Bronze
-    {{0.62f, 0.45f, 0.25f}, 0.3f, 30.0f, 0.0f},    // Wood (sticks)
-    {{0.75f, 0.73f, 0.68f}, 0.05f, 6.0f, 0.0f},    // Felt
-    {{0.04f, 0.035f, 0.035f}, 0.35f, 25.0f, 0.0f}, // Leather
-    {{0.62f, 0.40f, 0.29f}, 0.15f, 14.0f, 0.0f},   // Skin
-    {{0.13f, 0.15f, 0.20f}, 0.04f, 8.0f, 0.0f},    // Shirt: dark slate
-    {{0.06f, 0.09f, 0.18f}, 0.06f, 10.0f, 0.0f},   // Pants: denim
-    {{0.75f, 0.75f, 0.74f}, 0.15f, 12.0f, 0.0f},   // Shoe: white trainers
-    {{0.045f, 0.03f, 0.02f}, 0.2f, 20.0f, 0.0f},   // Hair
+    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f, true},  // Floor (stage)
+    {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f, true},  // FarFloor: the same
+    {{0.09f, 0.03f, 0.035f}, 0.02f, 4.0f, 0.0f, true},   // Rug
+    {{0.42f, 0.03f, 0.06f}, 0.9f, 60.0f, 0.0f, false},    // Shell: lacquered wine red
+    {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f, false},   // Head: coated white
+    {{0.03f, 0.03f, 0.035f}, 0.4f, 30.0f, 0.0f, false},   // KickFrontHead: black
+    {{0.75f, 0.76f, 0.78f}, 1.2f, 90.0f, 1.0f, false},    // Chrome
+    {{0.06f, 0.06f, 0.065f}, 0.5f, 40.0f, 0.3f, false},   // DarkMetal
+    {{0.62f, 0.40f, 0.12f}, 1.0f, 50.0f, 0.85f, false},   // Bronze
+    {{0.62f, 0.45f, 0.25f}, 0.3f, 30.0f, 0.0f, true},    // Wood (sticks)
+    {{0.75f, 0.73f, 0.68f}, 0.05f, 6.0f, 0.0f, true},    // Felt
+    {{0.04f, 0.035f, 0.035f}, 0.35f, 25.0f, 0.0f, true}, // Leather
+    {{0.62f, 0.40f, 0.29f}, 0.15f, 14.0f, 0.0f, true},   // Skin
+    {{0.13f, 0.15f, 0.20f}, 0.04f, 8.0f, 0.0f, true},    // Shirt: dark slate
+    {{0.06f, 0.09f, 0.18f}, 0.06f, 10.0f, 0.0f, true},   // Pants: denim
+    {{0.75f, 0.75f, 0.74f}, 0.15f, 12.0f, 0.0f, true},   // Shoe: white trainers
+    {{0.045f, 0.03f, 0.02f}, 0.2f, 20.0f, 0.0f, false},  // Hair: its highlight per vertex would show the facets
 }};
 
 constexpr glm::vec3 kFogColor{0.035f, 0.038f, 0.05f};
@@ -92,8 +93,9 @@ void draw_item(const DrawItem& it) {
 
 Renderer::Renderer(const DrummerScene& scene, const RenderOptions& opt) : scene_(scene), opt_(opt) {
   for (int k = 0; k < kSceneKinds; ++k) {
-    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define FLOOR\n",
-                                                      "#define FLOOR\n#define UNSHADOWED\n"};
+    static const char* const kDefines[kSceneKinds] = {"", "#define METAL\n", "#define VERTEX_LIT\n",
+                                                      "#define VERTEX_LIT\n#define FLOOR_TAPS\n",
+                                                      "#define VERTEX_LIT\n#define UNSHADOWED\n"};
     const std::string head = std::string("#version 330 core\n") + kDefines[k];
     SceneProgram& sp = scene_progs_[k];
     sp.prog = link((head + shaders::kSceneVertex).c_str(), (head + shaders::kSceneFragment).c_str());
@@ -439,6 +441,7 @@ void Renderer::scene_pass(const std::vector<DrawItem>& items, const Camera& cam,
     const bool unshadowed = it.material == Material::FarFloor || (it.material == Material::Floor && floor_unshadowed);
     const int kind = unshadowed        ? kFarFloorKind
                      : is_floor(it)    ? kFloorKind
+                     : ms.vertex_lit && !opt_.light_every_pixel ? kVertexLitKind
                      : ms.metal > 0.0f ? kMetalKind
                                        : kPlainKind;
     const SceneUniforms& u = scene_progs_[kind].u;

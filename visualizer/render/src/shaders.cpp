@@ -8,9 +8,10 @@ namespace vdrum::render::shaders {
 // instructions, varyings and texture fetches: everything smooth (hemisphere ambient, fill and rim
 // lights, the stage pool, fog, the shadow map coordinates: the light's projection is orthographic,
 // so they interpolate exactly) per vertex; per fragment only the key light with one filtered shadow
-// comparison, the specular highlight, the metals' reflection and the tone map. Three variants of
-// one source: FLOOR (floor and rug: flat and dull, so the whole colour is per vertex up to the
-// shadow), METAL (the reflection of a soft studio) and the plain rest.
+// comparison, the specular highlight, the metals' reflection and the tone map. Variants of one
+// source: VERTEX_LIT (the dull materials, cloth, skin, felt, and the floor and rug: the whole
+// colour per vertex up to the shadow; FLOOR_TAPS: the floor's two shadow taps, UNSHADOWED: none),
+// METAL (the reflection of a soft studio) and the plain rest.
 const char* const kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -30,8 +31,8 @@ uniform vec3 u_key_diffuse;   // key light colour * base * (1 - 0.6 metal)
 uniform vec3 u_key_specular;  // key light colour * specular * mix(1, base, metal)
 uniform float u_shininess4;   // shininess / 4
 out vec3 v_shadow;  // shadow map coordinates in [0, 1], the depth biased
-out vec3 v_base;    // ambient + fill + rim, fogged: the colour without the key light (FLOOR: tone mapped)
-#ifdef FLOOR
+out vec3 v_base;    // ambient + fill + rim, fogged: the colour without the key light (VERTEX_LIT: tone mapped)
+#ifdef VERTEX_LIT
 out vec3 v_lit;     // v_base with the key light (diffuse, specular, fogged), both tone mapped:
                     // the pixel's colour lies between them as the shadow says
 vec3 tone_map(vec3 c) {  // as the fragment shader's
@@ -66,7 +67,7 @@ void main() {
   float ndl = dot(ns, u_key_dir);
   vec3 l = (u_light_view_projection * world).xyz * 0.5 + 0.5;
   v_shadow = vec3(l.xy, l.z - (0.0008 + 0.0015 * (1.0 - max(ndl, 0.0))));
-#ifdef FLOOR
+#ifdef VERTEX_LIT
   float t = max(1.0 - u_shininess4 * (1.0 - max(dot(ns, normalize(u_key_dir + v)), 0.0)), 0.0);
   t *= t;
   vec3 key = (pool * (1.0 - fog) * step(0.0, ndl)) * (u_key_diffuse * ndl + u_key_specular * (t * t));
@@ -87,7 +88,7 @@ void main() {
 const char* const kSceneFragment = R"(
 in vec3 v_shadow;
 in vec3 v_base;
-#ifdef FLOOR
+#ifdef VERTEX_LIT
 in vec3 v_lit;
 #else
 in vec3 v_normal;
@@ -110,7 +111,7 @@ void main() {
   // An explicit level spares llvmpipe the derivatives.
 #if defined(UNSHADOWED)
   float shadow = 1.0;  // the far floor: outside the shadow map's footprint, where its border passes
-#elif defined(FLOOR)
+#elif defined(FLOOR_TAPS)
   // The floor, where the big shadows fall (and whose shading is otherwise all per vertex): two
   // comparisons a diagonal apart, a penumbra of about three texels.
   vec3 o = vec3(vec2(0.75, -0.75) / vec2(textureSize(u_shadow_map, 0)), 0.0);
@@ -118,7 +119,7 @@ void main() {
 #else
   float shadow = textureLod(u_shadow_map, v_shadow, 0.0);
 #endif
-#ifdef FLOOR
+#ifdef VERTEX_LIT
   vec3 color = mix(v_base, v_lit, shadow);  // tone mapped per vertex
 #else
   vec3 n = normalize(v_normal);
@@ -140,7 +141,7 @@ void main() {
   vec3 env = mix(vec3(0.05, 0.05, 0.06), vec3(0.9, 0.9, 0.95), smoothstep(-0.1, 0.6, ry)) + vec3(1.2) * band * band;
   color += (v_env * env) * u_base_color;
 #endif
-#ifndef FLOOR
+#ifndef VERTEX_LIT
   // Filmic tone map (ACES fit), then gamma 2 (sqrt: cheap on llvmpipe, close to sRGB).
   color *= 0.75;
   color = clamp(color * (2.51 * color + 0.03) / (color * (2.43 * color + 0.59) + 0.14), 0.0, 1.0);

@@ -22,6 +22,9 @@ struct RenderOptions {
   // The floor around the rug takes the shadow map's taps only in frames where a shadow can reach
   // it (the renderer checks every caster); true: in every frame (the same picture, for tests).
   bool shadow_whole_floor = false;
+  // The dull materials (cloth, skin, felt, wood, leather) are lit per vertex and shadowed per
+  // pixel; true: lit per pixel as the rest (the reference the tests compare with).
+  bool light_every_pixel = false;
 };
 
 class Renderer {
@@ -94,7 +97,8 @@ class Renderer {
         pool_centre, fog_color, base_color, metal, key_diffuse, key_specular, shininess4, shadow_map;
   };
   // The scene shader's variants: the plain materials, the metals, the floor and rug, the far floor.
-  static constexpr int kPlainKind = 0, kMetalKind = 1, kFloorKind = 2, kFarFloorKind = 3, kSceneKinds = 4;
+  static constexpr int kPlainKind = 0, kMetalKind = 1, kVertexLitKind = 2, kFloorKind = 3, kFarFloorKind = 4,
+                       kSceneKinds = 5;
   struct SceneProgram {
     unsigned prog = 0;
     SceneUniforms u{};
