@@ -30,8 +30,8 @@ constexpr std::array<MaterialSpec, kMaterialCount> kMaterials{{
     {{0.07f, 0.065f, 0.065f}, 0.08f, 10.0f, 0.0f, true},  // FarFloor: the same
     {{0.09f, 0.03f, 0.035f}, 0.02f, 4.0f, 0.0f, true},   // Rug
     {{0.42f, 0.03f, 0.06f}, 0.9f, 60.0f, 0.0f, false},    // Shell: lacquered wine red
-    {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f, false},   // Head: coated white
-    {{0.03f, 0.03f, 0.035f}, 0.4f, 30.0f, 0.0f, false},   // KickFrontHead: black
+    {{0.80f, 0.78f, 0.72f}, 0.25f, 20.0f, 0.0f, true},   // Head: coated white
+    {{0.03f, 0.03f, 0.035f}, 0.4f, 30.0f, 0.0f, true},    // KickFrontHead: black
     {{0.75f, 0.76f, 0.78f}, 1.2f, 90.0f, 1.0f, false},    // Chrome
     {{0.06f, 0.06f, 0.065f}, 0.5f, 40.0f, 0.3f, false},   // DarkMetal
     {{0.62f, 0.40f, 0.12f}, 1.0f, 50.0f, 0.85f, false},   // Bronze

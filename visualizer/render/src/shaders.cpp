@@ -9,7 +9,7 @@ namespace vdrum::render::shaders {
 // lights, the stage pool, fog, the shadow map coordinates: the light's projection is orthographic,
 // so they interpolate exactly) per vertex; per fragment only the key light with one filtered shadow
 // comparison, the specular highlight, the metals' reflection and the tone map. Variants of one
-// source: VERTEX_LIT (the dull materials, cloth, skin, felt, and the floor and rug: the whole
+// source: VERTEX_LIT (the dull materials, cloth, skin, heads, and the floor and rug: the whole
 // colour per vertex up to the shadow; FLOOR_TAPS: the floor's two shadow taps, UNSHADOWED: none),
 // METAL (the reflection of a soft studio) and the plain rest.
 const char* const kSceneVertex = R"(

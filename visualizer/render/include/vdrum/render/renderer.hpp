@@ -22,8 +22,8 @@ struct RenderOptions {
   // The floor around the rug takes the shadow map's taps only in frames where a shadow can reach
   // it (the renderer checks every caster); true: in every frame (the same picture, for tests).
   bool shadow_whole_floor = false;
-  // The dull materials (cloth, skin, felt, wood, leather) are lit per vertex and shadowed per
-  // pixel; true: lit per pixel as the rest (the reference the tests compare with).
+  // The dull materials (cloth, skin, felt, wood, leather, the drum heads) are lit per vertex and
+  // shadowed per pixel; true: lit per pixel as the rest (the reference the tests compare with).
   bool light_every_pixel = false;
 };
 
