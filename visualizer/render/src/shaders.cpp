@@ -294,11 +294,12 @@ layout(location = 3) out vec2 cr;
 #ifdef FXAA
 float bilinear(float m, float h, float v, float d, vec2 w) { return mix(mix(m, h, w.x), mix(v, d, w.x), w.y); }
 // One pixel's anti-aliased luma from its neighbourhood: rows a (y - 1), b (y), c (y + 1), each
-// (x - 1, x, x + 1). As FXAA 3.11's console variant: the edge direction from the diagonals, scaled
-// by its smaller component, taps at +-1/6 of it; flat areas (low contrast) keep their luma.
+// (x - 1, x, x + 1). As FXAA 3.11's console variant: the contrast and the edge direction from the
+// diagonals and the centre, the direction scaled by its smaller component, taps at +-1/6 of it;
+// flat areas (low contrast) keep their luma.
 float fxaa_luma(vec3 a, vec3 b, vec3 c) {
-  float lo = min(min(min(a.x, a.y), min(a.z, b.x)), min(min(b.y, b.z), min(min(c.x, c.y), c.z)));
-  float hi = max(max(max(a.x, a.y), max(a.z, b.x)), max(max(b.y, b.z), max(max(c.x, c.y), c.z)));
+  float lo = min(min(min(a.x, a.z), min(c.x, c.z)), b.y);
+  float hi = max(max(max(a.x, a.z), max(c.x, c.z)), b.y);
   vec2 dir = vec2((c.x + c.z) - (a.x + a.z), (a.x + c.x) - (a.z + c.z));
   float reduce = max((a.x + a.z + c.x + c.z) * 0.03125, 1.0 / 128.0);
   float edge = step(max(0.04, hi * 0.125), hi - lo);
