@@ -271,49 +271,13 @@ TEST_CASE("shadows fall on the rug alone, in every pose of a song on every drum:
   CHECK(farthest < rug);   // so the floor around the rug is drawn unshadowed
 }
 
-TEST_CASE("the floor drawn without the shadow map where no shadow reaches is the floor drawn with it", "[render]") {
-  test::gl();
+// The picture drawn with the default options and with `reference`, from every preset at three
+// moments of a song (crash, snare, floor tom), 320x180 RGB, handed to `compare(fast, slow)`.
+template <class Compare>
+void compare_with_reference(const render::RenderOptions& reference, Compare compare) {
   const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(0.5, 49), drum_note(1.0, 38), drum_note(1.5, 43)});
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   constexpr int w = 320, h = 180;
-  render::RenderOptions exact;
-  exact.shadow_whole_floor = true;
-  const render::CameraDirector director(a.hits(), scene.kit_centre(), a.duration_s());
-  for (double t : {0.5, 1.0, 1.5}) {
-    for (int p = 0; p < render::kCameraPresetCount; ++p) {
-      INFO("t " << t << ", " << render::preset_name(static_cast<render::CameraPreset>(p)));
-      render::Renderer fast(scene), slow(scene, exact);
-      std::vector<uint8_t> a_rgb, b_rgb;
-      for (auto [r, rgb] : {std::pair{&fast, &a_rgb}, std::pair{&slow, &b_rgb}}) {
-        r->set_offscreen_size(w, h);
-        anim::Frame f;
-        a.sample(t, f);
-        std::vector<render::DrawItem> items;
-        scene.pose(f, items);
-        r->draw_offscreen(items, render::preset_camera(static_cast<render::CameraPreset>(p), scene.kit_centre()));
-        rgb->resize(static_cast<size_t>(w) * h * 3);
-        r->read_rgb(rgb->data());
-      }
-      REQUIRE(a_rgb.size() == b_rgb.size());
-      int differ = 0, worst = 0;
-      for (size_t i = 0; i < a_rgb.size(); ++i) {
-        differ += a_rgb[i] != b_rgb[i];
-        worst = std::max(worst, std::abs(a_rgb[i] - b_rgb[i]));
-      }
-      // The same but for a filtered tap's rounding (measured: one byte, one level, overhead).
-      CHECK(differ <= w * h / 1000);
-      CHECK(worst <= 1);
-    }
-  }
-}
-
-TEST_CASE("the dull materials lit per vertex look as they do lit per pixel", "[render]") {
-  test::gl();
-  const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(0.5, 49), drum_note(1.0, 38), drum_note(1.5, 43)});
-  const render::DrummerScene scene(a.kit(), a.poses().skeleton);
-  constexpr int w = 320, h = 180;
-  render::RenderOptions reference;
-  reference.light_every_pixel = true;
   for (double t : {0.5, 1.0, 1.5}) {
     for (int p = 0; p < render::kCameraPresetCount; ++p) {
       INFO("t " << t << ", " << render::preset_name(static_cast<render::CameraPreset>(p)));
@@ -329,21 +293,47 @@ TEST_CASE("the dull materials lit per vertex look as they do lit per pixel", "[r
         rgb->resize(static_cast<size_t>(w) * h * 3);
         r->read_rgb(rgb->data());
       }
-      REQUIRE(a_rgb.size() == b_rgb.size());
-      double sum = 0;
-      int far = 0;
-      for (size_t i = 0; i < a_rgb.size(); ++i) {
-        const int d = std::abs(a_rgb[i] - b_rgb[i]);
-        sum += d;
-        far += d > 12;
-      }
-      // Measured: a mean of 0.09-0.41 levels, 0.1-0.7% of the bytes more than 12 levels off (the
-      // broad highlights, which per vertex lose their peaks). With half their key light, 15 of the 36
-      // checks fail.
-      CHECK(sum / static_cast<double>(a_rgb.size()) < 0.8);
-      CHECK(far < static_cast<int>(a_rgb.size()) * 15 / 1000);
+      compare(a_rgb, b_rgb);
     }
   }
+}
+
+TEST_CASE("the floor drawn without the shadow map where no shadow reaches is the floor drawn with it", "[render]") {
+  test::gl();
+  render::RenderOptions exact;
+  exact.shadow_whole_floor = true;
+  compare_with_reference(exact, [](const std::vector<uint8_t>& a_rgb, const std::vector<uint8_t>& b_rgb) {
+    REQUIRE(a_rgb.size() == b_rgb.size());
+    int differ = 0, worst = 0;
+    for (size_t i = 0; i < a_rgb.size(); ++i) {
+      differ += a_rgb[i] != b_rgb[i];
+      worst = std::max(worst, std::abs(a_rgb[i] - b_rgb[i]));
+    }
+    // The same but for a filtered tap's rounding (measured: one byte, one level, overhead).
+    CHECK(differ <= static_cast<int>(a_rgb.size() / 3000));
+    CHECK(worst <= 1);
+  });
+}
+
+TEST_CASE("the dull materials lit per vertex look as they do lit per pixel", "[render]") {
+  test::gl();
+  render::RenderOptions reference;
+  reference.light_every_pixel = true;
+  compare_with_reference(reference, [](const std::vector<uint8_t>& a_rgb, const std::vector<uint8_t>& b_rgb) {
+    REQUIRE(a_rgb.size() == b_rgb.size());
+    double sum = 0;
+    int far = 0;
+    for (size_t i = 0; i < a_rgb.size(); ++i) {
+      const int d = std::abs(a_rgb[i] - b_rgb[i]);
+      sum += d;
+      far += d > 12;
+    }
+    // Measured: a mean of 0.09-0.41 levels, 0.1-0.7% of the bytes more than 12 levels off (the
+    // broad highlights, which per vertex lose their peaks). With half their key light, 15 of the 36
+    // checks fail.
+    CHECK(sum / static_cast<double>(a_rgb.size()) < 0.8);
+    CHECK(far < static_cast<int>(a_rgb.size()) * 15 / 1000);
+  });
 }
 
 TEST_CASE("FXAA softens edges and leaves flat areas as they are", "[render]") {

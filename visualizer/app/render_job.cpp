@@ -187,12 +187,16 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
-  // With Mesa's software rasteriser, two frames at once, each rasterised on the thread that draws
-  // it: llvmpipe's own threads leave cores idle while a frame is set up and read back. Its
-  // rasteriser serves one display, so the second frame goes to Mesa's software device (a display
-  // of its own). A GPU draws one frame at a time. A user's LP_NUM_THREADS stands.
+  // With Mesa's software rasteriser, two frames at once, each with half the cores: on two cores,
+  // each rasterised on the thread that draws it, as llvmpipe's own threads leave cores idle while
+  // a frame is set up and read back. Its rasteriser serves one display, so the second frame goes
+  // to Mesa's software device (a display of its own). A GPU draws one frame at a time. A user's
+  // LP_NUM_THREADS stands.
   int threads = static_cast<int>(std::min<long>(render_thread_count(job.render_threads), frames));
-  if (threads > 1) setenv("LP_NUM_THREADS", "0", 0);
+  if (threads > 1) {
+    const unsigned cores = std::thread::hardware_concurrency();
+    setenv("LP_NUM_THREADS", std::to_string(cores >= 4 ? cores / 2 - 1 : 0).c_str(), 0);
+  }
   render::OffscreenContext ctx;
   if (!software_rasteriser(ctx)) threads = 1;
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
