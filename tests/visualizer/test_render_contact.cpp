@@ -271,6 +271,20 @@ TEST_CASE("shadows fall on the rug alone, in every pose of a song on every drum:
   CHECK(farthest < rug);   // so the floor around the rug is drawn unshadowed
 }
 
+// The RGB picture (top row first) of the song at time t from a camera preset, drawn by `r`
+// (whose offscreen size is w x h).
+std::vector<uint8_t> draw_picture(render::Renderer& r, const render::DrummerScene& scene, const anim::Animation& a,
+                                  double t, render::CameraPreset preset, int w, int h) {
+  anim::Frame f;
+  a.sample(t, f);
+  std::vector<render::DrawItem> items;
+  scene.pose(f, items);
+  r.draw_offscreen(items, render::preset_camera(preset, scene.kit_centre()));
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  r.read_rgb(rgb.data());
+  return rgb;
+}
+
 // The picture drawn with the default options and with `reference`, from every preset at three
 // moments of a song (crash, snare, floor tom), 320x180 RGB, handed to `compare(fast, slow)`.
 template <class Compare>
@@ -280,20 +294,12 @@ void compare_with_reference(const render::RenderOptions& reference, Compare comp
   constexpr int w = 320, h = 180;
   for (double t : {0.5, 1.0, 1.5}) {
     for (int p = 0; p < render::kCameraPresetCount; ++p) {
-      INFO("t " << t << ", " << render::preset_name(static_cast<render::CameraPreset>(p)));
+      const auto preset = static_cast<render::CameraPreset>(p);
+      INFO("t " << t << ", " << render::preset_name(preset));
       render::Renderer fast(scene), slow(scene, reference);
-      std::vector<uint8_t> a_rgb, b_rgb;
-      for (auto [r, rgb] : {std::pair{&fast, &a_rgb}, std::pair{&slow, &b_rgb}}) {
-        r->set_offscreen_size(w, h);
-        anim::Frame f;
-        a.sample(t, f);
-        std::vector<render::DrawItem> items;
-        scene.pose(f, items);
-        r->draw_offscreen(items, render::preset_camera(static_cast<render::CameraPreset>(p), scene.kit_centre()));
-        rgb->resize(static_cast<size_t>(w) * h * 3);
-        r->read_rgb(rgb->data());
-      }
-      compare(a_rgb, b_rgb);
+      fast.set_offscreen_size(w, h);
+      slow.set_offscreen_size(w, h);
+      compare(draw_picture(fast, scene, a, t, preset, w, h), draw_picture(slow, scene, a, t, preset, w, h));
     }
   }
 }
@@ -487,16 +493,6 @@ TEST_CASE("a picture drawn after another is the picture drawn alone (no row keep
   const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(1.0, 38)});
   const render::DrummerScene scene(a.kit(), a.poses().skeleton);
   constexpr int w = 320, h = 180;
-  anim::Frame f;
-  std::vector<render::DrawItem> items;
-  auto draw = [&](render::Renderer& r, render::CameraPreset p, double t, std::vector<uint8_t>& rgb) {
-    a.sample(t, f);
-    scene.pose(f, items);
-    r.draw_offscreen(items, render::preset_camera(p, scene.kit_centre()));
-    rgb.resize(static_cast<size_t>(w) * h * 3);
-    r.read_rgb(rgb.data());
-  };
-  std::vector<uint8_t> after, alone, first;
   for (int p = 0; p < render::kCameraPresetCount; ++p)
     for (int q = 0; q < render::kCameraPresetCount; ++q) {
       if (p == q) continue;
@@ -505,9 +501,9 @@ TEST_CASE("a picture drawn after another is the picture drawn alone (no row keep
       render::Renderer twice(scene), once(scene);
       twice.set_offscreen_size(w, h);
       once.set_offscreen_size(w, h);
-      draw(twice, static_cast<render::CameraPreset>(p), 0.3, first);
-      draw(twice, static_cast<render::CameraPreset>(q), 0.6, after);
-      draw(once, static_cast<render::CameraPreset>(q), 0.6, alone);
+      const std::vector<uint8_t> first = draw_picture(twice, scene, a, 0.3, static_cast<render::CameraPreset>(p), w, h);
+      const std::vector<uint8_t> after = draw_picture(twice, scene, a, 0.6, static_cast<render::CameraPreset>(q), w, h);
+      const std::vector<uint8_t> alone = draw_picture(once, scene, a, 0.6, static_cast<render::CameraPreset>(q), w, h);
       CHECK(after == alone);
       CHECK(first != alone);  // the first picture differs: stale pixels would show
     }

@@ -42,7 +42,8 @@ void check_video_job(const VideoJob& job);
 
 // Checks the outputs and the audio before any work, renders offscreen with EGL, encodes with
 // ffmpeg; the video appears under its name only when complete. On a software rasteriser, frames
-// are drawn by job.render_threads contexts side by side (every other frame each), handed on in order.
+// are drawn by job.render_threads contexts side by side (each takes the next frame not yet taken)
+// and handed on in order.
 void render_video(const anim::Animation& a, const VideoJob& job);
 
 // The output length: the audio's, else the animation's plus a short tail.

@@ -41,19 +41,17 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // The buffer to fill with the next frame (frame_bytes(), top row first); waits
-  // while every buffer is still being written. Throws if ffmpeg has gone.
-  uint8_t* frame_buffer();
   size_t frame_bytes() const { return buffers_[0].size(); }
-  // Queues the filled frame_buffer() for ffmpeg.
-  void submit_frame();
-  // Copies one frame (frame_bytes()) in and queues it.
+  // Copies one frame (frame_bytes(), top row first) into the next free buffer and queues it for
+  // ffmpeg; waits while every buffer is still being written. Throws if ffmpeg has gone.
   void write_frame(const uint8_t* frame);
   // Writes what is queued, closes the pipe and waits; throws with ffmpeg's last error line if it failed.
   void finish();
 
  private:
   static constexpr size_t kBuffers = 3;
+  uint8_t* frame_buffer();  // the next free buffer (waits for one)
+  void submit_frame();      // queues the filled frame_buffer()
   std::string error_text() const;
   void write_loop();
   void stop_writer();

@@ -15,8 +15,8 @@ class GlError : public std::runtime_error {
 };
 
 // An EGL context with no surface: render into framebuffer objects and read the pixels back. It is
-// current on the thread that made it. Several may live at once, on several threads (the process
-// shares one EGL display among them).
+// current on the thread that made it. Several may live at once, on several threads (the contexts
+// on one display share it; the last one gone terminates it).
 class OffscreenContext {
  public:
   // Contexts on different displays draw at once; on one display llvmpipe rasterises one at a time.
