@@ -285,8 +285,30 @@ std::vector<uint8_t> draw_picture(render::Renderer& r, const render::DrummerScen
   return rgb;
 }
 
+// How two pictures of the same size differ, byte for byte.
+struct PictureDifference {
+  size_t bytes = 0, differ = 0, far = 0;  // far: more than 12 levels off
+  int worst = 0;
+  double mean = 0.0;
+};
+PictureDifference difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  REQUIRE(a.size() == b.size());
+  PictureDifference d;
+  d.bytes = a.size();
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const int e = std::abs(a[i] - b[i]);
+    d.differ += e != 0;
+    d.far += e > 12;
+    d.worst = std::max(d.worst, e);
+    sum += e;
+  }
+  d.mean = sum / static_cast<double>(std::max<size_t>(a.size(), 1));
+  return d;
+}
+
 // The picture drawn with the default options and with `reference`, from every preset at three
-// moments of a song (crash, snare, floor tom), 320x180 RGB, handed to `compare(fast, slow)`.
+// moments of a song (crash, snare, floor tom), 320x180 RGB: how they differ, handed to `compare`.
 template <class Compare>
 void compare_with_reference(const render::RenderOptions& reference, Compare compare) {
   const anim::Animation a = anim::Animation::plan(test::drummer(), {drum_note(0.5, 49), drum_note(1.0, 38), drum_note(1.5, 43)});
@@ -299,7 +321,7 @@ void compare_with_reference(const render::RenderOptions& reference, Compare comp
       render::Renderer fast(scene), slow(scene, reference);
       fast.set_offscreen_size(w, h);
       slow.set_offscreen_size(w, h);
-      compare(draw_picture(fast, scene, a, t, preset, w, h), draw_picture(slow, scene, a, t, preset, w, h));
+      compare(difference(draw_picture(fast, scene, a, t, preset, w, h), draw_picture(slow, scene, a, t, preset, w, h)));
     }
   }
 }
@@ -308,16 +330,10 @@ TEST_CASE("the floor drawn without the shadow map where no shadow reaches is the
   test::gl();
   render::RenderOptions exact;
   exact.shadow_whole_floor = true;
-  compare_with_reference(exact, [](const std::vector<uint8_t>& a_rgb, const std::vector<uint8_t>& b_rgb) {
-    REQUIRE(a_rgb.size() == b_rgb.size());
-    int differ = 0, worst = 0;
-    for (size_t i = 0; i < a_rgb.size(); ++i) {
-      differ += a_rgb[i] != b_rgb[i];
-      worst = std::max(worst, std::abs(a_rgb[i] - b_rgb[i]));
-    }
+  compare_with_reference(exact, [](const PictureDifference& d) {
     // The same but for a filtered tap's rounding (measured: one byte, one level, overhead).
-    CHECK(differ <= static_cast<int>(a_rgb.size() / 3000));
-    CHECK(worst <= 1);
+    CHECK(d.differ <= d.bytes / 3000);
+    CHECK(d.worst <= 1);
   });
 }
 
@@ -325,20 +341,12 @@ TEST_CASE("the dull materials lit per vertex look as they do lit per pixel", "[r
   test::gl();
   render::RenderOptions reference;
   reference.light_every_pixel = true;
-  compare_with_reference(reference, [](const std::vector<uint8_t>& a_rgb, const std::vector<uint8_t>& b_rgb) {
-    REQUIRE(a_rgb.size() == b_rgb.size());
-    double sum = 0;
-    int far = 0;
-    for (size_t i = 0; i < a_rgb.size(); ++i) {
-      const int d = std::abs(a_rgb[i] - b_rgb[i]);
-      sum += d;
-      far += d > 12;
-    }
+  compare_with_reference(reference, [](const PictureDifference& d) {
     // Measured: a mean of 0.09-0.41 levels, 0.1-0.7% of the bytes more than 12 levels off (the
     // broad highlights, which per vertex lose their peaks). With half their key light, 15 of the 36
     // checks fail.
-    CHECK(sum / static_cast<double>(a_rgb.size()) < 0.8);
-    CHECK(far < static_cast<int>(a_rgb.size()) * 15 / 1000);
+    CHECK(d.mean < 0.8);
+    CHECK(d.far < d.bytes * 15 / 1000);
   });
 }
 
