@@ -22,6 +22,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net.txt)
 else()
   set(VDRUM_DETECTOR_MODEL "" CACHE INTERNAL "detector model file")
 endif()
+# The offline model (vdrum-transcribe's default): more look-ahead than the plugin's latency allows.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_offline.txt)
+  set(VDRUM_DETECTOR_OFFLINE_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_offline.txt CACHE INTERNAL "offline detector model file")
+else()
+  set(VDRUM_DETECTOR_OFFLINE_MODEL "" CACHE INTERNAL "offline detector model file")
+endif()
 
 # Tools: features for training (the same code as the plugin), and a file-to-TSV driver.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

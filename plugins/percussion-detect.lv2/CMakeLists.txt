@@ -18,6 +18,19 @@ if(VDRUM_DETECTOR_MODEL)
   set(model_output ${bundle_dir}/${model_file_name})
 endif()
 set(PERCUSSION_DETECT_MODEL_FILE_NAME "${model_file_name}" CACHE INTERNAL "The model's name inside the bundle")
+# The offline model rides in the bundle too, where vdrum-transcribe looks for its models; the
+# plugin does not load it (its look-ahead is more latency than a live insert may have).
+set(offline_model_file_name "")
+if(VDRUM_DETECTOR_OFFLINE_MODEL)
+  get_filename_component(offline_model_file_name ${VDRUM_DETECTOR_OFFLINE_MODEL} NAME)
+  add_custom_command(OUTPUT ${bundle_dir}/${offline_model_file_name}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VDRUM_DETECTOR_OFFLINE_MODEL} ${bundle_dir}/${offline_model_file_name}
+    DEPENDS ${VDRUM_DETECTOR_OFFLINE_MODEL}
+    COMMENT "Copying the offline detector model into percussion-detect.lv2")
+  list(APPEND model_output ${bundle_dir}/${offline_model_file_name})
+endif()
+set(PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME "${offline_model_file_name}" CACHE INTERNAL "The offline model's name inside the bundle")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
 target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)

@@ -10,16 +10,23 @@ add_executable(vdrum-transcribe main.cpp)
 target_link_libraries(vdrum-transcribe PRIVATE vdrum_transcribe_lib CLI11::CLI11)
 vdrum_warnings(vdrum-transcribe)
 
-# The model is looked for where the build puts it, then where cmake --install puts it.
-if(PERCUSSION_DETECT_MODEL_FILE_NAME)
-  set(model_build_path ${PERCUSSION_DETECT_BUNDLE_DIR}/${PERCUSSION_DETECT_MODEL_FILE_NAME})
-  if(IS_ABSOLUTE "${VDRUM_LV2_INSTALL_DIR}")
-    set(model_install_path ${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2/${PERCUSSION_DETECT_MODEL_FILE_NAME})
+# The models are looked for where the build puts them (the plugin's bundle), then where
+# cmake --install puts them. The offline one is the default, the plugin's one is --live.
+if(IS_ABSOLUTE "${VDRUM_LV2_INSTALL_DIR}")
+  set(installed_bundle ${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2)
+else()
+  set(installed_bundle ${CMAKE_INSTALL_PREFIX}/${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2)
+endif()
+foreach(kind MODEL OFFLINE_MODEL)
+  if(PERCUSSION_DETECT_${kind}_FILE_NAME)
+    target_compile_definitions(vdrum-transcribe PRIVATE
+      VDRUM_${kind}_BUILD_PATH="${PERCUSSION_DETECT_BUNDLE_DIR}/${PERCUSSION_DETECT_${kind}_FILE_NAME}"
+      VDRUM_${kind}_INSTALL_PATH="${installed_bundle}/${PERCUSSION_DETECT_${kind}_FILE_NAME}")
   else()
-    set(model_install_path ${CMAKE_INSTALL_PREFIX}/${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2/${PERCUSSION_DETECT_MODEL_FILE_NAME})
+    target_compile_definitions(vdrum-transcribe PRIVATE VDRUM_${kind}_BUILD_PATH="" VDRUM_${kind}_INSTALL_PATH="")
   endif()
-  target_compile_definitions(vdrum-transcribe PRIVATE
-    VDRUM_MODEL_BUILD_PATH="${model_build_path}" VDRUM_MODEL_INSTALL_PATH="${model_install_path}")
+endforeach()
+if(TARGET percussion_detect_bundle)
   add_dependencies(vdrum-transcribe percussion_detect_bundle)
 endif()
 

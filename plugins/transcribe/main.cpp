@@ -1,9 +1,12 @@
 // vdrum-transcribe: drums in a sound file -> a Standard MIDI File (or TSV), with the very
-// detector the LV2 plugin runs; and a scorer of transcriptions against a reference.
+// detector the LV2 plugin runs (by default with the offline model, which looks further ahead
+// than a live insert's latency allows; --live for the plugin's model and notes); and a scorer
+// of transcriptions against a reference.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -74,16 +77,23 @@ void apply_param(const std::string& assignment, std::array<float, dsp::kParamCou
   params[size_t(*index)] = value;
 }
 
-std::string model_path(const std::string& given) {
+// The model file to run: the one given, else the offline model (more look-ahead, better
+// classes), else the plugin's (--live, or when no offline model is built or installed).
+std::string model_path(const std::string& given, bool live) {
   if (!given.empty()) {
     if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
     return given;
   }
-  for (const char* candidate : {VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH})
+  const std::array<const char*, 2> offline{VDRUM_OFFLINE_MODEL_BUILD_PATH, VDRUM_OFFLINE_MODEL_INSTALL_PATH};
+  const std::array<const char*, 2> plugin{VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH};
+  if (!live)
+    for (const char* candidate : offline)
+      if (*candidate && std::filesystem::exists(candidate)) return candidate;
+  for (const char* candidate : plugin)
     if (*candidate && std::filesystem::exists(candidate)) return candidate;
-  if (*VDRUM_MODEL_BUILD_PATH)
-    throw std::runtime_error(std::string("model file not found (looked at ") + VDRUM_MODEL_BUILD_PATH + " and " +
-                             VDRUM_MODEL_INSTALL_PATH + "); give one with --model");
+  if (*plugin[0])
+    throw std::runtime_error(std::string("model file not found (looked at ") + plugin[0] + " and " + plugin[1] +
+                             "); give one with --model");
   return "";  // the engine needs no model
 }
 
@@ -136,7 +146,7 @@ int main(int argc, char** argv) {
   std::string input, output, model, preset, pairs_file;
   std::vector<std::string> params, score;
   int format = 0;
-  bool tsv = false, quiet = false, json = false;
+  bool tsv = false, quiet = false, json = false, live = false;
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -144,7 +154,8 @@ int main(int argc, char** argv) {
   app.add_option("--format", format, "SMF format: 0 (one track) or 1 (tempo track + drum track)")->check(CLI::IsMember({0, 1}));
   app.add_option("--preset", preset, "Start from a preset: drum_bus or full_mix");
   app.add_option("--param", params, "NAME=VALUE, e.g. sensitivity=0.6 (repeatable; after --preset)");
-  app.add_option("--model", model, "Detector model file (default: the one built or installed with the plugin)");
+  app.add_option("--model", model, "Detector model file (default: the offline model built or installed with the plugin)");
+  app.add_flag("--live", live, "Run the plugin's own model (its latency, its notes) instead of the offline one");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -168,7 +179,8 @@ int main(int argc, char** argv) {
     options.params = transcribe::default_params();
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
-    options.model_path = model_path(model);
+    if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
+    options.model_path = model_path(model, live);
 
     const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
     const double seconds = double(audio.frames()) / audio.sample_rate;

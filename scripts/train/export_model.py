@@ -4,7 +4,7 @@ import numpy as np
 
 import dataset
 import evaluate
-from model import FLOOR_DB, LOOKAHEAD
+from model import FLOOR_DB
 
 # Bands (Hz) whose energy gives each class's velocity.
 VELOCITY_HZ = [(30, 150), (150, 5000), (5000, 16000), (5000, 16000), (5000, 16000),
@@ -34,7 +34,7 @@ def fmt(values):
 
 def export(net, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
     lines = ["vdrum-onset-net 1", "feature_version 1", f"bands {dataset.BANDS}",
-             f"classes {len(dataset.CLASSES)}", f"lookahead {LOOKAHEAD}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
+             f"classes {len(dataset.CLASSES)}", f"lookahead {net.lookahead}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
              "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)),

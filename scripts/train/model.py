@@ -2,13 +2,15 @@
 
 Valid (unpadded) convolutions: an input of T + reach frames gives T outputs, output t
 seeing inputs t .. t + reach, exactly what OnsetNetwork::step() computes in C++ once its
-history holds the frames before. Output t is about input frame t + reach - LOOKAHEAD.
+history holds the frames before. Output t is about input frame t + reach - lookahead.
 """
 import torch
 import torch.nn as nn
 
 import dataset
 
+# Frames of look-ahead: the live plugin's latency allows 2 (4 hops in all, 512 frames at 44.1 kHz);
+# an offline model (vdrum-transcribe) may see further into the hit's decay.
 LOOKAHEAD = 2
 # Band energies below this (dBFS) are all alike: rises out of near-silence mean nothing.
 FLOOR_DB = -80.0
@@ -17,9 +19,10 @@ ARCH = [(48, 5, 1), (48, 3, 2), (48, 3, 4), (48, 3, 8)]
 
 
 class OnsetNet(nn.Module):
-    def __init__(self, arch=ARCH, bands=dataset.BANDS, classes=len(dataset.CLASSES)):
+    def __init__(self, arch=ARCH, bands=dataset.BANDS, classes=len(dataset.CLASSES), lookahead=LOOKAHEAD):
         super().__init__()
         self.arch = [tuple(a) for a in arch]
+        self.lookahead = lookahead
         self.register_buffer("mean", torch.zeros(bands))
         self.register_buffer("scale", torch.ones(bands))
         layers, width = [], bands
@@ -32,6 +35,8 @@ class OnsetNet(nn.Module):
         self.spec.append((width, classes, 1, 1, "sigmoid"))
         self.convs = nn.ModuleList(layers)
         self.reach = sum((k - 1) * d for _, _, k, d, _ in self.spec)
+        if not 0 <= lookahead <= self.reach:
+            raise ValueError(f"lookahead {lookahead} outside 0..{self.reach} (the network's reach)")
 
     def forward(self, x):
         """x: [B, T + reach, bands] in dB -> logits [B, T, classes]."""
@@ -49,14 +54,14 @@ def parse_arch(text):
 
 
 def save(net, path):
-    torch.save({"arch": net.arch, "state": net.state_dict()}, path)
+    torch.save({"arch": net.arch, "lookahead": net.lookahead, "state": net.state_dict()}, path)
 
 
 def load(path):
     """A network saved by save() (or a bare state dict of the default ARCH)."""
     blob = torch.load(path)
     arch, state = (blob["arch"], blob["state"]) if "arch" in blob else (ARCH, blob)
-    net = OnsetNet(arch)
+    net = OnsetNet(arch, lookahead=blob.get("lookahead", LOOKAHEAD) if "arch" in blob else LOOKAHEAD)
     net.load_state_dict(state)
     net.eval()
     return net

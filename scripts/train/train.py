@@ -22,7 +22,7 @@ import evaluate  # noqa: E402
 import export_model  # noqa: E402
 import load_corpus  # noqa: E402
 import model  # noqa: E402
-from model import LOOKAHEAD, OnsetNet  # noqa: E402
+from model import OnsetNet  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -35,7 +35,7 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, aug_share=None, eq_db=0.0):
+def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0):
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     prob = lengths / lengths.sum()
     aug = np.array([bool(i.get("augmented")) for i in items])
@@ -49,7 +49,7 @@ def batches(items, rng, batch, frames, reach, aug_share=None, eq_db=0.0):
             T = len(it["x"])
             start = rng.integers(0, max(1, T - frames - reach))
             x = it["x"][start:start + frames + reach].copy()
-            y = it["ys"][start + reach - LOOKAHEAD:start + reach - LOOKAHEAD + frames]
+            y = it["ys"][start + reach - lookahead:start + reach - lookahead + frames]
             if len(x) < frames + reach or len(y) < frames:
                 continue
             # Level and colour: any gain, a tilt across the bands.
@@ -83,8 +83,9 @@ def activations(net, x):
         pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
         xin = torch.from_numpy(np.concatenate([pad, x]))[None]
         p = torch.sigmoid(net(xin))[0].numpy()
-    # Output t is about frame t - LOOKAHEAD.
-    return np.concatenate([p[LOOKAHEAD:], np.zeros((LOOKAHEAD, p.shape[1]), dtype=np.float32)])
+    # Output t is about frame t - lookahead.
+    la = net.lookahead
+    return np.concatenate([p[la:], np.zeros((la, p.shape[1]), dtype=np.float32)])
 
 
 def choose(items, acts, offset_hops, grid=np.arange(0.1, 0.95, 0.05)):
@@ -137,6 +138,8 @@ def main():
     ap.add_argument("--thresholds", default=None, help="JSON report whose thresholds to ship (final run)")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
+    ap.add_argument("--lookahead", type=int, default=model.LOOKAHEAD,
+                    help="frames the network sees after a hit (2: the live plugin; more: offline only)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--aug-no-synth", type=lambda v: [r for r in v.split(",") if r], default=[],
@@ -175,7 +178,7 @@ def main():
         it["hits"] = dataset.onsets(it["tsv"])
     print(f"train {len(items)} files {sum(len(i['x']) for i in items)} frames; val {len(val)}", flush=True)
 
-    net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH)
+    net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH, lookahead=a.lookahead)
     allx = np.maximum(np.concatenate([i["x"][::7] for i in items]), model.FLOOR_DB)
     net.mean.copy_(torch.from_numpy(allx.mean(0)))
     net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))
@@ -184,7 +187,7 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, a.aug_share, a.eq_db)
+    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)

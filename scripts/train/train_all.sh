@@ -1,42 +1,56 @@
 #!/bin/bash
-# Reproduces plugins/dsp/model/onset_net.txt from the repository and Debian packages.
-# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR]   (from the repository root)
+# Reproduces plugins/dsp/model/onset_net.txt (live: the plugin's model, 2 frames of look-ahead)
+# or onset_net_offline.txt (offline: vdrum-transcribe's, 24 frames, 70 ms, of look-ahead and a
+# longer reach) from the repository and Debian packages.
+# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk. Only the dev-split kits and songs are used.
+# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk (offline: about
+# 30 min, no augmented kits). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
 WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
+VARIANT=${3:-live}
+case "$VARIANT" in
+  live) NET="" AUGMENTED=yes MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd ;;
+  # (the augmented kits not yet tried with it: it trains on the dev corpus and our patterns)
+  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" AUGMENTED=no MODEL=onset_net_offline.txt
+           EXAMPLE=net_example_offline.txt TAG=vd-offline ;;
+  *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
+esac
 PY=/usr/bin/python3
 cmake --build "$BUILD" --target vdrum-dsp-features -j2
 TOOL=$BUILD/bin/vdrum-dsp-features
 nice $PY "$T/render_corpus.py" "$WORK/vd-corpus" "$T/dev-split.json"
 nice $PY "$T/render_patterns.py" "$WORK/vd-patterns" --per-kit 6
-# Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
-# first and third sets never use ColomboAcousticDrumkit, so its fold sees a kit it never heard.
-for d in vd-aug vd-aug2 vd-aug3; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
-nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcousticDrumkit --no-noise
-nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
-nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
+AUG=""
+if [ "$AUGMENTED" = yes ]; then
+  # Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
+  # first and third sets never use ColomboAcousticDrumkit, so its fold sees a kit it never heard.
+  for d in vd-aug vd-aug2 vd-aug3; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
+  nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcousticDrumkit --no-noise
+  nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
+  nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
+  AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
+fi
 # Warm the feature cache once, so the parallel runs below only read it.
 nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import load_corpus; k = json.load(open('$T/dev-split.json'))['kits']; \
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
-[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
-AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3"
-COMMON="--corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --aug-share 0.25 --eq-db 10"
+[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3') if '$AUGMENTED' == 'yes']"
+COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
-nice $PY "$T/train.py" $COMMON --val-kit ColomboAcousticDrumkit --out "$WORK/vd-fold-ColomboAcousticDrumkit.txt" &
-nice $PY "$T/train.py" $COMMON --val-kit TimGM6mb --out "$WORK/vd-fold-TimGM6mb.txt" &
+nice $PY "$T/train.py" $COMMON --val-kit ColomboAcousticDrumkit --out "$WORK/$TAG-fold-ColomboAcousticDrumkit.txt" &
+nice $PY "$T/train.py" $COMMON --val-kit TimGM6mb --out "$WORK/$TAG-fold-TimGM6mb.txt" &
 wait
-nice $PY "$T/train.py" $COMMON --val-kit Audiophob --out "$WORK/vd-fold-Audiophob.txt" &
-nice $PY "$T/train.py" $COMMON --out "$WORK/vd-final.txt" &
+nice $PY "$T/train.py" $COMMON --val-kit Audiophob --out "$WORK/$TAG-fold-Audiophob.txt" &
+nice $PY "$T/train.py" $COMMON --out "$WORK/$TAG-final.txt" &
 wait
-$PY "$T/ship.py" "$WORK/vd-final.txt.pt" "$ROOT/plugins/dsp/model/onset_net.txt" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
-  "$WORK/vd-fold-ColomboAcousticDrumkit.txt.pt:ColomboAcousticDrumkit" "$WORK/vd-fold-TimGM6mb.txt.pt:TimGM6mb" "$WORK/vd-fold-Audiophob.txt.pt:Audiophob"
+$PY "$T/ship.py" "$WORK/$TAG-final.txt.pt" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+  "$WORK/$TAG-fold-ColomboAcousticDrumkit.txt.pt:ColomboAcousticDrumkit" "$WORK/$TAG-fold-TimGM6mb.txt.pt:TimGM6mb" "$WORK/$TAG-fold-Audiophob.txt.pt:Audiophob"
 $TOOL "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
-(cd "$T" && $PY make_net_example.py "$WORK/vd-final.txt.pt" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/net_example.txt")
-echo "wrote plugins/dsp/model/onset_net.txt and tests/dsp/data/net_example.txt"
+(cd "$T" && $PY make_net_example.py "$WORK/$TAG-final.txt.pt" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
+echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"

@@ -26,15 +26,12 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
 
 #include "vdrum/dsp/band_frontend.hpp"
 
-TEST_CASE("C++ inference of the shipped model matches torch on a stored example", "[dsp]") {
-  const std::string model = VDRUM_DETECTOR_MODEL_PATH;
-  if (model.empty()) {
-    WARN("no model shipped yet");
-    return;
-  }
+namespace {
+// The model's C++ activations against torch's on the example stored with it.
+void check_against_torch(const std::string& model, const std::string& example) {
   OnsetNetwork net;
   net.load(model);
-  std::ifstream f(std::string(VDRUM_DSP_TEST_DATA) + "/net_example.txt");
+  std::ifstream f(std::string(VDRUM_DSP_TEST_DATA) + "/" + example);
   REQUIRE(f);
   int frames = 0;
   f >> frames;
@@ -56,6 +53,52 @@ TEST_CASE("C++ inference of the shipped model matches torch on a stored example"
   }
   CHECK(worst < 1e-4f);
   CHECK(peak > 0.5f);  // the example holds real hits, not only silence
+}
+}  // namespace
+
+TEST_CASE("C++ inference of the shipped model matches torch on a stored example", "[dsp]") {
+  if (std::string(VDRUM_DETECTOR_MODEL_PATH).empty()) {
+    WARN("no model shipped yet");
+    return;
+  }
+  check_against_torch(VDRUM_DETECTOR_MODEL_PATH, "net_example.txt");
+}
+
+TEST_CASE("C++ inference of the offline model matches torch on a stored example", "[dsp]") {
+  if (std::string(VDRUM_DETECTOR_OFFLINE_MODEL_PATH).empty()) {
+    WARN("no offline model shipped yet");
+    return;
+  }
+  check_against_torch(VDRUM_DETECTOR_OFFLINE_MODEL_PATH, "net_example_offline.txt");
+  OnsetNetwork net;
+  net.load(VDRUM_DETECTOR_OFFLINE_MODEL_PATH);
+  CHECK(net.lookahead_frames() > 2);  // what makes it an offline model
+}
+
+TEST_CASE("model parser: a look-ahead beyond the limit or the network's reach is refused", "[dsp]") {
+  auto model = [](int lookahead, int kernel) {
+    std::string m = "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
+                    "\nfloor_db -80\nonset_offset_hops 0.5\nthresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\n"
+                    "thresholds_full_mix 0.5 0.5 0.5 0.5 0.5\nvelocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n"
+                    "norm_mean";
+    for (int i = 0; i < 48; ++i) m += " 0";
+    m += "\nnorm_scale";
+    for (int i = 0; i < 48; ++i) m += " 1";
+    m += "\nlayers 1\nconv 48 10 " + std::to_string(kernel) + " 1 sigmoid\n";
+    for (int o = 0; o < 10; ++o) {
+      for (int i = 0; i < 48 * kernel; ++i) m += "0 ";
+      m += "\n";
+    }
+    for (int o = 0; o < 10; ++o) m += "0 ";
+    return m + "\nend\n";
+  };
+  OnsetNetwork net;
+  CHECK_NOTHROW(net.parse(model(2, 3), "m"));
+  CHECK(net.lookahead_frames() == 2);
+  CHECK_NOTHROW(net.parse(model(OnsetNetwork::kMaxLookaheadFrames, OnsetNetwork::kMaxLookaheadFrames + 1), "m"));
+  CHECK(net.lookahead_frames() == OnsetNetwork::kMaxLookaheadFrames);
+  CHECK_THROWS_WITH(net.parse(model(3, 3), "m"), Catch::Contains("lookahead is longer than the network's reach"));
+  CHECK_THROWS_WITH(net.parse(model(OnsetNetwork::kMaxLookaheadFrames + 1, 30), "m"), Catch::Contains("line 5: expected an integer in 0..24"));
 }
 
 #include <random>

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include "synth_drums.hpp"
+#include "vdrum/dsp/onset_network.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
 
 using namespace vdrum::dsp;
@@ -51,6 +53,15 @@ bool model_available() {
   return f != nullptr;
 }
 
+// The engines to hold to the same behaviour: the band-flux baseline (no model), the plugin's
+// model and the offline model, those that are shipped.
+std::vector<std::string> engines() {
+  std::vector<std::string> out{""};
+  for (const char* path : {VDRUM_DETECTOR_MODEL_PATH, VDRUM_DETECTOR_OFFLINE_MODEL_PATH})
+    if (*path) out.push_back(path);
+  return out;
+}
+
 // Each placed hit of a class must be matched by a hit of that class within tol frames
 // of frame + latency; returns the fraction matched, and counts hits of other classes.
 struct Match {
@@ -85,13 +96,32 @@ TEST_CASE("latency is four hops, 512 frames at 44.1 kHz, and scales with the rat
   CHECK(det.latency_frames() == 4 * 279);
   CHECK_THROWS_AS(det.init(8000), std::runtime_error);
   CHECK_THROWS_AS(det.init(400000), std::runtime_error);
+  if (model_available()) {  // the plugin's model keeps the live budget
+    det.load_model(VDRUM_DETECTOR_MODEL_PATH);
+    det.init(44100);
+    CHECK(det.latency_frames() == 512);
+  }
+}
+
+TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ahead + the peak picker's hop", "[dsp]") {
+  const std::string offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (offline.empty()) return;
+  OnsetNetwork net;
+  net.load(offline);
+  PercussionDetector det;
+  det.load_model(offline);
+  det.init(44100);
+  CHECK(det.latency_frames() == uint32_t(net.lookahead_frames() + 2) * 128);
+  CHECK(det.latency_frames() > 512);
+  det.init(96000);
+  CHECK(det.latency_frames() == uint32_t(net.lookahead_frames() + 2) * 279);
 }
 
 TEST_CASE("silence, DC and a quiet hum give no hits", "[dsp]") {
-  for (bool with_model : {false, true}) {
-    if (with_model && !model_available()) continue;
+  for (const std::string& model : engines()) {
+    CAPTURE(model);
     PercussionDetector det;
-    if (with_model) det.load_model(VDRUM_DETECTOR_MODEL_PATH);
+    det.load_model(model);
     det.init(44100);
     std::vector<float> silence(44100 * 3, 0.f);
     CHECK(run_fixed(det, silence, 256).empty());
@@ -106,12 +136,12 @@ TEST_CASE("silence, DC and a quiet hum give no hits", "[dsp]") {
 }
 
 TEST_CASE("hits do not depend on the block size", "[dsp]") {
-  for (bool with_model : {false, true}) {
-    if (with_model && !model_available()) continue;
+  for (const std::string& model : engines()) {
+    CAPTURE(model);
     const auto ref = test::simple_beat(44100, 120, 4, 3000);
     const auto audio = test::render(ref, 44100, 44100 * 9);
     PercussionDetector det;
-    if (with_model) det.load_model(VDRUM_DETECTOR_MODEL_PATH);
+    det.load_model(model);
     det.init(44100);
     const auto base = run_fixed(det, audio, 256);
     REQUIRE(base.size() > 20);
@@ -144,16 +174,14 @@ TEST_CASE("baseline finds kick, snare and hi-hat of a synthetic beat at the repo
 }
 
 TEST_CASE("NaN and Inf neither poison the state nor make notes", "[dsp]") {
-  for (bool with_model : {false, true}) {
-    if (with_model && !model_available()) continue;
+  for (const std::string& model : engines()) {
+    CAPTURE(model);
     const double rate = 44100;
     const auto ref = test::simple_beat(rate, 120, 2, int64_t(2.0 * rate));
     auto audio = test::render(ref, rate, int64_t(7 * rate));
     PercussionDetector clean_det, bad_det;
-    if (with_model) {
-      clean_det.load_model(VDRUM_DETECTOR_MODEL_PATH);
-      bad_det.load_model(VDRUM_DETECTOR_MODEL_PATH);
-    }
+    clean_det.load_model(model);
+    bad_det.load_model(model);
     clean_det.init(rate);
     bad_det.init(rate);
     const auto clean = run_fixed(clean_det, audio, 128);

@@ -146,7 +146,7 @@ TEST_CASE("transcribe: a long file shows progress on stderr, and -q silences it"
 
 TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcribe]") {
   const fs::path out = scratch() / "pattern.tsv";
-  const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --tsv --preset full_mix --param note_kick=35 -o '" +
+  const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --live --tsv --preset full_mix --param note_kick=35 -o '" +
                            out.string() + "'");
   REQUIRE(r.exit_code == 0);
   const auto notes = transcribe::read_drum_notes(out.string());
@@ -158,7 +158,7 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcrib
   }
   CHECK(kick35);
 
-  // The same engine in the plugin, with the same settings, gives the same notes.
+  // The same engine and model in the plugin, with the same settings, gives the same notes.
   Lv2TestHost host(44100.0);
   host.apply_preset("Full mix");
   host.set_control("note_kick", 35.f);
@@ -170,6 +170,36 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcrib
     CHECK(plugin_notes[i].note == notes[i].note);
     CHECK(plugin_notes[i].time_s == Approx(notes[i].time_s).margin(1e-5));
   }
+}
+
+TEST_CASE("transcribe: the offline model by default, the plugin's with --live", "[transcribe][accuracy]") {
+  const fs::path out = scratch() / "models.tsv";
+  auto f3_of = [&](const std::string& file, const std::string& mode, const std::string& latency) {
+    const Run r = run_cli("'" + material(file) + "' " + mode + " --tsv -o '" + out.string() + "'");
+    INFO(file << " " << mode << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("(latency " + latency + " frames compensated)") != std::string::npos);
+    const TranscriptionScore s = score_at(transcribe::read_drum_notes(out.string()));
+    INFO(s.report());
+    CHECK(std::abs(s.median_offset_s()) <= 0.005);  // either latency is compensated exactly
+    return s.f3();
+  };
+  // The offline model waits 70 ms into each hit: 26 hops of latency, not the plugin's 4.
+  // Measured (2026-12-17), F3 offline / live: FluidR3 drums 0.845 / 0.721, mix 0.690 / 0.562;
+  // TimGM6mb drums 0.873 / 0.878, mix 0.896 / 0.802.
+  double offline_sum = 0, live_sum = 0;
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    const double offline = f3_of(file, "", "3328"), live = f3_of(file, "--live", "512");
+    CHECK(offline >= 0.65);
+    offline_sum += offline;
+    live_sum += live;
+  }
+  CHECK(offline_sum >= live_sum + 0.2);  // 0.42 measured over the four
+
+  const Run both = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --live --model '" + std::string(VDRUM_TEST_MATERIAL_DIR) +
+                           "/../nothing.txt' --tsv -o '" + out.string() + "'");
+  CHECK(both.exit_code != 0);
+  CHECK(both.err.find("--live and --model") != std::string::npos);
 }
 
 TEST_CASE("transcribe: --score prints per-class precision, recall and F", "[transcribe]") {

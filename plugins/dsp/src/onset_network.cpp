@@ -82,7 +82,8 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   t.expect("classes");
   if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
   t.expect("lookahead");
-  const int lookahead = t.integer(0, 2);  // peak picking adds one frame: 2 is the latency budget
+  // Peak picking adds one frame: 2 is the live plugin's latency budget, more is for offline models.
+  const int lookahead = t.integer(0, kMaxLookaheadFrames);
   t.expect("floor_db");
   const double floor_db = t.number();
   if (floor_db < BandFrontend::kFloorDb || floor_db > 0.0) t.fail("floor_db must be in -120..0");
@@ -148,6 +149,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   }
   if (width != kDrumClassCount) t.fail("last layer must have one output per class");
   if (layers.back().act != Activation::Sigmoid) t.fail("last layer must be a sigmoid");
+  int reach = 0;
+  for (const auto& l : layers) reach += (l.kernel - 1) * l.dilation;
+  if (lookahead > reach) t.fail("lookahead is longer than the network's reach");
   t.expect("end");
 
   layers_ = std::move(layers);

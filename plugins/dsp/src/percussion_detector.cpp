@@ -14,11 +14,16 @@
 namespace vdrum::dsp {
 namespace {
 constexpr int kBands = BandFrontend::kBandCount;
-constexpr int kHistory = 16;  // frames of band energies kept (power of two)
+// Frames of band energies and activations kept (power of two): the rise gate reads 8 frames
+// before an onset that is decided lookahead + 1 frames after it came in.
+constexpr int kHistory = 64;
+static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "history shorter than the decision's reach");
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
-constexpr uint32_t kLatencyHops = 4;  // onset hop + 3 hops of look-ahead: 512 frames at 44.1 kHz
+// Onset hop + the network's look-ahead + the peak picker's frame: 4 hops (512 frames at 44.1
+// kHz) with the live model's 2 frames of look-ahead; the band-flux baseline needs as many.
+constexpr uint32_t kBaselineLatencyHops = 4;
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
 
 // Baseline band groups (Hz): low thump, snare body and wires, cymbal sizzle.
@@ -58,6 +63,9 @@ struct PercussionDetector::Impl {
   uint64_t dropped = 0;
 
   float p(Param which) const { return params[static_cast<int>(which)]; }
+  uint32_t latency_hops() const {
+    return network.loaded() ? uint32_t(network.lookahead_frames()) + 2 : kBaselineLatencyHops;
+  }
   bool enabled(int cls) const { return params[enable_index(cls)] >= 0.5f; }
 
   void clear_state() {
@@ -111,7 +119,7 @@ struct PercussionDetector::Impl {
     const int64_t min_gap = int64_t(p(Param::MinIntervalMs) * 1e-3 * sample_rate);
     if (onset_sample - last_onset[cls] < min_gap) return;
     last_onset[cls] = onset_sample;
-    const uint64_t due = uint64_t(onset_sample) + uint64_t(kLatencyHops) * hop;
+    const uint64_t due = uint64_t(onset_sample) + uint64_t(latency_hops()) * hop;
     DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity};
     if (!queue.push(due, h)) ++dropped;
   }
@@ -272,7 +280,7 @@ float PercussionDetector::param(int index) const {
   return impl_->params[index];
 }
 
-uint32_t PercussionDetector::latency_frames() const { return kLatencyHops * impl_->hop; }
+uint32_t PercussionDetector::latency_frames() const { return impl_->latency_hops() * impl_->hop; }
 
 uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits,
                                      uint32_t max_hits) {

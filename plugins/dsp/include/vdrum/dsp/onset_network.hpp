@@ -34,6 +34,10 @@ class OnsetNetwork {
     int ring = 1, pos = 0;      // ring size (power of two), next write slot
   };
 
+  // Frames a model may look ahead of its output. The live plugin's models look 2 ahead (latency
+  // 4 hops, 512 frames at 44.1 kHz); offline models (vdrum-transcribe) see more of a hit's decay.
+  static constexpr int kMaxLookaheadFrames = 24;
+
   // Throws std::runtime_error("model FILE: line N: what") on any problem.
   void load(const std::string& path);
   void parse(std::string_view text, const std::string& name = "model");
