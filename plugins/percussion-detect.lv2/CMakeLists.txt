@@ -6,31 +6,27 @@ pkg_check_modules(LV2 REQUIRED IMPORTED_TARGET lv2)
 set(bundle_dir ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2)
 set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percussion-detect bundle")
 
-# The model file, if the engine has one, ships inside the bundle under its own name.
-set(model_file_name "")
-if(VDRUM_DETECTOR_MODEL)
-  get_filename_component(model_file_name ${VDRUM_DETECTOR_MODEL} NAME)
-  add_custom_command(OUTPUT ${bundle_dir}/${model_file_name}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VDRUM_DETECTOR_MODEL} ${bundle_dir}/${model_file_name}
-    DEPENDS ${VDRUM_DETECTOR_MODEL}
-    COMMENT "Copying the detector model into percussion-detect.lv2")
-  set(model_output ${bundle_dir}/${model_file_name})
-endif()
-set(PERCUSSION_DETECT_MODEL_FILE_NAME "${model_file_name}" CACHE INTERNAL "The model's name inside the bundle")
-# The offline model rides in the bundle too, where vdrum-transcribe looks for its models; the
-# plugin does not load it (its look-ahead is more latency than a live insert may have).
-set(offline_model_file_name "")
-if(VDRUM_DETECTOR_OFFLINE_MODEL)
-  get_filename_component(offline_model_file_name ${VDRUM_DETECTOR_OFFLINE_MODEL} NAME)
-  add_custom_command(OUTPUT ${bundle_dir}/${offline_model_file_name}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${VDRUM_DETECTOR_OFFLINE_MODEL} ${bundle_dir}/${offline_model_file_name}
-    DEPENDS ${VDRUM_DETECTOR_OFFLINE_MODEL}
-    COMMENT "Copying the offline detector model into percussion-detect.lv2")
-  list(APPEND model_output ${bundle_dir}/${offline_model_file_name})
-endif()
-set(PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME "${offline_model_file_name}" CACHE INTERNAL "The offline model's name inside the bundle")
+# The model files, those the engine has, ship inside the bundle under their own names: the
+# plugin's, and the offline one, which rides along where vdrum-transcribe looks for its models
+# (the plugin does not load it: its look-ahead is more latency than a live insert may have).
+# KIND is MODEL or OFFLINE_MODEL; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
+set(model_output "")
+function(vdrum_bundle_model kind file)
+  set(name "")
+  if(file)
+    get_filename_component(name ${file} NAME)
+    add_custom_command(OUTPUT ${bundle_dir}/${name}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${bundle_dir}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${bundle_dir}/${name}
+      DEPENDS ${file}
+      COMMENT "Copying ${name} into percussion-detect.lv2")
+    set(model_output ${model_output} ${bundle_dir}/${name} PARENT_SCOPE)
+  endif()
+  set(PERCUSSION_DETECT_${kind}_FILE_NAME "${name}" CACHE INTERNAL "A model's name inside the bundle")
+endfunction()
+vdrum_bundle_model(MODEL "${VDRUM_DETECTOR_MODEL}")
+vdrum_bundle_model(OFFLINE_MODEL "${VDRUM_DETECTOR_OFFLINE_MODEL}")
+set(model_file_name "${PERCUSSION_DETECT_MODEL_FILE_NAME}")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
 target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)
