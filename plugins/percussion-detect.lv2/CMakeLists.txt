@@ -7,8 +7,8 @@ set(bundle_dir ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2)
 set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percussion-detect bundle")
 
 # The model files, those the engine has, ship inside the bundle under their own names: the
-# plugin's, and the offline one, which rides along where vdrum-transcribe looks for its models
-# (the plugin does not load it: its look-ahead is more latency than a live insert may have).
+# live one, and the offline one (more look-ahead, 3328 frames of latency), which the plugin runs
+# when its look-ahead is set to Render and vdrum-transcribe runs by default.
 # KIND is MODEL or OFFLINE_MODEL; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
 set(model_output "")
 function(vdrum_bundle_model kind file)
@@ -30,7 +30,8 @@ set(model_file_name "${PERCUSSION_DETECT_MODEL_FILE_NAME}")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
 target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)
-target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}")
+target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}"
+  VDRUM_RENDER_MODEL_FILE_NAME="${PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME}")
 set_target_properties(percussion_detect PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${bundle_dir}

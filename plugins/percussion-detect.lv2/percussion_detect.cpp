@@ -25,6 +25,9 @@
 #ifndef VDRUM_MODEL_FILE_NAME
 #define VDRUM_MODEL_FILE_NAME ""
 #endif
+#ifndef VDRUM_RENDER_MODEL_FILE_NAME
+#define VDRUM_RENDER_MODEL_FILE_NAME ""
+#endif
 
 namespace {
 
@@ -163,12 +166,11 @@ LV2_Handle instantiate(const LV2_Descriptor*, double rate, const char* bundle_pa
   self->urids = {map->map(map->handle, LV2_ATOM__Sequence), map->map(map->handle, LV2_MIDI__MidiEvent)};
   lv2_atom_forge_init(&self->forge, map);
   try {
-    const std::string model = VDRUM_MODEL_FILE_NAME;
-    if (!model.empty()) {
-      std::string dir = bundle_path;  // hosts give it with a trailing slash, or not
-      if (!dir.empty() && dir.back() != '/') dir += '/';
-      self->detector.load_model(dir + model);
-    }
+    std::string dir = bundle_path ? bundle_path : "";  // hosts give it with a trailing slash, or not
+    if (!dir.empty() && dir.back() != '/') dir += '/';
+    // The live model, and the offline one that the "Render" look-ahead runs.
+    if (*VDRUM_MODEL_FILE_NAME) self->detector.load_model(dir + VDRUM_MODEL_FILE_NAME);
+    if (*VDRUM_RENDER_MODEL_FILE_NAME) self->detector.load_render_model(dir + VDRUM_RENDER_MODEL_FILE_NAME);
     self->detector.init(rate);
     for (int i = 0; i < vdrum::dsp::kParamCount; ++i) self->detector.set_param(i, self->applied[size_t(i)] = vdrum::dsp::param_info(i).def);
   } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 // vdrum-transcribe: drums in a sound file -> a Standard MIDI File (or TSV), with the very
-// detector the LV2 plugin runs (by default with the offline model, which looks further ahead
-// than a live insert's latency allows; --live for the plugin's model and notes); and a scorer
-// of transcriptions against a reference.
+// detector the LV2 plugin runs, with its look-ahead set to Render by default (the offline
+// model, which hears 70 ms into each hit; --live for the notes the plugin plays live); and a
+// scorer of transcriptions against a reference.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +15,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "audio_file.hpp"
@@ -77,24 +78,28 @@ void apply_param(const std::string& assignment, std::array<float, dsp::kParamCou
   params[size_t(*index)] = value;
 }
 
-// The model file to run: the one given, else the offline model (more look-ahead, better
-// classes), else the plugin's (--live, or when no offline model is built or installed).
-std::string model_path(const std::string& given, bool live) {
+// The first of the paths that exists ("" if none does, or none is compiled in).
+std::string first_existing(const std::array<const char*, 2>& candidates) {
+  for (const char* candidate : candidates)
+    if (*candidate && std::filesystem::exists(candidate)) return candidate;
+  return "";
+}
+
+// The model files to run: the one given alone (whatever its look-ahead), else the plugin's
+// live model and the offline one (the lookahead parameter chooses; this tool defaults to it).
+transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options, const std::string& given) {
   if (!given.empty()) {
     if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
-    return given;
+    options.model_path = given;
+    return options;
   }
-  const std::array<const char*, 2> offline{VDRUM_OFFLINE_MODEL_BUILD_PATH, VDRUM_OFFLINE_MODEL_INSTALL_PATH};
-  const std::array<const char*, 2> plugin{VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH};
-  if (!live)
-    for (const char* candidate : offline)
-      if (*candidate && std::filesystem::exists(candidate)) return candidate;
-  for (const char* candidate : plugin)
-    if (*candidate && std::filesystem::exists(candidate)) return candidate;
-  if (*plugin[0])
-    throw std::runtime_error(std::string("model file not found (looked at ") + plugin[0] + " and " + plugin[1] +
+  const std::array<const char*, 2> live{VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH};
+  options.model_path = first_existing(live);
+  options.render_model_path = first_existing({VDRUM_OFFLINE_MODEL_BUILD_PATH, VDRUM_OFFLINE_MODEL_INSTALL_PATH});
+  if (options.model_path.empty() && *live[0])
+    throw std::runtime_error(std::string("model file not found (looked at ") + live[0] + " and " + live[1] +
                              "); give one with --model");
-  return "";  // the engine needs no model
+  return options;  // no model compiled in: the engine's baseline
 }
 
 std::string score_json(const TranscriptionScore& s) {
@@ -154,8 +159,8 @@ int main(int argc, char** argv) {
   app.add_option("--format", format, "SMF format: 0 (one track) or 1 (tempo track + drum track)")->check(CLI::IsMember({0, 1}));
   app.add_option("--preset", preset, "Start from a preset: drum_bus or full_mix");
   app.add_option("--param", params, "NAME=VALUE, e.g. sensitivity=0.6 (repeatable; after --preset)");
-  app.add_option("--model", model, "Detector model file (default: the offline model built or installed with the plugin)");
-  app.add_flag("--live", live, "Run the plugin's own model (its latency, its notes) instead of the offline one");
+  app.add_option("--model", model, "Run this detector model file alone (default: the plugin's, with its look-ahead set to Render)");
+  app.add_flag("--live", live, "The plugin's Live look-ahead (its default, 512 frames): the notes the plugin plays live");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -177,10 +182,12 @@ int main(int argc, char** argv) {
 
     transcribe::TranscribeOptions options;
     options.params = transcribe::default_params();
+    // Offline, nothing waits for the notes: the render look-ahead, unless --live.
+    options.params[size_t(dsp::Param::Lookahead)] = live ? 0.f : 1.f;
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
     if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
-    options.model_path = model_path(model, live);
+    options = with_models(std::move(options), model);
 
     const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
     const double seconds = double(audio.frames()) / audio.sample_rate;

@@ -19,7 +19,8 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   constexpr uint32_t kMaxHits = 1024;
 
   dsp::PercussionDetector detector;
-  if (!options.model_path.empty()) detector.load_model(options.model_path);
+  detector.load_model(options.model_path);
+  detector.load_render_model(options.render_model_path);
   detector.init(audio.sample_rate);
   for (int i = 0; i < dsp::kParamCount; ++i) detector.set_param(i, options.params[size_t(i)]);
 

@@ -15,6 +15,7 @@ namespace vdrum::transcribe {
 struct TranscribeOptions {
   std::array<float, dsp::kParamCount> params{};  // every parameter of the table, by index
   std::string model_path;                        // empty: the engine needs none
+  std::string render_model_path;                 // the lookahead parameter's Render model (optional)
   std::function<void(double fraction_done)> progress;  // optional, called now and then
 };
 

@@ -82,6 +82,36 @@ TEST_CASE("latency: reported on the latency port, at most 512 frames at 44.1 kHz
   CHECK(r.latency_frames == std::round(r.latency_frames));
 }
 
+TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the hits at any block size", "[plugin][accuracy]") {
+  std::vector<MidiOut> fluid_render;
+  for (const std::string kit : {"FluidR3", "TimGM6mb"}) {
+    Lv2TestHost live(kRate), render(kRate);
+    render.set_control("lookahead", 1.f);
+    const RunResult l = live.run(pattern(kit, "mix"), fixed_blocks(256));
+    const RunResult r = render.run(pattern(kit, "mix"), fixed_blocks(256));
+    CHECK(l.latency_frames == 512.f);
+    CHECK(r.latency_frames == 3328.f);  // 26 hops: the onset's, 24 of look-ahead, the peak picker's
+    const TranscriptionScore sl = score_at(notes_of(l, kRate)), sr = score_at(notes_of(r, kRate));
+    INFO(kit << "\nlive:\n" << sl.report() << "render:\n" << sr.report());
+    CHECK(std::abs(sr.median_offset_s()) <= 0.005);  // latency compensated: on the hits
+    // Measured (2026-12-17), F3 render / live on the mixes: FluidR3 0.690 / 0.562, TimGM6mb 0.896 / 0.802.
+    CHECK(sr.f3() >= sl.f3() + 0.05);
+    Lv2TestHost odd(kRate);
+    odd.set_control("lookahead", 1.f);
+    CHECK(odd.run(pattern(kit, "mix"), random_blocks(8192, 5)).midi == r.midi);
+    if (kit == "FluidR3") fluid_render = r.note_ons();
+  }
+  // A switch starts detection afresh at the new latency: from there on, the notes of a plugin
+  // that ran Render from the start.
+  Lv2TestHost host(kRate);
+  host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
+  host.set_control("lookahead", 1.f);
+  const RunResult after = host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
+  CHECK(after.latency_frames == 3328.f);
+  REQUIRE_FALSE(fluid_render.empty());
+  CHECK(after.note_ons() == fluid_render);
+}
+
 TEST_CASE("pattern: drums alone give notes of the right classes at the right times", "[plugin][accuracy]") {
   for (const std::string kit : {"FluidR3", "TimGM6mb"}) {
     Lv2TestHost host(kRate);

@@ -144,35 +144,40 @@ TEST_CASE("transcribe: a long file shows progress on stderr, and -q silences it"
   CHECK(quiet.err.empty());
 }
 
-TEST_CASE("transcribe: TSV output, parameters and the plugin agree", "[transcribe]") {
-  const fs::path out = scratch() / "pattern.tsv";
-  const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q --live --tsv --preset full_mix --param note_kick=35 -o '" +
-                           out.string() + "'");
-  REQUIRE(r.exit_code == 0);
-  const auto notes = transcribe::read_drum_notes(out.string());
-  REQUIRE(!notes.empty());
-  bool kick35 = false;
-  for (const auto& e : notes) {
-    CHECK(e.note != 36);
-    kick35 |= e.note == 35;
-  }
-  CHECK(kick35);
+TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and render", "[transcribe]") {
+  for (const bool live : {true, false}) {
+    CAPTURE(live);
+    const fs::path out = scratch() / "pattern.tsv";
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q " + (live ? "--live " : "") +
+                          "--tsv --preset full_mix --param note_kick=35 -o '" + out.string() + "'");
+    REQUIRE(r.exit_code == 0);
+    const auto notes = transcribe::read_drum_notes(out.string());
+    REQUIRE(!notes.empty());
+    bool kick35 = false;
+    for (const auto& e : notes) {
+      CHECK(e.note != 36);
+      kick35 |= e.note == 35;
+    }
+    CHECK(kick35);
 
-  // The same engine and model in the plugin, with the same settings, gives the same notes.
-  Lv2TestHost host(44100.0);
-  host.apply_preset("Full mix");
-  host.set_control("note_kick", 35.f);
-  auto audio = pattern_audio().channels;
-  for (auto& ch : audio) ch.resize(ch.size() + 44100, 0.f);
-  const auto plugin_notes = notes_of(host.run(audio, fixed_blocks(333)), 44100.0);
-  REQUIRE(plugin_notes.size() == notes.size());
-  for (size_t i = 0; i < notes.size(); ++i) {
-    CHECK(plugin_notes[i].note == notes[i].note);
-    CHECK(plugin_notes[i].time_s == Approx(notes[i].time_s).margin(1e-5));
+    // The same engine and model in the plugin, with the same settings, gives the same notes:
+    // vdrum-transcribe's default is the plugin with its look-ahead set to Render.
+    Lv2TestHost host(44100.0);
+    host.apply_preset("Full mix");
+    host.set_control("note_kick", 35.f);
+    host.set_control("lookahead", live ? 0.f : 1.f);
+    auto audio = pattern_audio().channels;
+    for (auto& ch : audio) ch.resize(ch.size() + 44100, 0.f);
+    const auto plugin_notes = notes_of(host.run(audio, fixed_blocks(333)), 44100.0);
+    REQUIRE(plugin_notes.size() == notes.size());
+    for (size_t i = 0; i < notes.size(); ++i) {
+      CHECK(plugin_notes[i].note == notes[i].note);
+      CHECK(plugin_notes[i].time_s == Approx(notes[i].time_s).margin(1e-5));
+    }
   }
 }
 
-TEST_CASE("transcribe: the offline model by default, the plugin's with --live", "[transcribe][accuracy]") {
+TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {
   const fs::path out = scratch() / "models.tsv";
   auto f3_of = [&](const std::string& file, const std::string& mode, const std::string& latency) {
     const Run r = run_cli("'" + material(file) + "' " + mode + " --tsv -o '" + out.string() + "'");

@@ -176,7 +176,11 @@ void OnsetNetwork::reset() {
   }
   if (layers_.empty()) return;
   // Silence through the net once per layer so every ring holds the silent steady state.
-  std::vector<float> silent(BandFrontend::kBandCount, BandFrontend::kFloorDb);
+  const std::array<float, BandFrontend::kBandCount> silent = [] {
+    std::array<float, BandFrontend::kBandCount> a{};
+    a.fill(BandFrontend::kFloorDb);
+    return a;
+  }();
   std::array<float, kDrumClassCount> out{};
   int reach = 0;
   for (const auto& l : layers_) reach += (l.kernel - 1) * l.dilation;

@@ -41,7 +41,9 @@ struct PercussionDetector::Impl {
   double sample_rate = 0.0;
   bool initialised = false;
   BandFrontend frontend;
-  OnsetNetwork network;
+  // The model of each look-ahead setting: 0 live (load_model), 1 render (load_render_model).
+  std::array<OnsetNetwork, 2> networks;
+  int active = 0;
   uint32_t hop = 0;
   uint64_t abs_frame = 0;  // samples consumed since init/reset
   uint64_t step = 0;       // hops completed
@@ -63,14 +65,25 @@ struct PercussionDetector::Impl {
   uint64_t dropped = 0;
 
   float p(Param which) const { return params[static_cast<int>(which)]; }
+  OnsetNetwork& net() { return networks[size_t(active)]; }
+  const OnsetNetwork& net() const { return networks[size_t(active)]; }
+  // Render when asked and a render model is loaded; otherwise the live model (or the baseline).
+  int wanted_slot() const { return p(Param::Lookahead) >= 0.5f && networks[1].loaded() ? 1 : 0; }
+  // A change of model starts detection afresh: another network, another latency.
+  void select_slot() {
+    const int slot = wanted_slot();
+    if (slot == active) return;
+    active = slot;
+    if (initialised) clear_state();
+  }
   uint32_t latency_hops() const {
-    return network.loaded() ? uint32_t(network.lookahead_frames()) + 2 : kBaselineLatencyHops;
+    return net().loaded() ? uint32_t(net().lookahead_frames()) + 2 : kBaselineLatencyHops;
   }
   bool enabled(int cls) const { return params[enable_index(cls)] >= 0.5f; }
 
   void clear_state() {
     frontend.reset();
-    network.reset();
+    net().reset();
     abs_frame = 0;
     step = 0;
     for (auto& f : bands_db) f.fill(BandFrontend::kFloorDb);
@@ -132,13 +145,14 @@ struct PercussionDetector::Impl {
     std::copy(b, b + kBands, bands_db[slot].begin());
     level_db[slot] = frontend.level_db();
     ++step;
-    if (network.loaded()) network_frame(f);
+    if (net().loaded()) network_frame(f);
     else baseline_frame(f);
   }
 
   void network_frame(uint64_t f) {
     // The network's output now is about frame f - lookahead.
     std::array<float, kDrumClassCount> y{};
+    OnsetNetwork& network = net();
     network.step(bands_db[f & (kHistory - 1)].data(), y.data());
     const int64_t target = int64_t(f) - network.lookahead_frames();
     if (target < 0) return;
@@ -235,7 +249,15 @@ PercussionDetector::~PercussionDetector() = default;
 
 void PercussionDetector::load_model(const std::string& path) {
   if (path.empty()) return;  // no model: the band-flux baseline runs
-  impl_->network.load(path);
+  impl_->networks[0].load(path);
+  impl_->active = impl_->wanted_slot();
+  if (impl_->initialised) impl_->clear_state();
+}
+
+void PercussionDetector::load_render_model(const std::string& path) {
+  if (path.empty()) return;
+  impl_->networks[1].load(path);
+  impl_->active = impl_->wanted_slot();
   if (impl_->initialised) impl_->clear_state();
 }
 
@@ -273,6 +295,7 @@ void PercussionDetector::set_param(int index, float value) {
                                                                   : note_param(index - kGlobalParamCount - kDrumClassCount);
   if (!std::isfinite(value)) value = info.def;
   impl_->params[index] = clampf(value, info.min, info.max);
+  if (index == static_cast<int>(Param::Lookahead)) impl_->select_slot();
 }
 
 float PercussionDetector::param(int index) const {

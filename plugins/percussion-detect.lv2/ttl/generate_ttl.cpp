@@ -43,7 +43,7 @@ struct EnumLabels {
   std::string_view symbol;
   std::vector<std::string_view> labels;
 };
-const std::vector<EnumLabels> kEnumLabels = {{"source", {"Drum bus", "Full mix"}}};
+const std::vector<EnumLabels> kEnumLabels = {{"source", {"Drum bus", "Full mix"}}, {"lookahead", {"Live", "Render"}}};
 
 std::string number(float v) {
   char buf[32];

@@ -2,7 +2,7 @@
 // The percussion detector: audio in, drum hits out. A plain class: the LV2 wrapper and
 // vdrum-transcribe only move data in and out of it.
 //
-// Real-time contract: init() and load_model() allocate; process(), reset() and
+// Real-time contract: init(), load_model() and load_render_model() allocate; process(), reset() and
 // set_param() never allocate, lock, do I/O or loop without bound. process() accepts
 // any block length; hits depend only on the audio, never on how it was cut into blocks.
 #include <cstdint>
@@ -31,6 +31,10 @@ class PercussionDetector {
   // An empty path keeps the built-in band-flux baseline (no data needed). Before or
   // after init(); never concurrently with process().
   void load_model(const std::string& path);
+  // The model the lookahead parameter's "render" setting runs (an offline model, more
+  // latency); without one, that setting runs load_model()'s. Switching the setting starts
+  // detection afresh (pending hits are dropped) and changes latency_frames().
+  void load_render_model(const std::string& path);
   // Sample rates 22050..192000. Allocates every buffer process() will use.
   void init(double sample_rate);
   void reset();
