@@ -1,8 +1,8 @@
 -- percussion-detect.lv2 in Ardour 7, headless (ardour7-lua, Dummy backend): the plugin is
 -- found on LV2_PATH, inserts on an audio track, announces its latency to Ardour's latency
 -- compensation, gives the track a MIDI output, and runs while the transport rolls.
--- Usage: ardour7-lua ardour_insert.lua SESSION_DIR PLUGIN_URI MAX_LATENCY
-local dir, uri, max_latency = arg[1], arg[2], tonumber(arg[3])
+-- Usage: ardour7-lua ardour_insert.lua SESSION_DIR PLUGIN_URI MAX_LATENCY RENDER_LATENCY
+local dir, uri, max_latency, render_latency = arg[1], arg[2], tonumber(arg[3]), tonumber(arg[4])
 local function check(cond, what)
   if not cond then print("FAIL: " .. what); os.exit(1) end
   print("ok: " .. what)
@@ -34,6 +34,25 @@ end
 check(track:signal_latency() == latency, "the route's latency is the plugin's (Ardour compensates it)")
 check(track:output():n_ports():n_midi() == 1, "the track now carries the plugin's MIDI out")
 
+-- Look-ahead set to Render (for a bounce): Ardour follows the new latency while it runs.
+local lookahead = nil
+for i = 0, plugin:parameter_count() - 1 do
+  local pid = plugin:nth_parameter(i, false)
+  if plugin:parameter_is_input(pid) and plugin:parameter_label(pid) == "Look-ahead" then lookahead = i end
+end
+check(lookahead ~= nil, "the Look-ahead control is a parameter")
+check(ARDOUR.LuaAPI.set_processor_param(p, lookahead, 1), "Look-ahead set to Render")
+Session:request_roll(ARDOUR.TransportRequestSource.TRS_UI)
+for _ = 1, 40 do
+  if track:signal_latency() == render_latency then break end
+  ARDOUR.LuaAPI.usleep(50000)
+end
+check(insert:signal_latency() == render_latency, "Ardour sees the Render latency: " .. insert:signal_latency() .. " frames")
+check(track:signal_latency() == render_latency, "and compensates it on the route")
+Session:request_stop(false, false, ARDOUR.TransportRequestSource.TRS_UI)
+ARDOUR.LuaAPI.usleep(300000)
+check(ARDOUR.LuaAPI.set_processor_param(p, lookahead, 0), "and back to Live")
+
 -- Roll the transport for a second and a half: the plugin runs in Ardour's process thread.
 Session:request_roll(ARDOUR.TransportRequestSource.TRS_UI)
 ARDOUR.LuaAPI.usleep(1500000)
@@ -43,6 +62,7 @@ Session:request_stop(false, false, ARDOUR.TransportRequestSource.TRS_UI)
 ARDOUR.LuaAPI.usleep(300000)
 check(rolled > 22050, "audio was processed (" .. rolled .. " samples)")
 check(insert:active(), "the plugin is still active")
+check(insert:signal_latency() == latency, "back at the Live latency: " .. insert:signal_latency() .. " frames")
 Session:save_state("", false, false, false, false, false)
 close_session()
 print("PASS")

@@ -115,6 +115,10 @@ TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ah
   CHECK(det.latency_frames() > 512);
   det.init(96000);
   CHECK(det.latency_frames() == uint32_t(net.lookahead_frames() + 2) * 279);
+  for (double rate : {22050.0, 44100.0, 48000.0, 96000.0, 192000.0}) {  // the latency port's maximum holds
+    det.init(rate);
+    CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));
+  }
 }
 
 TEST_CASE("silence, DC and a quiet hum give no hits", "[dsp]") {

@@ -305,6 +305,11 @@ float PercussionDetector::param(int index) const {
 
 uint32_t PercussionDetector::latency_frames() const { return impl_->latency_hops() * impl_->hop; }
 
+uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
+  const auto hop = uint32_t(std::max(1L, std::lround(BandFrontend::kHopAt44k * (sample_rate / 44100.0))));
+  return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) * hop;
+}
+
 uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits,
                                      uint32_t max_hits) {
   Impl& d = *impl_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../port_layout.hpp"
+#include "vdrum/dsp/percussion_detector.hpp"
 
 namespace {
 
@@ -147,7 +148,7 @@ std::string plugin_ttl() {
     << "    units:unit units:frame ;\n"
     << "    lv2:default 0 ;\n"
     << "    lv2:minimum 0 ;\n"
-    << "    lv2:maximum 8192\n"
+    << "    lv2:maximum " << vdrum::dsp::PercussionDetector::max_latency_frames(192000.0) << "\n"
     << "  ]";
   for (int i = 0; i < kParamCount; ++i) o << " , [\n" << control_port(i) << "\n  ]";
   o << " .\n";

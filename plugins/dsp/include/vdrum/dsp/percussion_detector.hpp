@@ -44,6 +44,8 @@ class PercussionDetector {
 
   // The fixed delay from a hit in the audio to its note, in frames at the init rate.
   uint32_t latency_frames() const;
+  // The most latency_frames() can be at this rate, with any model (the latency port's maximum).
+  static uint32_t max_latency_frames(double sample_rate);
 
   // channels: 1 or 2. Writes at most max_hits hits (frames inside [0, n)) and returns
   // how many; hits beyond max_hits in one block are dropped and counted.
