@@ -5,8 +5,8 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk (offline: about
-# 30 min, no augmented kits). Only the dev-split kits and songs are used.
+# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk, for either
+# variant. Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
@@ -14,9 +14,8 @@ WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
 VARIANT=${3:-live}
 case "$VARIANT" in
-  live) NET="" AUGMENTED=yes MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd ;;
-  # (the augmented kits not yet tried with it: it trains on the dev corpus and our patterns)
-  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" AUGMENTED=no MODEL=onset_net_offline.txt
+  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd ;;
+  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" MODEL=onset_net_offline.txt
            EXAMPLE=net_example_offline.txt TAG=vd-offline ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
@@ -25,20 +24,17 @@ cmake --build "$BUILD" --target vdrum-dsp-features -j2
 TOOL=$BUILD/bin/vdrum-dsp-features
 nice $PY "$T/render_corpus.py" "$WORK/vd-corpus" "$T/dev-split.json"
 nice $PY "$T/render_patterns.py" "$WORK/vd-patterns" --per-kit 6
-AUG=""
-if [ "$AUGMENTED" = yes ]; then
-  # Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
-  # first and third sets never use ColomboAcousticDrumkit, so its fold sees a kit it never heard.
-  for d in vd-aug vd-aug2 vd-aug3; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
-  nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcousticDrumkit --no-noise
-  nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
-  nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
-  AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
-fi
+# Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
+# first and third sets never use ColomboAcousticDrumkit, so its fold sees a kit it never heard.
+for d in vd-aug vd-aug2 vd-aug3; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
+nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcousticDrumkit --no-noise
+nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
+nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
+AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
 # Warm the feature cache once, so the parallel runs below only read it.
 nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import load_corpus; k = json.load(open('$T/dev-split.json'))['kits']; \
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
-[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3') if '$AUGMENTED' == 'yes']"
+[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
 COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
