@@ -1,5 +1,6 @@
 // vdrum-transcribe, the built executable, run as a user runs it.
 #include <sndfile.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -39,10 +40,16 @@ fs::path scratch() {
 }
 
 Run run_cli(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  // Files of this process's own: CTest runs the test cases of this file in parallel processes.
+  static int calls = 0;
+  const std::string tag = std::to_string(getpid()) + "." + std::to_string(++calls);
+  const fs::path out = scratch() / ("stdout." + tag + ".txt"), err = scratch() / ("stderr." + tag + ".txt");
   const std::string cmd = std::string("'") + VDRUM_TRANSCRIBE_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  fs::remove(out);
+  fs::remove(err);
+  return r;
 }
 
 size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
