@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (build-fuzz/) and runs each for SECONDS,
 # starting from the seed corpus in tests/fuzz/corpus. Fails on any crash. A unit may take
-# 30 s: solving a whole kit takes about 5 s of CPU in this unoptimised build, more on a busy machine.
+# 30 s: solving a whole kit (fuzz_kit_solve) takes about 5 s of CPU in this unoptimised build,
+# more on a busy machine; fuzz_kit parses only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -13,6 +14,7 @@ status=0
 for target in build-fuzz/bin/fuzz_*; do
   name="$(basename "$target")"
   seeds="tests/fuzz/corpus/${name#fuzz_}"
+  seeds="${seeds%_solve}"  # fuzz_kit_solve starts from fuzz_kit's seeds
   work="build-fuzz/corpus/${name#fuzz_}"
   mkdir -p "$work"
   [ -d "$seeds" ] && cp -n "$seeds"/* "$work"/ 2>/dev/null || true

@@ -46,7 +46,7 @@ foreach(f song.glb left.glb)
   endif()
 endforeach()
 
-# fuzz_kit.cpp (libFuzzer entry for the kit and pose parsers) is built by tests/fuzz/ with -DVDRUM_FUZZ=ON.
+# fuzz_kit.cpp and fuzz_kit_solve.cpp (libFuzzer entries: the kit and pose parsers, and the IK on what parses) are built by tests/fuzz/ with -DVDRUM_FUZZ=ON.
 
 # Planning time: a benchmark target, not a test (run build/bin/animation_plan_bench).
 add_executable(animation_plan_bench ${PROJECT_SOURCE_DIR}/bench/animation_plan_bench.cpp)

@@ -16,6 +16,7 @@ endfunction()
 vdrum_add_fuzzer(fuzz_smf_reader SOURCES fuzz_smf_reader.cpp LIBS vdrum::core)
 vdrum_add_fuzzer(fuzz_osc_packet SOURCES fuzz_osc_packet.cpp LIBS vdrum::osc)
 vdrum_add_fuzzer(fuzz_kit SOURCES ${PROJECT_SOURCE_DIR}/tests/animation/fuzz_kit.cpp LIBS vdrum::animation)
+vdrum_add_fuzzer(fuzz_kit_solve SOURCES ${PROJECT_SOURCE_DIR}/tests/animation/fuzz_kit_solve.cpp LIBS vdrum::animation)
 vdrum_add_fuzzer(fuzz_note_tsv
   SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_note_tsv.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/note_tsv.cpp
   LIBS vdrum::core)
