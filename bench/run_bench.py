@@ -12,8 +12,10 @@ F3/F5, the median timing error, the real-time factor, the worst block time again
 budget and the allocations/frees/locks made inside run().
 
 usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
-                          [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--seed 1]
+                          [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
 --presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
+--render runs the plugin with its look-ahead set to Render (the offline model, 3328 frames of
+latency), as vdrum-transcribe runs by default.
 """
 import argparse, json, os, resource, subprocess, sys, time
 
@@ -47,6 +49,7 @@ def main():
     ap.add_argument("--kits", default="")
     ap.add_argument("--parts", default="drums,mix")
     ap.add_argument("--presets", action="store_true")
+    ap.add_argument("--render", action="store_true", help="the plugin's look-ahead set to Render")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     build = os.path.abspath(a.build)
@@ -89,6 +92,7 @@ def main():
                 est_random = os.path.join(odir, f"{song}.{part}.plugin_random.tsv")
                 est_cli = os.path.join(odir, f"{song}.{part}.transcribe.tsv")
                 preset = (["-p", "Drum bus" if part == "drums" else "Full mix"] if a.presets else [])
+                preset += ["-c", "lookahead", "1"] if a.render else []
                 s = json.loads(run([host, audio, "-o", est_plugin, "-b", "256"] + preset, env=env))
                 r = json.loads(run([host, audio, "-o", est_random, "-B", "8192", "-s", str(a.seed)] + preset, env=env))
                 if open(est_plugin).read() != open(est_random).read(): stats["random_block_mismatches"] += 1
@@ -120,7 +124,8 @@ def main():
     with open(os.path.join(out, "results.json"), "w") as f: json.dump(results, f, indent=1)
 
     print(f"\nEvaluation: {len(split['songs'])} songs x {len(split['kits'])} kits ({', '.join(split['kits'])}), "
-          f"{stats['files']} files, {stats['audio_s'] / 60:.1f} min of audio; presets: {'Drum bus / Full mix' if a.presets else 'defaults'}")
+          f"{stats['files']} files, {stats['audio_s'] / 60:.1f} min of audio; presets: {'Drum bus / Full mix' if a.presets else 'defaults'}; "
+          f"plugin look-ahead: {'Render' if a.render else 'Live'}")
     for window in ("50ms", "20ms"):
         print(f"\nF per class at {window}")
         print(f"{'run':<18}" + "".join(f"{c:>7}" for c in CLASSES) + f"{'F3':>7}{'F5':>7}{'onsets':>7}{'med ms':>8}{'|med| ms':>9}")
