@@ -1,8 +1,20 @@
 #include <catch2/catch.hpp>
 
+#include <string>
+
 #include "vdrum/dsp/onset_network.hpp"
 
 using vdrum::dsp::OnsetNetwork;
+
+namespace {
+// A model file's header, up to its velocity bands.
+std::string model_head(int lookahead) {
+  return "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
+         "\nfloor_db -80\nonset_offset_hops 0.5\n"
+         "thresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\nthresholds_full_mix 0.5 0.5 0.5 0.5 0.5\n"
+         "velocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n";
+}
+}  // namespace
 
 TEST_CASE("model parser gives clear errors", "[dsp]") {
   OnsetNetwork net;
@@ -11,10 +23,7 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 7", "m"), Catch::Contains("unsupported format version"));
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 1\nfeature_version 1\nbands 12", "m"), Catch::Contains("line 3: band count"));
   CHECK_THROWS_AS(net.load("/nonexistent/model.txt"), std::runtime_error);
-  const std::string head =
-      "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead 2\nfloor_db -80\nonset_offset_hops 0.5\n"
-      "thresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\nthresholds_full_mix 0.5 0.5 0.5 0.5 0.5\n"
-      "velocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n";
+  const std::string head = model_head(2);
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0 0 0 0 0 0 0 99\n", "m"), Catch::Contains("line 11: min_rise_db must be in -100..60"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise 0\n", "m"), Catch::Contains("expected 'norm_mean', got 'min_rise'"));
@@ -77,10 +86,7 @@ TEST_CASE("C++ inference of the offline model matches torch on a stored example"
 
 TEST_CASE("model parser: a look-ahead beyond the limit or the network's reach is refused", "[dsp]") {
   auto model = [](int lookahead, int kernel) {
-    std::string m = "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
-                    "\nfloor_db -80\nonset_offset_hops 0.5\nthresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\n"
-                    "thresholds_full_mix 0.5 0.5 0.5 0.5 0.5\nvelocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n"
-                    "norm_mean";
+    std::string m = model_head(lookahead) + "norm_mean";
     for (int i = 0; i < 48; ++i) m += " 0";
     m += "\nnorm_scale";
     for (int i = 0; i < 48; ++i) m += " 1";
@@ -98,7 +104,7 @@ TEST_CASE("model parser: a look-ahead beyond the limit or the network's reach is
   CHECK_NOTHROW(net.parse(model(OnsetNetwork::kMaxLookaheadFrames, OnsetNetwork::kMaxLookaheadFrames + 1), "m"));
   CHECK(net.lookahead_frames() == OnsetNetwork::kMaxLookaheadFrames);
   CHECK_THROWS_WITH(net.parse(model(3, 3), "m"), Catch::Contains("lookahead is longer than the network's reach"));
-  CHECK_THROWS_WITH(net.parse(model(OnsetNetwork::kMaxLookaheadFrames + 1, 30), "m"), Catch::Contains("line 5: expected an integer in 0..24"));
+  CHECK_THROWS_WITH(net.parse(model(OnsetNetwork::kMaxLookaheadFrames + 1, 30), "m"), Catch::Contains("line 5: expected an integer in 0.." + std::to_string(OnsetNetwork::kMaxLookaheadFrames)));
 }
 
 #include <random>

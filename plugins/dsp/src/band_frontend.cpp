@@ -36,7 +36,7 @@ void BandFrontend::init(double sample_rate) {
   if (!(sample_rate >= 8000.0 && sample_rate <= 768000.0))
     throw std::runtime_error("BandFrontend: unsupported sample rate");
   const double scale = sample_rate / 44100.0;
-  hop_ = std::max<uint32_t>(1, uint32_t(std::lround(kHopAt44k * scale)));
+  hop_ = hop_frames_for(sample_rate);
   window_ = std::max<uint32_t>(hop_, uint32_t(std::lround(kWindowAt44k * scale)));
   fft_size_ = next_pow2(2 * window_);  // zero-padded: smoother bands at the low end
   const uint32_t ring_size = next_pow2(window_);
@@ -107,6 +107,10 @@ void BandFrontend::init(double sample_rate) {
   }
   bands_db_.assign(kBandCount, kFloorDb);
   reset();
+}
+
+uint32_t BandFrontend::hop_frames_for(double sample_rate) {
+  return std::max<uint32_t>(1, uint32_t(std::lround(kHopAt44k * (sample_rate / 44100.0))));
 }
 
 void BandFrontend::reset() {

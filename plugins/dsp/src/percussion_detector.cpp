@@ -76,6 +76,12 @@ struct PercussionDetector::Impl {
     active = slot;
     if (initialised) clear_state();
   }
+  void load_slot(int slot, const std::string& path) {
+    if (path.empty()) return;
+    networks[size_t(slot)].load(path);
+    active = wanted_slot();
+    if (initialised) clear_state();
+  }
   uint32_t latency_hops() const {
     return net().loaded() ? uint32_t(net().lookahead_frames()) + 2 : kBaselineLatencyHops;
   }
@@ -248,18 +254,10 @@ PercussionDetector::PercussionDetector() : impl_(std::make_unique<Impl>()) {
 PercussionDetector::~PercussionDetector() = default;
 
 void PercussionDetector::load_model(const std::string& path) {
-  if (path.empty()) return;  // no model: the band-flux baseline runs
-  impl_->networks[0].load(path);
-  impl_->active = impl_->wanted_slot();
-  if (impl_->initialised) impl_->clear_state();
+  impl_->load_slot(0, path);  // none: the band-flux baseline runs
 }
 
-void PercussionDetector::load_render_model(const std::string& path) {
-  if (path.empty()) return;
-  impl_->networks[1].load(path);
-  impl_->active = impl_->wanted_slot();
-  if (impl_->initialised) impl_->clear_state();
-}
+void PercussionDetector::load_render_model(const std::string& path) { impl_->load_slot(1, path); }
 
 void PercussionDetector::init(double sample_rate) {
   if (!(sample_rate >= 22050.0 && sample_rate <= 192000.0))
@@ -306,8 +304,8 @@ float PercussionDetector::param(int index) const {
 uint32_t PercussionDetector::latency_frames() const { return impl_->latency_hops() * impl_->hop; }
 
 uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
-  const auto hop = uint32_t(std::max(1L, std::lround(BandFrontend::kHopAt44k * (sample_rate / 44100.0))));
-  return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) * hop;
+  return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) *
+         BandFrontend::hop_frames_for(sample_rate);
 }
 
 uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits,

@@ -26,6 +26,7 @@ class BandFrontend {
   BandFrontend& operator=(const BandFrontend&) = delete;
 
   void init(double sample_rate);  // allocates
+  static uint32_t hop_frames_for(double sample_rate);  // the hop init(sample_rate) sets
   void reset();
   uint32_t hop_frames() const { return hop_; }
   uint32_t window_frames() const { return window_; }
