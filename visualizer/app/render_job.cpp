@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -18,6 +16,7 @@
 
 #include "vdrum/media/atomic_output.hpp"
 #include "vdrum/media/audio_file.hpp"
+#include "vdrum/media/frame_reorder.hpp"
 #include "vdrum/media/playback_sync.hpp"
 #include "vdrum/media/png_writer.hpp"
 #include "vdrum/media/video_encoder.hpp"
@@ -117,44 +116,6 @@ void check_video_job(const VideoJob& job) {
 
 namespace {
 
-// Frames are drawn out of order by several threads and handed on in order: a frame waits for
-// its turn, which passes to the next frame once it has been handed on.
-class FrameTurns {
- public:
-  // False once stopped (an error elsewhere): the caller gives up.
-  bool wait(long frame) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [&] { return next_ == frame || stopped_; });
-    return !stopped_;
-  }
-  void pass(long frame) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    next_ = frame + 1;
-    changed_.notify_all();
-  }
-  // Stops every thread at its next wait; the first error is kept for rethrow().
-  void stop(std::exception_ptr error) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = error;
-    stopped_ = true;
-    changed_.notify_all();
-  }
-  bool stopped() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return stopped_;
-  }
-  void rethrow() {
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  long next_ = 0;
-  bool stopped_ = false;
-  std::exception_ptr error_;
-};
-
 int render_thread_count(int asked) {
   if (asked > 0) return asked;
   return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
@@ -227,41 +188,41 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
                  out ? job.output.c_str() : job.png_dir.c_str());
 
   Progress progress(frames, duration, job.quiet);
-  FrameTurns turns;
+  // Each thread takes the next frame nobody has taken, draws it and reads it back into its slot
+  // (the drawing happens there); the frames go to the encoder in order, or their PNGs are counted.
+  const size_t bytes = enc ? enc->frame_bytes() : static_cast<size_t>(job.picture.width) * job.picture.height * 3;
+  media::FrameReorder reorder(static_cast<size_t>(2 * threads), bytes, [&](long i, const uint8_t* picture) {
+    if (enc) enc->write_frame(picture);
+    progress.frame(i + 1);
+  });
   std::atomic<long> next_frame{0};
-  // Each thread takes the next frame nobody has taken and reads it back before its turn (the
-  // drawing happens there); in its turn the frame goes to the encoder, or its PNG is counted.
   auto draw_frames = [&](render::Renderer& r) {
-    const size_t bytes = enc ? enc->frame_bytes() : static_cast<size_t>(job.picture.width) * job.picture.height * 3;
-    std::vector<uint8_t> picture(bytes);
     std::vector<render::DrawItem> items;
     anim::Frame frame;
     char name[64];
     for (long i; (i = next_frame++) < frames;) {
       if (media::interrupted()) throw std::runtime_error("interrupted: no output written");
-      if (turns.stopped()) return;
+      uint8_t* picture = reorder.slot(i);
+      if (!picture) return;
       const double t = static_cast<double>(i) / job.fps;
       a.sample(t, frame);
       scene.pose(frame, items);
       r.draw_offscreen(items, director.at(t));
       if (enc) {
-        r.yuv420() ? r.read_yuv420(picture.data()) : r.read_rgb(picture.data());
+        r.yuv420() ? r.read_yuv420(picture) : r.read_rgb(picture);
       } else {
-        r.read_rgb(picture.data());
+        r.read_rgb(picture);
         std::snprintf(name, sizeof name, "frame_%06ld.png", i + 1);
-        media::write_png((fs::path(job.png_dir) / name).string(), picture.data(), job.picture.width, job.picture.height);
+        media::write_png((fs::path(job.png_dir) / name).string(), picture, job.picture.width, job.picture.height);
       }
-      if (!turns.wait(i)) return;
-      if (enc) enc->write_frame(picture.data());
-      progress.frame(i + 1);
-      turns.pass(i);
+      reorder.done(i);
     }
   };
   auto guarded = [&](render::Renderer& r) {
     try {
       draw_frames(r);
     } catch (...) {
-      turns.stop(std::current_exception());
+      reorder.stop(std::current_exception());
     }
   };
   std::thread helper;
@@ -282,7 +243,7 @@ void render_video(const anim::Animation& a, const VideoJob& job) {
     });
   guarded(renderer);
   if (helper.joinable()) helper.join();
-  turns.rethrow();
+  reorder.rethrow();
   if (enc) {
     enc->finish();
     out->commit();

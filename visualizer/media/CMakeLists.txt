@@ -11,6 +11,7 @@ add_library(vdrum_media STATIC
   src/png_writer.cpp
   src/stb_image_write_impl.cpp
   src/video_encoder.cpp
+  src/frame_reorder.cpp
   src/audio_file.cpp
   src/playback_sync.cpp
   src/audio_output.cpp
