@@ -32,20 +32,27 @@ def fmt(values):
     return " ".join(f"{float(v):.9g}" for v in values)
 
 
-def export(net, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
-    lines = ["vdrum-onset-net 1", "feature_version 1", f"bands {dataset.BANDS}",
+def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
+    """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged)."""
+    nets = nets if isinstance(nets, (list, tuple)) else [nets]
+    net = nets[0]
+    if any(n.lookahead != net.lookahead for n in nets):
+        raise ValueError("an ensemble's networks must share their look-ahead")
+    lines = [f"vdrum-onset-net {1 if len(nets) == 1 else 2}", "feature_version 1", f"bands {dataset.BANDS}",
              f"classes {len(dataset.CLASSES)}", f"lookahead {net.lookahead}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
-             "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)),
-             "norm_mean " + fmt(net.mean.numpy()), "norm_scale " + fmt(net.scale.numpy()),
-             f"layers {len(net.convs)}"]
-    for (cin, cout, k, d, act), conv in zip(net.spec, net.convs):
-        lines.append(f"conv {cin} {cout} {k} {d} {act}")
-        w = conv.weight.detach().numpy()  # [out, in, kernel]
-        for o in range(cout):
-            lines.append(fmt(w[o].reshape(-1)))
-        lines.append(fmt(conv.bias.detach().numpy()))
+             "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES))]
+    if len(nets) > 1:
+        lines.append(f"members {len(nets)}")
+    for n in nets:
+        lines += ["norm_mean " + fmt(n.mean.numpy()), "norm_scale " + fmt(n.scale.numpy()), f"layers {len(n.convs)}"]
+        for (cin, cout, k, d, act), conv in zip(n.spec, n.convs):
+            lines.append(f"conv {cin} {cout} {k} {d} {act}")
+            w = conv.weight.detach().numpy()  # [out, in, kernel]
+            for o in range(cout):
+                lines.append(fmt(w[o].reshape(-1)))
+            lines.append(fmt(conv.bias.detach().numpy()))
     lines.append("end")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Store a small example for the C++ test that OnsetNetwork computes what torch computes.
 
-usage: make_net_example.py MODEL.txt.pt FEATURES.f32 OUT.txt
+usage: make_net_example.py MODEL.txt.pt[,MODEL2.txt.pt...] FEATURES.f32 OUT.txt   (several: an ensemble)
 Writes: frames count, then per frame the 48 input band energies, then per frame the
 10 torch activations of the same frames (model output t about frame t - lookahead,
 unshifted, as OnsetNetwork::step() returns them after reset()).
@@ -16,13 +16,16 @@ import model
 
 
 def main():
-    net = model.load(sys.argv[1])
+    nets = [model.load(path) for path in sys.argv[1].split(",")]
     x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, dataset.BANDS)
     # A stretch with hits in it, from the start of the file (silence before, as after reset()).
     x = x[:160]
-    pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
-    with torch.no_grad():
-        p = torch.sigmoid(net(torch.from_numpy(np.concatenate([pad, x]))[None]))[0].numpy()
+    ps = []
+    for net in nets:
+        pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
+        with torch.no_grad():
+            ps.append(torch.sigmoid(net(torch.from_numpy(np.concatenate([pad, x]))[None]))[0].numpy())
+    p = np.mean(ps, axis=0)
     with open(sys.argv[3], "w") as f:
         f.write(f"{len(x)}\n")
         for row in x:

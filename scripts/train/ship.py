@@ -3,6 +3,8 @@
 
 usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] FOLD.pt:KIT...
 The final network is trained on every dev kit, so it has no held-out data of its own.
+An ensemble is several networks trained alike from other seeds, their activations averaged:
+FINAL as A.pt,B.pt,C.pt and each fold as A.pt,B.pt,C.pt:KIT.
 Each leave-one-kit-out fold network is run on its left-out kit's songs; the activations of
 all folds are pooled, and one threshold per group (drums alone, full mix) is chosen to
 maximise F on the pool, as is the onset offset. Pooling weighs every hit alike, where
@@ -41,15 +43,15 @@ def main():
     held = load_corpus.held_songs(json.load(open(SPLIT))) if a.hold_songs else None
     val, acts = [], []
     for spec in a.folds:
-        path, kit = spec.rsplit(":", 1)
-        net = model.load(path)
+        paths, kit = spec.rsplit(":", 1)
+        nets = [model.load(p) for p in paths.split(",")]
         items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
         if held is not None:
             items = [it for it in items if it["song"] in held]
         for it in items:
             it["hits"] = dataset.onsets(it["tsv"], it["playable"])
             val.append(it)
-            acts.append(train.activations(net, it["x"]))
+            acts.append(np.mean([train.activations(n, it["x"]) for n in nets], axis=0))
     # Timing first (drums alone, matched at a neutral threshold), then the thresholds.
     offs = []
     for it, p in zip(val, acts):
@@ -85,7 +87,7 @@ def main():
         for c in members:
             min_rise[c] = best
         print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()}, "->", best)
-    final = model.load(a.final)
+    final = [model.load(p) for p in a.final.split(",")]
     export_model.export(final, a.out, thr["drums"], thr["mix"], offset, min_rise)
     print("offset", round(offset, 3), "hops; wrote", a.out)
 

@@ -5,18 +5,20 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk, for either
-# variant. Only the dev-split kits and songs are used.
+# About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk, for the live
+# variant; the offline one trains three seeds, about 40 min more. Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
 WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
 VARIANT=${3:-live}
+# SEEDS: the offline model is an ensemble of three networks trained alike from three seeds (their
+# activations averaged); the live plugin runs one network, for its CPU budget.
 case "$VARIANT" in
-  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd ;;
+  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" MODEL=onset_net_offline.txt
-           EXAMPLE=net_example_offline.txt TAG=vd-offline ;;
+           EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS="1 2 3" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -39,14 +41,21 @@ COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOO
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
-nice $PY "$T/train.py" $COMMON --val-kit ColomboAcousticDrumkit --out "$WORK/$TAG-fold-ColomboAcousticDrumkit.txt" &
-nice $PY "$T/train.py" $COMMON --val-kit TimGM6mb --out "$WORK/$TAG-fold-TimGM6mb.txt" &
-wait
-nice $PY "$T/train.py" $COMMON --val-kit Audiophob --out "$WORK/$TAG-fold-Audiophob.txt" &
-nice $PY "$T/train.py" $COMMON --out "$WORK/$TAG-final.txt" &
-wait
-$PY "$T/ship.py" "$WORK/$TAG-final.txt.pt" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
-  "$WORK/$TAG-fold-ColomboAcousticDrumkit.txt.pt:ColomboAcousticDrumkit" "$WORK/$TAG-fold-TimGM6mb.txt.pt:TimGM6mb" "$WORK/$TAG-fold-Audiophob.txt.pt:Audiophob"
+for S in $SEEDS; do
+  nice $PY "$T/train.py" $COMMON --seed $S --val-kit ColomboAcousticDrumkit --out "$WORK/$TAG-fold-ColomboAcousticDrumkit-s$S.txt" &
+  nice $PY "$T/train.py" $COMMON --seed $S --val-kit TimGM6mb --out "$WORK/$TAG-fold-TimGM6mb-s$S.txt" &
+  wait
+  nice $PY "$T/train.py" $COMMON --seed $S --val-kit Audiophob --out "$WORK/$TAG-fold-Audiophob-s$S.txt" &
+  nice $PY "$T/train.py" $COMMON --seed $S --out "$WORK/$TAG-final-s$S.txt" &
+  wait
+done
+nets() {  # NAME: the seeds' networks, comma-separated (ship.py's ensemble)
+  local out="" S
+  for S in $SEEDS; do out="$out${out:+,}$WORK/$TAG-$1-s$S.txt.pt"; done
+  echo "$out"
+}
+$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+  "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 $TOOL "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
-(cd "$T" && $PY make_net_example.py "$WORK/$TAG-final.txt.pt" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
+(cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"

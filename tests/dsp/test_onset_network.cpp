@@ -8,8 +8,8 @@ using vdrum::dsp::OnsetNetwork;
 
 namespace {
 // A model file's header, up to its velocity bands.
-std::string model_head(int lookahead) {
-  return "vdrum-onset-net 1\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
+std::string model_head(int lookahead, int version = 1) {
+  return "vdrum-onset-net " + std::to_string(version) + "\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
          "\nfloor_db -80\nonset_offset_hops 0.5\n"
          "thresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\nthresholds_full_mix 0.5 0.5 0.5 0.5 0.5\n"
          "velocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n";
@@ -138,4 +138,69 @@ TEST_CASE("model parser survives truncated and corrupted files", "[dsp]") {
     }
   }
   CHECK(rejected >= 30);  // every truncation is an error
+}
+
+namespace {
+// One network: a single sigmoid layer of kernel 2 whose weights follow from `seed`.
+std::string member_text(int seed) {
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<float> w(-0.05f, 0.05f);
+  std::string m = "norm_mean";
+  for (int i = 0; i < 48; ++i) m += " -40";
+  m += "\nnorm_scale";
+  for (int i = 0; i < 48; ++i) m += " 0.05";
+  m += "\nlayers 1\nconv 48 10 2 1 sigmoid\n";
+  for (int o = 0; o < 10; ++o) {
+    for (int i = 0; i < 48 * 2; ++i) m += std::to_string(w(rng)) + " ";
+    m += "\n";
+  }
+  for (int o = 0; o < 10; ++o) m += std::to_string(w(rng)) + " ";
+  return m + "\n";
+}
+}  // namespace
+
+TEST_CASE("an ensemble model gives the mean of its networks' activations", "[dsp]") {
+  OnsetNetwork a, b, both;
+  a.parse(model_head(1) + member_text(1) + "end\n", "a");
+  b.parse(model_head(1) + member_text(2) + "end\n", "b");
+  both.parse(model_head(1, 2) + "members 2\n" + member_text(1) + member_text(2) + "end\n", "both");
+  CHECK(both.member_count() == 2);
+  CHECK(a.member_count() == 1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> db(-100.f, 0.f);
+  std::array<float, 48> x{};
+  std::array<float, vdrum::dsp::kDrumClassCount> pa{}, pb{}, pe{};
+  float worst = 0.f, spread = 0.f;
+  for (int t = 0; t < 200; ++t) {
+    for (auto& v : x) v = db(rng);
+    a.step(x.data(), pa.data());
+    b.step(x.data(), pb.data());
+    both.step(x.data(), pe.data());
+    for (int c = 0; c < vdrum::dsp::kDrumClassCount; ++c) {
+      worst = std::max(worst, std::abs(pe[c] - 0.5f * (pa[c] + pb[c])));
+      spread = std::max(spread, std::abs(pa[c] - pb[c]));
+    }
+  }
+  CHECK(worst < 1e-6f);
+  CHECK(spread > 0.01f);  // the two networks differ, so the mean is not either one
+  both.reset();
+  a.reset();
+  b.reset();
+  both.step(x.data(), pe.data());
+  a.step(x.data(), pa.data());
+  b.step(x.data(), pb.data());
+  CHECK(std::abs(pe[0] - 0.5f * (pa[0] + pb[0])) < 1e-6f);  // reset() starts every member afresh
+}
+
+TEST_CASE("model parser: an ensemble's member count is checked", "[dsp]") {
+  OnsetNetwork net;
+  const std::string one = member_text(1);
+  CHECK_THROWS_WITH(net.parse(model_head(1, 2) + one + "end\n", "m"), Catch::Contains("expected 'members', got 'norm_mean'"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 2) + "members 0\n" + one + "end\n", "m"), Catch::Contains("line 11: expected an integer in 1..8"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 2) + "members 9\n" + one + "end\n", "m"), Catch::Contains("expected an integer in 1..8"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 2) + "members 2\n" + one + "end\n", "m"), Catch::Contains("expected 'norm_mean', got 'end'"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1) + "members 1\n" + one + "end\n", "m"), Catch::Contains("expected 'norm_mean', got 'members'"));
+  CHECK_FALSE(net.loaded());
+  CHECK_NOTHROW(net.parse(model_head(1, 2) + "members 1\n" + one + "end\n", "m"));
+  CHECK(net.member_count() == 1);
 }

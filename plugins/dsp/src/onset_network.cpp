@@ -73,7 +73,8 @@ void OnsetNetwork::load(const std::string& path) {
 void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   Tokens t(text, name);
   t.expect("vdrum-onset-net");
-  if (t.integer(1, 1000) != 1) t.fail("unsupported format version");
+  const int version = t.integer(1, 1000);
+  if (version != 1 && version != 2) t.fail("unsupported format version");
   t.expect("feature_version");
   if (t.integer(0, 1000) != BandFrontend::kFeatureVersion) t.fail("model was trained on other features");
   t.expect("bands");
@@ -114,49 +115,58 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
     }
     next = t.word();
   }
-  if (next != "norm_mean") t.fail("expected 'norm_mean', got '" + std::string(next) + "'");
-  std::vector<float> mean(bands), scale(bands);
-  for (auto& v : mean) v = float(t.number());
-  t.expect("norm_scale");
-  for (auto& v : scale) v = float(t.number());
-  t.expect("layers");
-  const int count = t.integer(1, 64);
-  std::vector<Layer> layers(count);
-  int width = bands, widest = bands;
-  for (auto& l : layers) {
-    t.expect("conv");
-    l.in = t.integer(1, 4096);
-    if (l.in != width) t.fail("layer input width does not match the previous layer");
-    l.out = t.integer(1, 4096);
-    l.kernel = t.integer(1, 64);
-    l.dilation = t.integer(1, 64);
-    const auto act = t.word();
-    if (act == "relu") l.act = Activation::Relu;
-    else if (act == "sigmoid") l.act = Activation::Sigmoid;
-    else if (act == "none") l.act = Activation::None;
-    else t.fail("unknown activation '" + std::string(act) + "'");
-    // File order is torch's Conv1d: [out][in][kernel]; kept as [kernel][in][out].
-    l.weight.assign(size_t(l.kernel) * l.in * l.out, 0.f);
-    for (int o = 0; o < l.out; ++o)
-      for (int i = 0; i < l.in; ++i)
-        for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = float(t.number());
-    l.bias.resize(l.out);
-    for (auto& v : l.bias) v = float(t.number());
-    l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 1);
-    l.history.assign(size_t(l.ring) * l.in, 0.f);
-    width = l.out;
-    widest = std::max(widest, width);
+  // Format 2: an ensemble, "members K" and K networks; format 1: one network.
+  int member_count = 1;
+  if (version == 2) {
+    if (next != "members") t.fail("expected 'members', got '" + std::string(next) + "'");
+    member_count = t.integer(1, kMaxMembers);
+    next = t.word();
   }
-  if (width != kDrumClassCount) t.fail("last layer must have one output per class");
-  if (layers.back().act != Activation::Sigmoid) t.fail("last layer must be a sigmoid");
-  int reach = 0;
-  for (const auto& l : layers) reach += (l.kernel - 1) * l.dilation;
-  if (lookahead > reach) t.fail("lookahead is longer than the network's reach");
+  std::vector<Member> members(member_count);
+  int widest = bands;
+  for (Member& m : members) {
+    if (&m != &members.front()) next = t.word();
+    if (next != "norm_mean") t.fail("expected 'norm_mean', got '" + std::string(next) + "'");
+    m.norm_mean.resize(bands);
+    m.norm_scale.resize(bands);
+    for (auto& v : m.norm_mean) v = float(t.number());
+    t.expect("norm_scale");
+    for (auto& v : m.norm_scale) v = float(t.number());
+    t.expect("layers");
+    m.layers.resize(t.integer(1, 64));
+    int width = bands;
+    for (auto& l : m.layers) {
+      t.expect("conv");
+      l.in = t.integer(1, 4096);
+      if (l.in != width) t.fail("layer input width does not match the previous layer");
+      l.out = t.integer(1, 4096);
+      l.kernel = t.integer(1, 64);
+      l.dilation = t.integer(1, 64);
+      const auto act = t.word();
+      if (act == "relu") l.act = Activation::Relu;
+      else if (act == "sigmoid") l.act = Activation::Sigmoid;
+      else if (act == "none") l.act = Activation::None;
+      else t.fail("unknown activation '" + std::string(act) + "'");
+      // File order is torch's Conv1d: [out][in][kernel]; kept as [kernel][in][out].
+      l.weight.assign(size_t(l.kernel) * l.in * l.out, 0.f);
+      for (int o = 0; o < l.out; ++o)
+        for (int i = 0; i < l.in; ++i)
+          for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = float(t.number());
+      l.bias.resize(l.out);
+      for (auto& v : l.bias) v = float(t.number());
+      l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 1);
+      l.history.assign(size_t(l.ring) * l.in, 0.f);
+      width = l.out;
+      widest = std::max(widest, width);
+      m.reach += (l.kernel - 1) * l.dilation;
+    }
+    if (width != kDrumClassCount) t.fail("last layer must have one output per class");
+    if (m.layers.back().act != Activation::Sigmoid) t.fail("last layer must be a sigmoid");
+    if (lookahead > m.reach) t.fail("lookahead is longer than the network's reach");
+  }
   t.expect("end");
 
-  layers_ = std::move(layers);
-  norm_mean_ = std::move(mean);
-  norm_scale_ = std::move(scale);
+  members_ = std::move(members);
   buf_a_.assign(widest, 0.f);
   buf_b_.assign(widest, 0.f);
   lookahead_ = lookahead;
@@ -169,21 +179,23 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
 }
 
 void OnsetNetwork::reset() {
-  // Histories start as the input of a silent signal, so the first frames see silence.
-  for (auto& l : layers_) {
-    std::fill(l.history.begin(), l.history.end(), 0.f);
-    l.pos = 0;
+  if (members_.empty()) return;
+  // Histories start as the input of a silent signal, so the first frames see silence: silence
+  // through the nets once per frame of their reach so every ring holds the silent steady state.
+  int reach = 0;
+  for (Member& m : members_) {
+    for (auto& l : m.layers) {
+      std::fill(l.history.begin(), l.history.end(), 0.f);
+      l.pos = 0;
+    }
+    reach = std::max(reach, m.reach);
   }
-  if (layers_.empty()) return;
-  // Silence through the net once per layer so every ring holds the silent steady state.
   const std::array<float, BandFrontend::kBandCount> silent = [] {
     std::array<float, BandFrontend::kBandCount> a{};
     a.fill(BandFrontend::kFloorDb);
     return a;
   }();
   std::array<float, kDrumClassCount> out{};
-  int reach = 0;
-  for (const auto& l : layers_) reach += (l.kernel - 1) * l.dilation;
   for (int i = 0; i <= reach; ++i) step(silent.data(), out.data());
 }
 
@@ -226,11 +238,11 @@ void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
 }
 }  // namespace
 
-void OnsetNetwork::step(const float* bands, float* out) {
+void OnsetNetwork::step_member(Member& m, const float* bands, float* out) {
   float* x = buf_a_.data();
   float* y = buf_b_.data();
-  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (std::max(bands[i], floor_db_) - norm_mean_[i]) * norm_scale_[i];
-  for (auto& l : layers_) {
+  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (std::max(bands[i], floor_db_) - m.norm_mean[i]) * m.norm_scale[i];
+  for (auto& l : m.layers) {
     std::copy(x, x + l.in, l.history.data() + size_t(l.pos) * l.in);
     causal_conv(l, y);
     l.pos = (l.pos + 1) & (l.ring - 1);
@@ -242,6 +254,17 @@ void OnsetNetwork::step(const float* bands, float* out) {
     std::swap(x, y);
   }
   std::copy(x, x + kDrumClassCount, out);
+}
+
+void OnsetNetwork::step(const float* bands, float* out) {
+  if (members_.size() == 1) return step_member(members_.front(), bands, out);
+  std::array<float, kDrumClassCount> sum{}, one{};
+  for (Member& m : members_) {
+    step_member(m, bands, one.data());
+    for (int k = 0; k < kDrumClassCount; ++k) sum[k] += one[k];
+  }
+  const float inv = 1.f / float(members_.size());
+  for (int k = 0; k < kDrumClassCount; ++k) out[k] = sum[k] * inv;
 }
 
 }  // namespace vdrum::dsp

@@ -1,5 +1,6 @@
 #pragma once
-// A small causal convolutional network over BandFrontend frames, run one frame at a time.
+// A small causal convolutional network over BandFrontend frames, run one frame at a time, or
+// an ensemble of such networks (trained alike from other seeds) whose activations are averaged.
 // Output k at step t is the onset activation of class k for frame t - lookahead_frames().
 // The weights come from a text file written by scripts/train/export_model.py; its format
 // is described in plugins/dsp/model/README.md. load() allocates; step() never does.
@@ -34,6 +35,14 @@ class OnsetNetwork {
     int ring = 1, pos = 0;      // ring size (power of two), next write slot
   };
 
+  // One network of the ensemble: its input normalisation and its layers.
+  struct Member {
+    std::vector<float> norm_mean, norm_scale;
+    std::vector<Layer> layers;
+    int reach = 0;  // frames of input before the newest that its output depends on
+  };
+  static constexpr int kMaxMembers = 8;
+
   // Frames a model may look ahead of its output. The live plugin's models look 2 ahead (latency
   // 4 hops, 512 frames at 44.1 kHz); offline models (vdrum-transcribe) see more of a hit's decay.
   static constexpr int kMaxLookaheadFrames = 24;
@@ -41,7 +50,7 @@ class OnsetNetwork {
   // Throws std::runtime_error("model FILE: line N: what") on any problem.
   void load(const std::string& path);
   void parse(std::string_view text, const std::string& name = "model");
-  bool loaded() const { return !layers_.empty(); }
+  bool loaded() const { return !members_.empty(); }
   void reset();
 
   // bands: BandFrontend::kBandCount values; out: kDrumClassCount activations in [0, 1].
@@ -55,11 +64,12 @@ class OnsetNetwork {
   static constexpr float kNoMinRiseDb = -100.f;
   float min_rise_db(int cls) const { return min_rise_db_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
-  const std::vector<Layer>& layers() const { return layers_; }
+  int member_count() const { return int(members_.size()); }
 
  private:
-  std::vector<Layer> layers_;
-  std::vector<float> norm_mean_, norm_scale_;
+  void step_member(Member& m, const float* bands, float* out);
+
+  std::vector<Member> members_;
   std::vector<float> buf_a_, buf_b_;
   int lookahead_ = 0;
   float floor_db_ = -120.f;  // band energies below are raised to it before the net
