@@ -141,17 +141,17 @@ TEST_CASE("model parser survives truncated and corrupted files", "[dsp]") {
 }
 
 namespace {
-// One network: a single sigmoid layer of kernel 2 whose weights follow from `seed`.
-std::string member_text(int seed) {
+// One network: a single sigmoid layer whose weights follow from `seed`.
+std::string member_text(int seed, int kernel = 2) {
   std::mt19937 rng(static_cast<unsigned>(seed));
   std::uniform_real_distribution<float> w(-0.05f, 0.05f);
   std::string m = "norm_mean";
   for (int i = 0; i < 48; ++i) m += " -40";
   m += "\nnorm_scale";
   for (int i = 0; i < 48; ++i) m += " 0.05";
-  m += "\nlayers 1\nconv 48 10 2 1 sigmoid\n";
+  m += "\nlayers 1\nconv 48 10 " + std::to_string(kernel) + " 1 sigmoid\n";
   for (int o = 0; o < 10; ++o) {
-    for (int i = 0; i < 48 * 2; ++i) m += std::to_string(w(rng)) + " ";
+    for (int i = 0; i < 48 * kernel; ++i) m += std::to_string(w(rng)) + " ";
     m += "\n";
   }
   for (int o = 0; o < 10; ++o) m += std::to_string(w(rng)) + " ";
@@ -203,4 +203,30 @@ TEST_CASE("model parser: an ensemble's member count is checked", "[dsp]") {
   CHECK_FALSE(net.loaded());
   CHECK_NOTHROW(net.parse(model_head(1, 2) + "members 1\n" + one + "end\n", "m"));
   CHECK(net.member_count() == 1);
+}
+
+TEST_CASE("reset() gives what a freshly loaded model gives, bit for bit", "[dsp]") {
+  OnsetNetwork fresh, used;
+  // Kernels 3 and 2: rings of 4 and 2 frames, settled over 3 frames, so the rings do not end
+  // where they began.
+  const std::string text = model_head(1, 2) + "members 2\n" + member_text(3, 3) + member_text(4) + "end\n";
+  fresh.parse(text, "m");
+  used.parse(text, "m");
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> db(-100.f, 0.f);
+  std::array<float, 48> x{};
+  std::array<float, vdrum::dsp::kDrumClassCount> a{}, b{};
+  for (int t = 0; t < 37; ++t) {  // leave the rings somewhere else
+    for (auto& v : x) v = db(rng);
+    used.step(x.data(), b.data());
+  }
+  used.reset();
+  int differing = 0;
+  for (int t = 0; t < 50; ++t) {
+    for (auto& v : x) v = db(rng);
+    fresh.step(x.data(), a.data());
+    used.step(x.data(), b.data());
+    differing += a != b;
+  }
+  CHECK(differing == 0);
 }

@@ -175,11 +175,10 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   thresholds_ = thr;
   velocity_bands_ = vb;
   min_rise_db_ = min_rise;
-  reset();
+  settle_on_silence();
 }
 
-void OnsetNetwork::reset() {
-  if (members_.empty()) return;
+void OnsetNetwork::settle_on_silence() {
   // Histories start as the input of a silent signal, so the first frames see silence: silence
   // through the nets once per frame of their reach so every ring holds the silent steady state.
   int reach = 0;
@@ -197,6 +196,19 @@ void OnsetNetwork::reset() {
   }();
   std::array<float, kDrumClassCount> out{};
   for (int i = 0; i <= reach; ++i) step(silent.data(), out.data());
+  for (Member& m : members_)
+    for (auto& l : m.layers) {
+      l.silent_history = l.history;
+      l.silent_pos = l.pos;
+    }
+}
+
+void OnsetNetwork::reset() {
+  for (Member& m : members_)
+    for (auto& l : m.layers) {
+      std::copy(l.silent_history.begin(), l.silent_history.end(), l.history.begin());
+      l.pos = l.silent_pos;
+    }
 }
 
 namespace {

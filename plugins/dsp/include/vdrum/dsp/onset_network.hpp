@@ -33,6 +33,8 @@ class OnsetNetwork {
     std::vector<float> bias;    // [out]
     std::vector<float> history; // ring of inputs: [ring][in]
     int ring = 1, pos = 0;      // ring size (power of two), next write slot
+    std::vector<float> silent_history;  // the ring after a long silence, which reset() restores
+    int silent_pos = 0;
   };
 
   // One network of the ensemble: its input normalisation and its layers.
@@ -51,6 +53,7 @@ class OnsetNetwork {
   void load(const std::string& path);
   void parse(std::string_view text, const std::string& name = "model");
   bool loaded() const { return !members_.empty(); }
+  // As after a long silence; copies a state computed at load, so it costs no network steps.
   void reset();
 
   // bands: BandFrontend::kBandCount values; out: kDrumClassCount activations in [0, 1].
@@ -68,6 +71,7 @@ class OnsetNetwork {
 
  private:
   void step_member(Member& m, const float* bands, float* out);
+  void settle_on_silence();
 
   std::vector<Member> members_;
   std::vector<float> buf_a_, buf_b_;
