@@ -200,6 +200,9 @@ TEST_CASE("model parser: an ensemble's member count is checked", "[dsp]") {
   CHECK_THROWS_WITH(net.parse(model_head(1, 2) + "members 9\n" + one + "end\n", "m"), Catch::Contains("expected an integer in 1..8"));
   CHECK_THROWS_WITH(net.parse(model_head(1, 2) + "members 2\n" + one + "end\n", "m"), Catch::Contains("expected 'norm_mean', got 'end'"));
   CHECK_THROWS_WITH(net.parse(model_head(1, 1) + "members 1\n" + one + "end\n", "m"), Catch::Contains("expected 'norm_mean', got 'members'"));
+  // A layer bigger than what the file can hold is refused before it is allocated.
+  const std::string huge = one.substr(0, one.find("layers")) + "layers 1\nconv 48 4096 64 1 sigmoid\n0 0 0\n";
+  CHECK_THROWS_WITH(net.parse(model_head(1) + huge, "m"), Catch::Contains("file too short for the layer's weights"));
   CHECK_FALSE(net.loaded());
   CHECK_NOTHROW(net.parse(model_head(1, 2) + "members 1\n" + one + "end\n", "m"));
   CHECK(net.member_count() == 1);

@@ -40,6 +40,7 @@ class Tokens {
     if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail("not a finite number: '" + w + "'");
     return v;
   }
+  size_t remaining() const { return text_.size() - pos_; }
   int integer(int lo, int hi) {
     const double v = number();
     if (v != std::floor(v) || v < lo || v > hi)
@@ -147,6 +148,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
       else if (act == "sigmoid") l.act = Activation::Sigmoid;
       else if (act == "none") l.act = Activation::None;
       else t.fail("unknown activation '" + std::string(act) + "'");
+      // Each weight takes two characters at least: a truncated or lying file fails here, before
+      // any allocation of its size.
+      if (double(l.kernel) * l.in * l.out > double(t.remaining()) / 2) t.fail("file too short for the layer's weights");
       // File order is torch's Conv1d: [out][in][kernel]; kept as [kernel][in][out].
       l.weight.assign(size_t(l.kernel) * l.in * l.out, 0.f);
       for (int o = 0; o < l.out; ++o)
