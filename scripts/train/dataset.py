@@ -8,10 +8,17 @@ import subprocess
 
 import numpy as np
 
-BANDS = 48
+BANDS = 48         # BandFrontend::kBandCount: the mel bands of the short window, 30 Hz .. 16 kHz
+LONG_WINDOW_BANDS = 24  # BandFrontend::kLongWindowBandCount, 30 Hz .. 1 kHz, feature version 2 only
 HOP = 128          # frames at 44.1 kHz, BandFrontend::kHopAt44k
 RATE = 44100
+# BandFrontend's feature versions: 1 the short window's bands (the live model), 2 those and the
+# long window's (offline models). Set before any features() call, as train.py does.
 FEATURE_VERSION = 1
+
+
+def feature_count(version=None):
+    return BANDS + (LONG_WINDOW_BANDS if (version or FEATURE_VERSION) == 2 else 0)
 CLASSES = ["kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal",
            "tom_high", "tom_mid", "tom_floor", "crash", "ride"]
 # General MIDI note -> class index (parameters.hpp order). Other percussion is a negative.
@@ -23,15 +30,25 @@ GROUPS = [[0], [1], [2, 3, 4], [5, 6, 7], [8, 9]]
 
 
 def features(tool, audio_path, cache_dir):
-    """float32 [frames, BANDS] from the C++ front end, cached next to the corpus."""
+    """float32 [frames, feature_count()] from the C++ front end, cached next to the corpus."""
     os.makedirs(cache_dir, exist_ok=True)
     # Keyed by the front end's feature version (BandFrontend::kFeatureVersion): bump both
     # together when the features change.
     key = audio_path.replace("/", "_").strip("_") + f".v{FEATURE_VERSION}.f32"
     out = os.path.join(cache_dir, key)
     if not os.path.exists(out):
-        subprocess.run([tool, audio_path, out], check=True, stdout=subprocess.DEVNULL)
-    return np.fromfile(out, dtype=np.float32).reshape(-1, BANDS)
+        version = [] if FEATURE_VERSION == 1 else ["--feature-version", str(FEATURE_VERSION)]
+        subprocess.run([tool, *version, audio_path, out], check=True, stdout=subprocess.DEVNULL)
+    return np.fromfile(out, dtype=np.float32).reshape(-1, feature_count())
+
+
+def use_feature_version_of(nets):
+    """Features for these networks from now on (they must agree)."""
+    global FEATURE_VERSION
+    versions = {n.feature_version for n in nets}
+    if len(versions) != 1:
+        raise ValueError(f"networks trained on different features: {sorted(versions)}")
+    FEATURE_VERSION = versions.pop()
 
 
 def onsets(tsv_path, playable=None):

@@ -39,6 +39,7 @@ def main():
     ap.add_argument("--hold-songs", action="store_true")
     ap.add_argument("nets", nargs="+")
     a = ap.parse_args()
+    dataset.use_feature_version_of([model.load(p) for p in a.nets])
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache)
     if a.hold_songs:

@@ -36,9 +36,9 @@ def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
     """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged)."""
     nets = nets if isinstance(nets, (list, tuple)) else [nets]
     net = nets[0]
-    if any(n.lookahead != net.lookahead for n in nets):
-        raise ValueError("an ensemble's networks must share their look-ahead")
-    lines = [f"vdrum-onset-net {1 if len(nets) == 1 else 2}", "feature_version 1", f"bands {dataset.BANDS}",
+    if any(n.lookahead != net.lookahead or n.feature_version != net.feature_version for n in nets):
+        raise ValueError("an ensemble's networks must share their look-ahead and features")
+    lines = [f"vdrum-onset-net {1 if len(nets) == 1 else 2}", f"feature_version {net.feature_version}", f"bands {net.bands}",
              f"classes {len(dataset.CLASSES)}", f"lookahead {net.lookahead}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),

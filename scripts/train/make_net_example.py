@@ -17,12 +17,12 @@ import model
 
 def main():
     nets = [model.load(path) for path in sys.argv[1].split(",")]
-    x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, dataset.BANDS)
+    x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, nets[0].bands)
     # A stretch with hits in it, from the start of the file (silence before, as after reset()).
     x = x[:160]
     ps = []
     for net in nets:
-        pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
+        pad = np.full((net.reach, net.bands), -120.0, dtype=np.float32)
         with torch.no_grad():
             ps.append(torch.sigmoid(net(torch.from_numpy(np.concatenate([pad, x]))[None]))[0].numpy())
     p = np.mean(ps, axis=0)

@@ -19,10 +19,14 @@ ARCH = [(48, 5, 1), (48, 3, 2), (48, 3, 4), (48, 3, 8)]
 
 
 class OnsetNet(nn.Module):
-    def __init__(self, arch=ARCH, bands=dataset.BANDS, classes=len(dataset.CLASSES), lookahead=LOOKAHEAD):
+    def __init__(self, arch=ARCH, bands=None, classes=len(dataset.CLASSES), lookahead=LOOKAHEAD,
+                 feature_version=1):
         super().__init__()
         self.arch = [tuple(a) for a in arch]
         self.lookahead = lookahead
+        self.feature_version = feature_version  # BandFrontend's, as dataset.FEATURE_VERSION
+        bands = bands or dataset.feature_count(feature_version)
+        self.bands = bands
         self.register_buffer("mean", torch.zeros(bands))
         self.register_buffer("scale", torch.ones(bands))
         layers, width = [], bands
@@ -54,14 +58,16 @@ def parse_arch(text):
 
 
 def save(net, path):
-    torch.save({"arch": net.arch, "lookahead": net.lookahead, "state": net.state_dict()}, path)
+    torch.save({"arch": net.arch, "lookahead": net.lookahead, "feature_version": net.feature_version,
+                "state": net.state_dict()}, path)
 
 
 def load(path):
     """A network saved by save() (or a bare state dict of the default ARCH)."""
     blob = torch.load(path)
     arch, state = (blob["arch"], blob["state"]) if "arch" in blob else (ARCH, blob)
-    net = OnsetNet(arch, lookahead=blob.get("lookahead", LOOKAHEAD) if "arch" in blob else LOOKAHEAD)
+    net = OnsetNet(arch, lookahead=blob.get("lookahead", LOOKAHEAD) if "arch" in blob else LOOKAHEAD,
+                   feature_version=blob.get("feature_version", 1) if "arch" in blob else 1)
     net.load_state_dict(state)
     net.eval()
     return net

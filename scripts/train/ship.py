@@ -45,6 +45,7 @@ def main():
     for spec in a.folds:
         paths, kit = spec.rsplit(":", 1)
         nets = [model.load(p) for p in paths.split(",")]
+        dataset.use_feature_version_of(nets)
         items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
         if held is not None:
             items = [it for it in items if it["song"] in held]

@@ -53,18 +53,28 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
             if len(x) < frames + reach or len(y) < frames:
                 continue
             # Level and colour: any gain, a tilt across the bands.
-            tilt = rng.uniform(-8, 8) * np.linspace(-1, 1, dataset.BANDS, dtype=np.float32)
+            band_index = BAND_INDEX[:x.shape[1]]
+            tilt = rng.uniform(-8, 8) * (band_index * (2 / (dataset.BANDS - 1)) - 1)
             if eq_db > 0:  # an unknown kit's or room's colour: a few broad boosts and cuts
                 for _ in range(3):
                     centre, width = rng.uniform(0, dataset.BANDS), rng.uniform(2, 10)
-                    tilt += rng.uniform(-eq_db, eq_db) * np.exp(-0.5 * ((BAND_INDEX - centre) / width) ** 2)
+                    tilt += rng.uniform(-eq_db, eq_db) * np.exp(-0.5 * ((band_index - centre) / width) ** 2)
             x = np.maximum(x + rng.uniform(-20, 8) + tilt, -120.0)
             xs.append(x)
             ys.append(y)
         yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
 
 
-BAND_INDEX = np.arange(dataset.BANDS, dtype=np.float32)
+def mel_band_index(hz):
+    """Where a frequency lies among the short window's mel bands (0 .. BANDS - 1, fractional)."""
+    mel = lambda f: 2595.0 * np.log10(1.0 + f / 700.0)
+    return (mel(hz) - mel(30.0)) / ((mel(16000.0) - mel(30.0)) / (dataset.BANDS + 1)) - 1
+
+
+# Every feature's place on the mel band scale, so a tilt or a boost colours the long window's
+# bands (feature version 2) as it does the short window's bands of the same frequencies.
+_LONG = np.linspace(2595.0 * np.log10(1 + 30 / 700), 2595.0 * np.log10(1 + 1000 / 700), dataset.LONG_WINDOW_BANDS + 2)[1:-1]
+BAND_INDEX = np.concatenate([np.arange(dataset.BANDS), mel_band_index(700.0 * (10 ** (_LONG / 2595.0) - 1))]).astype(np.float32)
 
 
 def group_union_logp(logits):
@@ -80,7 +90,7 @@ def group_union_logp(logits):
 def activations(net, x):
     """Full-file activations aligned to frames, as the C++ streaming net gives them."""
     with torch.no_grad():
-        pad = np.full((net.reach, dataset.BANDS), -120.0, dtype=np.float32)
+        pad = np.full((net.reach, x.shape[1]), -120.0, dtype=np.float32)
         xin = torch.from_numpy(np.concatenate([pad, x]))[None]
         p = torch.sigmoid(net(xin))[0].numpy()
     # Output t is about frame t - lookahead.
@@ -140,6 +150,8 @@ def main():
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
     ap.add_argument("--lookahead", type=int, default=model.LOOKAHEAD,
                     help="frames the network sees after a hit (2: the live plugin; more: offline only)")
+    ap.add_argument("--feature-version", type=int, default=1,
+                    help="BandFrontend features: 1 short window (live), 2 a long window below 1 kHz (offline)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--aug-no-synth", type=lambda v: [r for r in v.split(",") if r], default=[],
@@ -158,6 +170,7 @@ def main():
     torch.set_num_threads(a.threads)
     torch.manual_seed(a.seed)
     rng = np.random.default_rng(a.seed)
+    dataset.FEATURE_VERSION = a.feature_version
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     kits = [k for k in split["kits"] if k != a.val_kit]
     items = load_corpus.load(a.corpus, kits, a.tool, a.cache)
@@ -178,7 +191,8 @@ def main():
         it["hits"] = dataset.onsets(it["tsv"])
     print(f"train {len(items)} files {sum(len(i['x']) for i in items)} frames; val {len(val)}", flush=True)
 
-    net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH, lookahead=a.lookahead)
+    net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH, lookahead=a.lookahead,
+                   feature_version=a.feature_version)
     allx = np.maximum(np.concatenate([i["x"][::7] for i in items]), model.FLOOR_DB)
     net.mean.copy_(torch.from_numpy(allx.mean(0)))
     net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))

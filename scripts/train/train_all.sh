@@ -14,11 +14,13 @@ WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
 VARIANT=${3:-live}
 # SEEDS: the offline model is an ensemble of three networks trained alike from three seeds (their
-# activations averaged); the live plugin runs one network, for its CPU budget.
+# activations averaged); the live plugin runs one network, for its CPU budget. FEATURES: the
+# offline model also reads the front end's long-window bands (feature version 2), which lag the
+# onset by more than a live insert may wait.
 case "$VARIANT" in
-  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
-  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" MODEL=onset_net_offline.txt
-           EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS="1 2 3" ;;
+  live) FEATURES=1 NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
+  offline) FEATURES=2 NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version 2"
+           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS="1 2 3" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -34,7 +36,7 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
 nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
 AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
 # Warm the feature cache once, so the parallel runs below only read it.
-nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import load_corpus; k = json.load(open('$T/dev-split.json'))['kits']; \
+nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import dataset, load_corpus; dataset.FEATURE_VERSION = $FEATURES; k = json.load(open('$T/dev-split.json'))['kits']; \
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
 COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
@@ -56,6 +58,6 @@ nets() {  # NAME: the seeds' networks, comma-separated (ship.py's ensemble)
 }
 $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
-$TOOL "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
+$TOOL --feature-version $FEATURES "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "vdrum/dsp/band_frontend.hpp"
@@ -27,4 +28,74 @@ TEST_CASE("front end: silence sits at the floor", "[dsp]") {
   fe.init(44100);
   for (int i = 0; i < 4096; ++i) fe.push(0.f);
   for (int b = 0; b < BandFrontend::kBandCount; ++b) CHECK(fe.bands_db()[b] <= -110.f);
+}
+
+namespace {
+// Where a sine peaks among bands first..first+count-1 of the features, and how far it stands
+// above the bands two away.
+struct SinePeak {
+  int band;
+  float contrast_db;
+};
+SinePeak sine_peak(BandFrontend& fe, double hz, int first, int count, double rate = 44100.0) {
+  fe.reset();
+  for (int i = 0; i < int(rate); ++i) fe.push(0.5f * float(std::sin(2 * M_PI * hz * i / rate)));
+  const float* db = fe.features() + first;
+  int loudest = 0;
+  for (int b = 1; b < count; ++b)
+    if (db[b] > db[loudest]) loudest = b;
+  const float side = std::max(loudest >= 2 ? db[loudest - 2] : BandFrontend::kFloorDb,
+                              loudest + 2 < count ? db[loudest + 2] : BandFrontend::kFloorDb);
+  return {first + loudest, db[loudest] - side};
+}
+}  // namespace
+
+TEST_CASE("front end: feature version 2 adds long-window bands that resolve the low pitches", "[dsp]") {
+  BandFrontend v1, v2;
+  v1.init(44100, 1);
+  v2.init(44100, BandFrontend::kLongWindowFeatureVersion);
+  CHECK(v1.feature_count() == BandFrontend::kBandCount);
+  CHECK(v2.feature_count() == BandFrontend::kBandCount + BandFrontend::kLongWindowBandCount);
+  const int first = BandFrontend::kBandCount, count = BandFrontend::kLongWindowBandCount;
+  CHECK(v2.band_centre_hz(first) < 60.0);
+  CHECK(v2.band_centre_hz(first + count - 1) < BandFrontend::kLongWindowHighestHz);
+  // A kick's, a floor tom's, a mid tom's, a snare's fundamental.
+  for (double hz : {55.0, 90.0, 140.0, 200.0}) {
+    INFO(hz << " Hz");
+    const SinePeak longw = sine_peak(v2, hz, first, count), shortw = sine_peak(v1, hz, 0, BandFrontend::kBandCount);
+    int nearest = first;
+    for (int b = first; b < first + count; ++b)
+      if (std::abs(v2.band_centre_hz(b) - hz) < std::abs(v2.band_centre_hz(nearest) - hz)) nearest = b;
+    CHECK(std::abs(longw.band - nearest) <= 1);
+    CHECK(longw.contrast_db > 12.f);
+    CHECK(longw.contrast_db > shortw.contrast_db + 6.f);
+  }
+}
+
+TEST_CASE("front end: feature version 2 begins with version 1's bands, unchanged", "[dsp]") {
+  BandFrontend v1, v2;
+  v1.init(48000, 1);
+  v2.init(48000, 2);
+  uint32_t seed = 7;
+  int frames = 0;
+  float loudest_long = BandFrontend::kFloorDb;
+  for (int i = 0; i < 48000; ++i) {
+    seed = seed * 1664525u + 1013904223u;
+    const float x = (float(seed >> 8) / float(1 << 24) - 0.5f) * (i % 9000 < 400 ? 1.f : 0.05f);
+    const bool a = v1.push(x), b = v2.push(x);
+    REQUIRE(a == b);
+    if (!a) continue;
+    ++frames;
+    REQUIRE(v1.level_db() == v2.level_db());
+    for (int band = 0; band < BandFrontend::kBandCount; ++band) REQUIRE(v1.features()[band] == v2.features()[band]);
+    for (int band = BandFrontend::kBandCount; band < v2.feature_count(); ++band)
+      loudest_long = std::max(loudest_long, v2.features()[band]);
+  }
+  CHECK(frames == 48000 / int(v1.hop_frames()));
+  CHECK(loudest_long > -40.f);  // the long-window bands hear the noise bursts
+}
+TEST_CASE("front end: an unknown feature version is refused", "[dsp]") {
+  BandFrontend fe;
+  CHECK_THROWS(fe.init(44100, 3));
+  CHECK_THROWS(fe.init(44100, 0));
 }

@@ -8,8 +8,9 @@ using vdrum::dsp::OnsetNetwork;
 
 namespace {
 // A model file's header, up to its velocity bands.
-std::string model_head(int lookahead, int version = 1) {
-  return "vdrum-onset-net " + std::to_string(version) + "\nfeature_version 1\nbands 48\nclasses 10\nlookahead " + std::to_string(lookahead) +
+std::string model_head(int lookahead, int version = 1, int feature_version = 1, int bands = 48) {
+  return "vdrum-onset-net " + std::to_string(version) + "\nfeature_version " + std::to_string(feature_version) + "\nbands " +
+         std::to_string(bands) + "\nclasses 10\nlookahead " + std::to_string(lookahead) +
          "\nfloor_db -80\nonset_offset_hops 0.5\n"
          "thresholds_drum_bus 0.5 0.5 0.5 0.5 0.5\nthresholds_full_mix 0.5 0.5 0.5 0.5 0.5\n"
          "velocity_bands 0 1 2 31 32 47 32 47 32 47 0 12 0 12 0 10 25 47 25 47\n";
@@ -45,7 +46,7 @@ void check_against_torch(const std::string& model, const std::string& example) {
   int frames = 0;
   f >> frames;
   REQUIRE(frames > 10);
-  constexpr int kBands = vdrum::dsp::BandFrontend::kBandCount;
+  const int kBands = net.input_count();
   std::vector<float> x(size_t(frames) * kBands), want(size_t(frames) * vdrum::dsp::kDrumClassCount);
   for (auto& v : x) f >> v;
   for (auto& v : want) f >> v;
@@ -142,16 +143,16 @@ TEST_CASE("model parser survives truncated and corrupted files", "[dsp]") {
 
 namespace {
 // One network: a single sigmoid layer whose weights follow from `seed`.
-std::string member_text(int seed, int kernel = 2) {
+std::string member_text(int seed, int kernel = 2, int bands = 48) {
   std::mt19937 rng(static_cast<unsigned>(seed));
   std::uniform_real_distribution<float> w(-0.05f, 0.05f);
   std::string m = "norm_mean";
-  for (int i = 0; i < 48; ++i) m += " -40";
+  for (int i = 0; i < bands; ++i) m += " -40";
   m += "\nnorm_scale";
-  for (int i = 0; i < 48; ++i) m += " 0.05";
-  m += "\nlayers 1\nconv 48 10 " + std::to_string(kernel) + " 1 sigmoid\n";
+  for (int i = 0; i < bands; ++i) m += " 0.05";
+  m += "\nlayers 1\nconv " + std::to_string(bands) + " 10 " + std::to_string(kernel) + " 1 sigmoid\n";
   for (int o = 0; o < 10; ++o) {
-    for (int i = 0; i < 48 * kernel; ++i) m += std::to_string(w(rng)) + " ";
+    for (int i = 0; i < bands * kernel; ++i) m += std::to_string(w(rng)) + " ";
     m += "\n";
   }
   for (int o = 0; o < 10; ++o) m += std::to_string(w(rng)) + " ";
@@ -232,4 +233,30 @@ TEST_CASE("reset() gives what a freshly loaded model gives, bit for bit", "[dsp]
     differing += a != b;
   }
   CHECK(differing == 0);
+}
+
+TEST_CASE("model parser: a model of feature version 2 reads the long window's bands too", "[dsp]") {
+  using vdrum::dsp::BandFrontend;
+  const int wide = BandFrontend::feature_count_for(BandFrontend::kLongWindowFeatureVersion);
+  OnsetNetwork net;
+  net.parse(model_head(1, 1, 2, wide) + member_text(3, 2, wide) + "end\n", "v2");
+  CHECK(net.feature_version() == 2);
+  CHECK(net.input_count() == wide);
+  // Its output moves with the last input band, which a 48-band network would never read.
+  std::vector<float> x(size_t(wide), -40.f);
+  std::array<float, vdrum::dsp::kDrumClassCount> quiet{}, loud{};
+  net.step(x.data(), quiet.data());
+  net.reset();
+  x.back() = 0.f;
+  net.step(x.data(), loud.data());
+  float moved = 0.f;
+  for (int c = 0; c < vdrum::dsp::kDrumClassCount; ++c) moved = std::max(moved, std::abs(loud[c] - quiet[c]));
+  CHECK(moved > 1e-4f);
+  // The band count must be the version's; velocity bands stay among the short window's 48.
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1, 2, 48) + member_text(3) + "end\n", "m"), Catch::Contains("line 3: band count"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1, 1, wide) + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("line 3: band count"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1, 3, wide), "m"), Catch::Contains("line 2: model was trained on other features"));
+  std::string head = model_head(1, 1, 2, wide);
+  head.replace(head.find("25 47\n"), 6, "25 60\n");
+  CHECK_THROWS_WITH(net.parse(head + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("expected an integer in 25..47"));
 }

@@ -25,61 +25,81 @@ uint32_t next_pow2(uint32_t v) {
 
 BandFrontend::BandFrontend() = default;
 
-BandFrontend::~BandFrontend() {
+BandFrontend::~BandFrontend() { free_windows(); }
+
+void BandFrontend::free_windows() {
   std::lock_guard<std::mutex> lock(planner_mutex());
-  if (plan_) fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
-  fftwf_free(fft_in_);
-  fftwf_free(fft_out_);
+  for (Window& w : windows_) {
+    if (w.plan) fftwf_destroy_plan(static_cast<fftwf_plan>(w.plan));
+    fftwf_free(w.fft_in);
+    fftwf_free(w.fft_out);
+    w.plan = nullptr;
+    w.fft_in = nullptr;
+    w.fft_out = nullptr;
+  }
 }
 
-void BandFrontend::init(double sample_rate) {
+void BandFrontend::init(double sample_rate, int feature_version) {
   if (!(sample_rate >= 8000.0 && sample_rate <= 768000.0))
     throw std::runtime_error("BandFrontend: unsupported sample rate");
+  if (!supports_feature_version(feature_version)) throw std::runtime_error("BandFrontend: unknown feature version");
+  feature_version_ = feature_version;
+  window_count_ = feature_version == kLongWindowFeatureVersion ? 2 : 1;
   const double scale = sample_rate / 44100.0;
   hop_ = hop_frames_for(sample_rate);
-  window_ = std::max<uint32_t>(hop_, uint32_t(std::lround(kWindowAt44k * scale)));
-  fft_size_ = next_pow2(2 * window_);  // zero-padded: smoother bands at the low end
-  const uint32_t ring_size = next_pow2(window_);
+  free_windows();
+  for (int wi = 0; wi < window_count_; ++wi) {
+    Window& w = windows_[wi];
+    w.length = std::max<uint32_t>(hop_, uint32_t(std::lround(kWindowAt44k * scale)));
+    if (wi == 1) w.length *= kLongWindowFactor;
+    w.fft_size = next_pow2(2 * w.length);  // zero-padded: smoother bands at the low end
+    w.shape.resize(w.length);
+    double window_sum = 0.0;
+    for (uint32_t i = 0; i < w.length; ++i) {
+      w.shape[i] = float(0.5 - 0.5 * std::cos(2.0 * M_PI * (i + 0.5) / w.length));
+      window_sum += w.shape[i];
+    }
+    // A full-scale sine gives a peak bin power of about 1 at every rate and window.
+    w.power_norm = float(4.0 / (window_sum * window_sum));
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    w.fft_in = fftwf_alloc_real(w.fft_size);
+    w.fft_out = fftwf_alloc_complex(w.fft_size / 2 + 1);
+    if (!w.fft_in || !w.fft_out) throw std::runtime_error("BandFrontend: out of memory");
+    w.plan = fftwf_plan_dft_r2c_1d(int(w.fft_size), w.fft_in, static_cast<fftwf_complex*>(w.fft_out), FFTW_ESTIMATE);
+    if (!w.plan) throw std::runtime_error("BandFrontend: FFTW plan failed");
+    std::fill(w.fft_in, w.fft_in + w.fft_size, 0.f);
+  }
+  const uint32_t ring_size = next_pow2(windows_[window_count_ - 1].length);
   ring_.assign(ring_size, 0.f);
   ring_mask_ = ring_size - 1;
 
-  window_fn_.resize(window_);
-  double window_sum = 0.0;
-  for (uint32_t i = 0; i < window_; ++i) {
-    window_fn_[i] = float(0.5 - 0.5 * std::cos(2.0 * M_PI * (i + 0.5) / window_));
-    window_sum += window_fn_[i];
-  }
-  // A full-scale sine gives a peak bin power of about 1 at every rate and window.
-  power_norm_ = float(4.0 / (window_sum * window_sum));
-
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    if (plan_) fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
-    fftwf_free(fft_in_);
-    fftwf_free(fft_out_);
-    fft_in_ = fftwf_alloc_real(fft_size_);
-    fft_out_ = fftwf_alloc_complex(fft_size_ / 2 + 1);
-    if (!fft_in_ || !fft_out_) throw std::runtime_error("BandFrontend: out of memory");
-    plan_ = fftwf_plan_dft_r2c_1d(int(fft_size_), fft_in_, static_cast<fftwf_complex*>(fft_out_), FFTW_ESTIMATE);
-    if (!plan_) throw std::runtime_error("BandFrontend: FFTW plan failed");
-  }
-  std::fill(fft_in_, fft_in_ + fft_size_, 0.f);
-
-  // Triangular bands on the mel scale; each covers at least its nearest bin.
-  const double bin_hz = sample_rate / fft_size_;
-  const uint32_t bins = fft_size_ / 2 + 1;
-  const double mel_lo = hz_to_mel(kLowestHz), mel_hi = hz_to_mel(kHighestHz);
-  std::vector<double> edge(kBandCount + 2);
-  for (int i = 0; i < kBandCount + 2; ++i) edge[i] = mel_to_hz(mel_lo + (mel_hi - mel_lo) * i / (kBandCount + 1));
-  centre_hz_.assign(kBandCount, 0.0);
-  band_first_bin_.assign(kBandCount, 0);
-  band_weight_offset_.assign(kBandCount, 0);
-  band_weight_count_.assign(kBandCount, 0);
+  centre_hz_.clear();
+  band_window_.clear();
+  band_first_bin_.clear();
+  band_weight_offset_.clear();
+  band_weight_count_.clear();
   band_weights_.clear();
-  for (int b = 0; b < kBandCount; ++b) {
+  add_bands(kBandCount, kLowestHz, kHighestHz, 0, sample_rate);
+  if (window_count_ == 2) add_bands(kLongWindowBandCount, kLowestHz, kLongWindowHighestHz, 1, sample_rate);
+  features_db_.assign(centre_hz_.size(), kFloorDb);
+  reset();
+}
+
+void BandFrontend::add_bands(int count, double lo_hz, double hi_hz, int wi, double sample_rate) {
+  // Triangular bands on the mel scale; each covers at least its nearest bin.
+  const uint32_t fft_size = windows_[wi].fft_size;
+  const double bin_hz = sample_rate / fft_size;
+  const uint32_t bins = fft_size / 2 + 1;
+  const double mel_lo = hz_to_mel(lo_hz), mel_hi = hz_to_mel(hi_hz);
+  std::vector<double> edge(count + 2);
+  for (int i = 0; i < count + 2; ++i) edge[i] = mel_to_hz(mel_lo + (mel_hi - mel_lo) * i / (count + 1));
+  for (int b = 0; b < count; ++b) {
     const double lo = edge[b], c = edge[b + 1], hi = edge[b + 2];
-    centre_hz_[b] = c;
-    band_weight_offset_[b] = uint32_t(band_weights_.size());
+    centre_hz_.push_back(c);
+    band_window_.push_back(uint8_t(wi));
+    band_weight_offset_.push_back(uint32_t(band_weights_.size()));
+    band_first_bin_.push_back(0);
+    band_weight_count_.push_back(0);
     if (c >= sample_rate / 2) continue;  // above Nyquist: stays at the floor
     std::vector<float> w;
     uint32_t first = 0;
@@ -101,12 +121,10 @@ void BandFrontend::init(double sample_rate) {
       sum = 1.0;
     }
     for (float& v : w) v = float(v / sum);  // mean power in the band
-    band_first_bin_[b] = first;
-    band_weight_count_[b] = uint32_t(w.size());
+    band_first_bin_.back() = first;
+    band_weight_count_.back() = uint32_t(w.size());
     band_weights_.insert(band_weights_.end(), w.begin(), w.end());
   }
-  bands_db_.assign(kBandCount, kFloorDb);
-  reset();
 }
 
 uint32_t BandFrontend::hop_frames_for(double sample_rate) {
@@ -115,32 +133,36 @@ uint32_t BandFrontend::hop_frames_for(double sample_rate) {
 
 void BandFrontend::reset() {
   std::fill(ring_.begin(), ring_.end(), 0.f);
-  std::fill(bands_db_.begin(), bands_db_.end(), kFloorDb);
+  std::fill(features_db_.begin(), features_db_.end(), kFloorDb);
   level_db_ = kFloorDb;
   pos_ = 0;
   filled_ = 0;
 }
 
 void BandFrontend::compute_frame() {
-  // The last window_ samples, oldest first, windowed; the rest of the FFT input stays 0.
+  // Each window: its last `length` samples, oldest first, windowed; the rest of the FFT input stays 0.
   const uint32_t ring_size = ring_mask_ + 1;
-  uint32_t idx = (pos_ + ring_size - window_) & ring_mask_;
-  double sum_sq = 0.0;
-  for (uint32_t i = 0; i < window_; ++i) {
-    const float x = ring_[idx];
-    sum_sq += double(x) * x;
-    fft_in_[i] = x * window_fn_[i];
-    idx = (idx + 1) & ring_mask_;
+  for (int wi = 0; wi < window_count_; ++wi) {
+    Window& w = windows_[wi];
+    uint32_t idx = (pos_ + ring_size - w.length) & ring_mask_;
+    double sum_sq = 0.0;
+    for (uint32_t i = 0; i < w.length; ++i) {
+      const float x = ring_[idx];
+      sum_sq += double(x) * x;
+      w.fft_in[i] = x * w.shape[i];
+      idx = (idx + 1) & ring_mask_;
+    }
+    if (wi == 0) level_db_ = std::max(kFloorDb, float(10.0 * std::log10(sum_sq / w.length + 1e-30)));
+    fftwf_execute_dft_r2c(static_cast<fftwf_plan>(w.plan), w.fft_in, static_cast<fftwf_complex*>(w.fft_out));
   }
-  level_db_ = std::max(kFloorDb, float(10.0 * std::log10(sum_sq / window_ + 1e-30)));
-  auto* out = static_cast<fftwf_complex*>(fft_out_);
-  fftwf_execute_dft_r2c(static_cast<fftwf_plan>(plan_), fft_in_, out);
-  for (int b = 0; b < kBandCount; ++b) {
+  for (size_t b = 0; b < features_db_.size(); ++b) {
     const uint32_t count = band_weight_count_[b];
     if (count == 0) {
-      bands_db_[b] = kFloorDb;
+      features_db_[b] = kFloorDb;
       continue;
     }
+    const Window& win = windows_[band_window_[b]];
+    const auto* out = static_cast<const fftwf_complex*>(win.fft_out);
     const float* w = band_weights_.data() + band_weight_offset_[b];
     const uint32_t first = band_first_bin_[b];
     float p = 0.f;
@@ -148,7 +170,7 @@ void BandFrontend::compute_frame() {
       const float re = out[first + k][0], im = out[first + k][1];
       p += w[k] * (re * re + im * im);
     }
-    bands_db_[b] = std::max(kFloorDb, 10.f * std::log10(p * power_norm_ + 1e-12f));
+    features_db_[b] = std::max(kFloorDb, 10.f * std::log10(p * win.power_norm + 1e-12f));
   }
 }
 

@@ -77,10 +77,11 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   const int version = t.integer(1, 1000);
   if (version != 1 && version != 2) t.fail("unsupported format version");
   t.expect("feature_version");
-  if (t.integer(0, 1000) != BandFrontend::kFeatureVersion) t.fail("model was trained on other features");
+  const int feature_version = t.integer(0, 1000);
+  if (!BandFrontend::supports_feature_version(feature_version)) t.fail("model was trained on other features");
   t.expect("bands");
   const int bands = t.integer(1, 4096);
-  if (bands != BandFrontend::kBandCount) t.fail("band count does not match the front end");
+  if (bands != BandFrontend::feature_count_for(feature_version)) t.fail("band count does not match the front end");
   t.expect("classes");
   if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
   t.expect("lookahead");
@@ -102,9 +103,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   }
   std::array<std::array<int, 2>, kDrumClassCount> vb{};
   t.expect("velocity_bands");
-  for (auto& v : vb) {
-    v[0] = t.integer(0, bands - 1);
-    v[1] = t.integer(v[0], bands - 1);
+  for (auto& v : vb) {  // the short window's bands: the detector keeps their history
+    v[0] = t.integer(0, BandFrontend::kBandCount - 1);
+    v[1] = t.integer(v[0], BandFrontend::kBandCount - 1);
   }
   std::array<float, kDrumClassCount> min_rise{};
   min_rise.fill(kNoMinRiseDb);
@@ -174,6 +175,8 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   buf_a_.assign(widest, 0.f);
   buf_b_.assign(widest, 0.f);
   lookahead_ = lookahead;
+  feature_version_ = feature_version;
+  input_count_ = bands;
   floor_db_ = float(floor_db);
   onset_offset_hops_ = offset;
   thresholds_ = thr;
@@ -193,8 +196,8 @@ void OnsetNetwork::settle_on_silence() {
     }
     reach = std::max(reach, m.reach);
   }
-  const std::array<float, BandFrontend::kBandCount> silent = [] {
-    std::array<float, BandFrontend::kBandCount> a{};
+  const std::array<float, BandFrontend::kMaxFeatureCount> silent = [] {
+    std::array<float, BandFrontend::kMaxFeatureCount> a{};
     a.fill(BandFrontend::kFloorDb);
     return a;
   }();
@@ -257,7 +260,7 @@ void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
 void OnsetNetwork::step_member(Member& m, const float* bands, float* out) {
   float* x = buf_a_.data();
   float* y = buf_b_.data();
-  for (int i = 0; i < BandFrontend::kBandCount; ++i) x[i] = (std::max(bands[i], floor_db_) - m.norm_mean[i]) * m.norm_scale[i];
+  for (int i = 0; i < input_count_; ++i) x[i] = (std::max(bands[i], floor_db_) - m.norm_mean[i]) * m.norm_scale[i];
   for (auto& l : m.layers) {
     std::copy(x, x + l.in, l.history.data() + size_t(l.pos) * l.in);
     causal_conv(l, y);

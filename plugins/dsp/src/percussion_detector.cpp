@@ -40,9 +40,10 @@ struct PercussionDetector::Impl {
   std::array<float, kParamCount> params{};
   double sample_rate = 0.0;
   bool initialised = false;
-  BandFrontend frontend;
-  // The model of each look-ahead setting: 0 live (load_model), 1 render (load_render_model).
+  // The model of each look-ahead setting: 0 live (load_model), 1 render (load_render_model),
+  // each with the front end whose features it was trained on. Only the active pair runs.
   std::array<OnsetNetwork, 2> networks;
+  std::array<BandFrontend, 2> frontends;
   int active = 0;
   uint32_t hop = 0;
   uint64_t abs_frame = 0;  // samples consumed since init/reset
@@ -66,6 +67,7 @@ struct PercussionDetector::Impl {
 
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
+  BandFrontend& frontend() { return frontends[size_t(active)]; }
   const OnsetNetwork& net() const { return networks[size_t(active)]; }
   // Render when asked and a render model is loaded; otherwise the live model (or the baseline).
   int wanted_slot() const { return p(Param::Lookahead) >= 0.5f && networks[1].loaded() ? 1 : 0; }
@@ -79,6 +81,7 @@ struct PercussionDetector::Impl {
   void load_slot(int slot, const std::string& path) {
     if (path.empty()) return;
     networks[size_t(slot)].load(path);
+    if (initialised) init_frontend(slot);
     active = wanted_slot();
     if (initialised) clear_state();
   }
@@ -87,8 +90,13 @@ struct PercussionDetector::Impl {
   }
   bool enabled(int cls) const { return params[enable_index(cls)] >= 0.5f; }
 
+  void init_frontend(int slot) {
+    const OnsetNetwork& n = networks[size_t(slot)];
+    frontends[size_t(slot)].init(sample_rate, n.loaded() ? n.feature_version() : BandFrontend::kFeatureVersion);
+  }
+
   void clear_state() {
-    frontend.reset();
+    frontend().reset();
     net().reset();
     abs_frame = 0;
     step = 0;
@@ -147,9 +155,9 @@ struct PercussionDetector::Impl {
   void on_frame() {
     const uint64_t f = step;
     const int slot = int(f & (kHistory - 1));
-    const float* b = frontend.bands_db();
+    const float* b = frontend().bands_db();
     std::copy(b, b + kBands, bands_db[slot].begin());
-    level_db[slot] = frontend.level_db();
+    level_db[slot] = frontend().level_db();
     ++step;
     if (net().loaded()) network_frame(f);
     else baseline_frame(f);
@@ -159,7 +167,7 @@ struct PercussionDetector::Impl {
     // The network's output now is about frame f - lookahead.
     std::array<float, kDrumClassCount> y{};
     OnsetNetwork& network = net();
-    network.step(bands_db[f & (kHistory - 1)].data(), y.data());
+    network.step(frontend().features(), y.data());
     const int64_t target = int64_t(f) - network.lookahead_frames();
     if (target < 0) return;
     for (int c = 0; c < kDrumClassCount; ++c) activation[c][target & (kHistory - 1)] = y[c];
@@ -264,12 +272,12 @@ void PercussionDetector::init(double sample_rate) {
     throw std::runtime_error("PercussionDetector: sample rate must be 22050..192000 Hz");
   Impl& d = *impl_;
   d.sample_rate = sample_rate;
-  d.frontend.init(sample_rate);
-  d.hop = d.frontend.hop_frames();
+  for (int slot = 0; slot < 2; ++slot) d.init_frontend(slot);
+  d.hop = d.frontends[0].hop_frames();
   for (int g = 0; g < kBaselineGroupCount; ++g) {
     int first = -1, last = -1;
     for (int i = 0; i < kBands; ++i) {
-      const double c = d.frontend.band_centre_hz(i);
+      const double c = d.frontends[0].band_centre_hz(i);
       if (c >= kGroupHz[g][0] && c <= kGroupHz[g][1] && c < 0.45 * sample_rate) {
         if (first < 0) first = i;
         last = i;
@@ -316,6 +324,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
   const float gain = std::pow(10.f, d.p(Param::InputGainDb) / 20.f);
   const uint32_t ch = in ? std::min<uint32_t>(channels, 2) : 0;
   const float mix = ch ? gain / float(ch) : 0.f;
+  BandFrontend& frontend = d.frontend();
   for (uint32_t i = 0; i < n; ++i) {
     float x = 0.f;
     for (uint32_t c = 0; c < ch; ++c) {
@@ -323,7 +332,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
       x += std::isfinite(v) ? clampf(v, -kMaxAbsSample, kMaxAbsSample) : 0.f;
     }
     ++d.abs_frame;
-    if (d.frontend.push(x * mix)) d.on_frame();
+    if (frontend.push(x * mix)) d.on_frame();
   }
   // Everything due before the end of this block goes out now; hits are never due before
   // the hop that found them, so their frame lies inside this block.

@@ -2,6 +2,7 @@
 // The detector's front end: mono audio in, one frame of log band energies per hop out.
 // The training script reads features made by this very code (vdrum-dsp-features), so
 // what the network learns on is exactly what it sees in the plugin.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,20 +18,33 @@ class BandFrontend {
   static constexpr double kLowestHz = 30.0;
   static constexpr double kHighestHz = 16000.0;
   static constexpr float kFloorDb = -120.f;
-  // Bumped whenever the features change; models name the version they were trained on.
+  // Features, as models name the ones they were trained on:
+  //  1: the kBandCount bands of the short window (the live model: an onset shows within 4 hops);
+  //  2: those, then kLongWindowBandCount bands from kLowestHz to kLongWindowHighestHz of a window
+  //     four times as long (46 ms), which resolve the pitch of kicks, toms and bass that the
+  //     short window's 86 Hz bins blur. They lag the onset, which an offline model's look-ahead covers.
   static constexpr int kFeatureVersion = 1;
+  static constexpr int kLongWindowFeatureVersion = 2;
+  static constexpr int kLongWindowBandCount = 24;
+  static constexpr double kLongWindowHighestHz = 1000.0;
+  static constexpr int kLongWindowFactor = 4;
+  static constexpr int kMaxFeatureCount = kBandCount + kLongWindowBandCount;
+  static bool supports_feature_version(int v) { return v == kFeatureVersion || v == kLongWindowFeatureVersion; }
+  static int feature_count_for(int v) { return v == kLongWindowFeatureVersion ? kMaxFeatureCount : kBandCount; }
 
   BandFrontend();
   ~BandFrontend();
   BandFrontend(const BandFrontend&) = delete;
   BandFrontend& operator=(const BandFrontend&) = delete;
 
-  void init(double sample_rate);  // allocates
+  void init(double sample_rate, int feature_version = kFeatureVersion);  // allocates
   static uint32_t hop_frames_for(double sample_rate);  // the hop init(sample_rate) sets
   void reset();
+  int feature_version() const { return feature_version_; }
+  int feature_count() const { return feature_count_for(feature_version_); }
   uint32_t hop_frames() const { return hop_; }
-  uint32_t window_frames() const { return window_; }
-  double band_centre_hz(int band) const { return centre_hz_[band]; }
+  uint32_t window_frames() const { return windows_[0].length; }
+  double band_centre_hz(int band) const { return centre_hz_[band]; }  // band < feature_count()
 
   // Push one (already sanitised) sample; returns true when a hop completed and a new
   // frame is in bands_db() / level_db().
@@ -42,26 +56,39 @@ class BandFrontend {
     compute_frame();
     return true;
   }
-  const float* bands_db() const { return bands_db_.data(); }
-  float level_db() const { return level_db_; }  // RMS of the window, dBFS
+  // The kBandCount bands of the short window, dB; features() has feature_count() values, these first.
+  const float* bands_db() const { return features_db_.data(); }
+  const float* features() const { return features_db_.data(); }
+  float level_db() const { return level_db_; }  // RMS of the short window, dBFS
 
  private:
+  // One analysis window and its FFT; bands read the bins of one of them.
+  struct Window {
+    uint32_t length = 0, fft_size = 0;
+    std::vector<float> shape;
+    float power_norm = 1.f;
+    float* fft_in = nullptr;
+    void* fft_out = nullptr;  // fftwf_complex*
+    void* plan = nullptr;     // fftwf_plan
+  };
   void compute_frame();
+  void free_windows();
+  // Appends `count` triangular mel bands from lo_hz to hi_hz read from window `wi`.
+  void add_bands(int count, double lo_hz, double hi_hz, int wi, double sample_rate);
 
-  uint32_t hop_ = 0, window_ = 0, fft_size_ = 0;
+  int feature_version_ = kFeatureVersion;
+  uint32_t hop_ = 0;
   uint32_t ring_mask_ = 0, pos_ = 0, filled_ = 0;
   std::vector<float> ring_;
-  std::vector<float> window_fn_;
+  std::array<Window, 2> windows_;  // [0] short, [1] long (feature version 2 only)
+  int window_count_ = 1;
   std::vector<double> centre_hz_;
-  // Sparse triangular filters: per band, first bin and weights.
+  // Sparse triangular filters: per band, its window, first bin and weights.
+  std::vector<uint8_t> band_window_;
   std::vector<uint32_t> band_first_bin_, band_weight_offset_, band_weight_count_;
   std::vector<float> band_weights_;
-  std::vector<float> bands_db_;
+  std::vector<float> features_db_;
   float level_db_ = kFloorDb;
-  float power_norm_ = 1.f;
-  float* fft_in_ = nullptr;
-  void* fft_out_ = nullptr;  // fftwf_complex*
-  void* plan_ = nullptr;     // fftwf_plan
 };
 
 }  // namespace vdrum::dsp

@@ -56,10 +56,13 @@ class OnsetNetwork {
   // As after a long silence; copies a state computed at load, so it costs no network steps.
   void reset();
 
-  // bands: BandFrontend::kBandCount values; out: kDrumClassCount activations in [0, 1].
+  // bands: input_count() values (BandFrontend::features()); out: kDrumClassCount activations in [0, 1].
   void step(const float* bands, float* out);
 
   int lookahead_frames() const { return lookahead_; }
+  // The BandFrontend features it was trained on (BandFrontend::init's feature_version).
+  int feature_version() const { return feature_version_; }
+  int input_count() const { return input_count_; }
   float threshold(int group, bool full_mix) const { return thresholds_[full_mix ? 1 : 0][group]; }
   std::array<int, 2> velocity_bands(int cls) const { return velocity_bands_[cls]; }
   // A hit of this class must raise the energy of its velocity bands by at least this much
@@ -76,6 +79,8 @@ class OnsetNetwork {
   std::vector<Member> members_;
   std::vector<float> buf_a_, buf_b_;
   int lookahead_ = 0;
+  int feature_version_ = 1;
+  int input_count_ = 0;
   float floor_db_ = -120.f;  // band energies below are raised to it before the net
   double onset_offset_hops_ = 0.5;
   std::array<std::array<float, kGroupCount>, 2> thresholds_{};
