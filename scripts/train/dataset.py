@@ -39,7 +39,10 @@ def features(tool, audio_path, cache_dir):
     if not os.path.exists(out):
         version = [] if FEATURE_VERSION == 1 else ["--feature-version", str(FEATURE_VERSION)]
         subprocess.run([tool, *version, audio_path, out], check=True, stdout=subprocess.DEVNULL)
-    return np.fromfile(out, dtype=np.float32).reshape(-1, feature_count())
+    if os.path.getsize(out) == 0:  # shorter than a hop (numpy cannot map an empty file)
+        return np.zeros((0, feature_count()), dtype=np.float32)
+    # Mapped, not read: runs trained side by side share the cached features' pages.
+    return np.memmap(out, dtype=np.float32, mode="r").reshape(-1, feature_count())
 
 
 def use_feature_version_of(nets):

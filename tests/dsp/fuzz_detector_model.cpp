@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   if (!net.loaded()) std::abort();
-  std::vector<float> bands(vdrum::dsp::BandFrontend::kBandCount);
+  std::vector<float> bands(size_t(net.input_count()));
   float out[vdrum::dsp::kDrumClassCount];
   for (int t = 0; t < 8; ++t) {
     for (size_t b = 0; b < bands.size(); ++b) bands[b] = t % 2 ? -120.f : -float((b * 7 + t) % 90);
