@@ -14,8 +14,8 @@ budget and the allocations/frees/locks made inside run().
 usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
                           [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
 --presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
---render runs the plugin with its look-ahead set to Render (the offline model, 3328 frames of
-latency), as vdrum-transcribe runs by default.
+--render runs the plugin with its look-ahead set to Render (the offline model, about 3250 frames
+of latency), as vdrum-transcribe runs by default.
 """
 import argparse, json, os, resource, subprocess, sys, time
 

@@ -7,7 +7,7 @@ set(bundle_dir ${VDRUM_LV2_BUILD_DIR}/percussion-detect.lv2)
 set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percussion-detect bundle")
 
 # The model files, those the engine has, ship inside the bundle under their own names: the
-# live one, and the offline one (more look-ahead, 3328 frames of latency), which the plugin runs
+# live one, and the offline one (more look-ahead, about 3250 frames of latency), which the plugin runs
 # when its look-ahead is set to Render and vdrum-transcribe runs by default.
 # KIND is MODEL or OFFLINE_MODEL; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
 set(model_output "")

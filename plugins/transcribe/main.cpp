@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "Start from a preset: drum_bus or full_mix");
   app.add_option("--param", params, "NAME=VALUE, e.g. sensitivity=0.6 (repeatable; after --preset)");
   app.add_option("--model", model, "Run this detector model file alone (default: the plugin's, with its look-ahead set to Render)");
-  app.add_flag("--live", live, "The plugin's Live look-ahead (its default, 512 frames): the notes the plugin plays live");
+  app.add_flag("--live", live, "The plugin's Live look-ahead (its default, under 512 frames): the notes the plugin plays live");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");

@@ -1,8 +1,10 @@
 -- percussion-detect.lv2 in Ardour 7, headless (ardour7-lua, Dummy backend): the plugin is
 -- found on LV2_PATH, inserts on an audio track, announces its latency to Ardour's latency
 -- compensation, gives the track a MIDI output, and runs while the transport rolls.
--- Usage: ardour7-lua ardour_insert.lua SESSION_DIR PLUGIN_URI MAX_LATENCY RENDER_LATENCY
-local dir, uri, max_latency, render_latency = arg[1], arg[2], tonumber(arg[3]), tonumber(arg[4])
+-- Usage: ardour7-lua ardour_insert.lua SESSION_DIR PLUGIN_URI MAX_LATENCY RENDER_MIN RENDER_MAX
+-- (the Render latency lies in RENDER_MIN..RENDER_MAX frames: its hops less the onset's place in its hop)
+local dir, uri, max_latency = arg[1], arg[2], tonumber(arg[3])
+local render_min, render_max = tonumber(arg[4]), tonumber(arg[5])
 local function check(cond, what)
   if not cond then print("FAIL: " .. what); os.exit(1) end
   print("ok: " .. what)
@@ -43,11 +45,17 @@ end
 check(lookahead ~= nil, "the Look-ahead control is a parameter")
 check(ARDOUR.LuaAPI.set_processor_param(p, lookahead, 1), "Look-ahead set to Render")
 Session:request_roll(ARDOUR.TransportRequestSource.TRS_UI)
+local function render_latency_seen()
+  local l = insert:signal_latency()
+  return l >= render_min and l <= render_max and track:signal_latency() == l
+end
 for _ = 1, 40 do
-  if track:signal_latency() == render_latency then break end
+  if render_latency_seen() then break end
   ARDOUR.LuaAPI.usleep(50000)
 end
-check(insert:signal_latency() == render_latency, "Ardour sees the Render latency: " .. insert:signal_latency() .. " frames")
+local render_latency = insert:signal_latency()
+check(render_latency >= render_min and render_latency <= render_max,
+      "Ardour sees the Render latency: " .. render_latency .. " frames, " .. render_min .. " to " .. render_max)
 check(track:signal_latency() == render_latency, "and compensates it on the route")
 Session:request_stop(false, false, ARDOUR.TransportRequestSource.TRS_UI)
 ARDOUR.LuaAPI.usleep(300000)

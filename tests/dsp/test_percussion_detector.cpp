@@ -88,18 +88,46 @@ Match match(const std::vector<PlacedHit>& ref, const std::vector<AbsHit>& est, u
 
 }  // namespace
 
-TEST_CASE("latency is four hops, 512 frames at 44.1 kHz, and scales with the rate", "[dsp]") {
+// The decision waits for the onset hop, the look-ahead and the peak picker's frame; the notes
+// leave as soon as it is made, so the latency is that less the onset's place in its hop.
+static uint32_t expected_latency(uint32_t hops, double onset_offset_hops, uint32_t hop) {
+  return hops * hop - uint32_t(std::lround(onset_offset_hops * hop));
+}
+
+TEST_CASE("latency: four hops less the onset's place in its hop, under 512 frames at 44.1 kHz, scaled with the rate", "[dsp]") {
   PercussionDetector det;
   det.init(44100);
-  CHECK(det.latency_frames() == 512);
+  CHECK(det.latency_frames() == expected_latency(4, 0.5, 128));  // the baseline places onsets mid-hop
   det.init(96000);
-  CHECK(det.latency_frames() == 4 * 279);
+  CHECK(det.latency_frames() == expected_latency(4, 0.5, 279));
   CHECK_THROWS_AS(det.init(8000), std::runtime_error);
   CHECK_THROWS_AS(det.init(400000), std::runtime_error);
   if (model_available()) {  // the plugin's model keeps the live budget
+    OnsetNetwork net;
+    net.load(VDRUM_DETECTOR_MODEL_PATH);
+    REQUIRE(net.lookahead_frames() == 2);
     det.load_model(VDRUM_DETECTOR_MODEL_PATH);
     det.init(44100);
-    CHECK(det.latency_frames() == 512);
+    CHECK(det.latency_frames() == expected_latency(4, net.onset_offset_hops(), 128));
+    CHECK(det.latency_frames() <= 512);
+    det.init(48000);
+    CHECK(det.latency_frames() == expected_latency(4, net.onset_offset_hops(), 139));
+  }
+}
+
+TEST_CASE("notes leave at the end of the hop that decides them: no frame of latency is waited for nothing", "[dsp]") {
+  for (const std::string& model : engines()) {
+    for (double rate : {44100.0, 48000.0}) {
+      CAPTURE(model, rate);
+      const auto ref = test::simple_beat(rate, 120, 2, int64_t(0.5 * rate));
+      PercussionDetector det;
+      det.load_model(model);
+      det.init(rate);
+      const auto hits = run_fixed(det, test::render(ref, rate, int64_t(5 * rate)), 1);
+      REQUIRE_FALSE(hits.empty());
+      const int64_t hop = int64_t(std::lround(128.0 * rate / 44100.0));
+      for (const AbsHit& h : hits) CHECK(h.frame % hop == 0);
+    }
   }
 }
 
@@ -111,10 +139,11 @@ TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ah
   PercussionDetector det;
   det.load_model(offline);
   det.init(44100);
-  CHECK(det.latency_frames() == uint32_t(net.lookahead_frames() + 2) * 128);
+  const uint32_t hops = uint32_t(net.lookahead_frames() + 2);
+  CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), 128));
   CHECK(det.latency_frames() > 512);
   det.init(96000);
-  CHECK(det.latency_frames() == uint32_t(net.lookahead_frames() + 2) * 279);
+  CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), 279));
   for (double rate : {22050.0, 44100.0, 48000.0, 96000.0, 192000.0}) {  // the latency port's maximum holds
     det.init(rate);
     CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));

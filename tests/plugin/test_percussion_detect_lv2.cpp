@@ -84,13 +84,18 @@ TEST_CASE("latency: reported on the latency port, at most 512 frames at 44.1 kHz
 
 TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the hits at any block size", "[plugin][accuracy]") {
   std::vector<MidiOut> fluid_render;
+  float render_latency = 0.f;
   for (const std::string kit : {"FluidR3", "TimGM6mb"}) {
     Lv2TestHost live(kRate), render(kRate);
     render.set_control("lookahead", 1.f);
     const RunResult l = live.run(pattern(kit, "mix"), fixed_blocks(256));
     const RunResult r = render.run(pattern(kit, "mix"), fixed_blocks(256));
-    CHECK(l.latency_frames == 512.f);
-    CHECK(r.latency_frames == 3328.f);  // 26 hops: the onset's, 24 of look-ahead, the peak picker's
+    // Live: 4 hops (the onset's, 2 of look-ahead, the peak picker's) less the onset's place in
+    // its hop; Render: 26 hops less it.
+    CHECK(l.latency_frames > 3 * 128.f);
+    CHECK(l.latency_frames <= 512.f);
+    CHECK(r.latency_frames > 25 * 128.f);
+    CHECK(r.latency_frames <= 26 * 128.f);
     const TranscriptionScore sl = score_at(notes_of(l, kRate)), sr = score_at(notes_of(r, kRate));
     INFO(kit << "\nlive:\n" << sl.report() << "render:\n" << sr.report());
     CHECK(std::abs(sr.median_offset_s()) <= 0.005);  // latency compensated: on the hits
@@ -100,6 +105,7 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
     odd.set_control("lookahead", 1.f);
     CHECK(odd.run(pattern(kit, "mix"), random_blocks(8192, 5)).midi == r.midi);
     if (kit == "FluidR3") fluid_render = r.note_ons();
+    render_latency = r.latency_frames;
   }
   // A switch starts detection afresh at the new latency: from there on, the notes of a plugin
   // that ran Render from the start.
@@ -107,7 +113,7 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
   host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
   host.set_control("lookahead", 1.f);
   const RunResult after = host.run(pattern("FluidR3", "mix"), fixed_blocks(256));
-  CHECK(after.latency_frames == 3328.f);
+  CHECK(after.latency_frames == render_latency);
   REQUIRE_FALSE(fluid_render.empty());
   CHECK(after.note_ons() == fluid_render);
 }

@@ -186,11 +186,17 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
 
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {
   const fs::path out = scratch() / "models.tsv";
-  auto f3_of = [&](const std::string& file, const std::string& mode, const std::string& latency) {
+  // hops: the latency in hops of 128 frames, less the onset's place in its hop (under one hop).
+  auto f3_of = [&](const std::string& file, const std::string& mode, int hops) {
     const Run r = run_cli("'" + material(file) + "' " + mode + " --tsv -o '" + out.string() + "'");
     INFO(file << " " << mode << "\n" << r.err);
     REQUIRE(r.exit_code == 0);
-    CHECK(r.err.find("(latency " + latency + " frames compensated)") != std::string::npos);
+    const size_t at = r.err.find("(latency ");
+    REQUIRE(at != std::string::npos);
+    const int latency = std::atoi(r.err.c_str() + at + 9);
+    CHECK(r.err.find(" frames compensated)", at) != std::string::npos);
+    CHECK(latency > (hops - 1) * 128);
+    CHECK(latency <= hops * 128);
     const TranscriptionScore s = score_at(transcribe::read_drum_notes(out.string()));
     INFO(s.report());
     CHECK(std::abs(s.median_offset_s()) <= 0.005);  // either latency is compensated exactly
@@ -201,7 +207,7 @@ TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the
   // TimGM6mb drums 0.932 / 0.878, mix 0.862 / 0.802.
   double offline_sum = 0, live_sum = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
-    const double offline = f3_of(file, "", "3328"), live = f3_of(file, "--live", "512");
+    const double offline = f3_of(file, "", 26), live = f3_of(file, "--live", 4);
     CHECK(offline >= 0.65);
     offline_sum += offline;
     live_sum += live;

@@ -22,7 +22,8 @@ static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "histor
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
 // Onset hop + the network's look-ahead + the peak picker's frame: 4 hops (512 frames at 44.1
-// kHz) with the live model's 2 frames of look-ahead; the band-flux baseline needs as many.
+// kHz) with the live model's 2 frames of look-ahead; the band-flux baseline needs as many. The
+// latency is that less the onset's place in its hop.
 constexpr uint32_t kBaselineLatencyHops = 4;
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
 
@@ -31,6 +32,7 @@ enum BaselineGroup { kLow, kMid, kHigh, kBaselineGroupCount };
 constexpr std::array<std::array<double, 2>, kBaselineGroupCount> kGroupHz{{{30.0, 130.0}, {150.0, 5000.0}, {7000.0, 16000.0}}};
 constexpr std::array<float, kBaselineGroupCount> kGroupThresholdDb{7.f, 7.f, 3.5f};
 constexpr uint64_t kBaselineLagHops = 2;
+constexpr double kBaselineOnsetOffsetHops = 0.5;
 constexpr std::array<DrumClass, kBaselineGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
 
 float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
@@ -85,9 +87,17 @@ struct PercussionDetector::Impl {
     active = wanted_slot();
     if (initialised) clear_state();
   }
+  // A hit is decided when the hop latency_hops() after the start of its onset hop ends.
   uint32_t latency_hops() const {
     return net().loaded() ? uint32_t(net().lookahead_frames()) + 2 : kBaselineLatencyHops;
   }
+  // Where in its hop an onset is placed (the model's mean offset, measured in training).
+  uint32_t onset_offset_frames() const {
+    return uint32_t(std::lround((net().loaded() ? net().onset_offset_hops() : kBaselineOnsetOffsetHops) * hop));
+  }
+  // The notes leave as soon as they are decided: the latency is what remains of the decision's
+  // delay after the onset's place in its hop.
+  uint32_t latency() const { return latency_hops() * hop - onset_offset_frames(); }
   bool enabled(int cls) const { return params[enable_index(cls)] >= 0.5f; }
 
   void init_frontend(int slot) {
@@ -139,14 +149,14 @@ struct PercussionDetector::Impl {
     return best >= p(Param::SilenceGateDb);
   }
 
-  void emit(int cls, uint64_t onset_frame_index, double offset_in_hop, uint8_t velocity) {
+  void emit(int cls, uint64_t onset_frame_index, uint8_t velocity) {
     if (!enabled(cls)) return;
     // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
-    const int64_t onset_sample = int64_t(onset_frame_index) * hop + int64_t(std::lround(offset_in_hop * hop));
+    const int64_t onset_sample = int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames());
     const int64_t min_gap = int64_t(p(Param::MinIntervalMs) * 1e-3 * sample_rate);
     if (onset_sample - last_onset[cls] < min_gap) return;
     last_onset[cls] = onset_sample;
-    const uint64_t due = uint64_t(onset_sample) + uint64_t(latency_hops()) * hop;
+    const uint64_t due = uint64_t(onset_sample) + latency();
     DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity};
     if (!queue.push(due, h)) ++dropped;
   }
@@ -201,7 +211,7 @@ struct PercussionDetector::Impl {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
         if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
       }
-      emit(best, uint64_t(j), network.onset_offset_hops(), velocity_of(onset_db));
+      emit(best, uint64_t(j), velocity_of(onset_db));
     }
   }
 
@@ -247,7 +257,7 @@ struct PercussionDetector::Impl {
     for (int g = 0; g < kBaselineGroupCount; ++g) {
       if (!peak[g]) continue;
       // The flux peaks about kBaselineLagHops after the onset hop.
-      emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, 0.5, velocity_of(onset_level_db(j, group_bands[g][0], group_bands[g][1])));
+      emit(static_cast<int>(kGroupClass[g]), j - kBaselineLagHops, velocity_of(onset_level_db(j, group_bands[g][0], group_bands[g][1])));
     }
   }
 };
@@ -309,7 +319,7 @@ float PercussionDetector::param(int index) const {
   return impl_->params[index];
 }
 
-uint32_t PercussionDetector::latency_frames() const { return impl_->latency_hops() * impl_->hop; }
+uint32_t PercussionDetector::latency_frames() const { return impl_->latency(); }
 
 uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
   return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) *

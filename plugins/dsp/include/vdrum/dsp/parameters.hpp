@@ -65,7 +65,7 @@ enum class Param : uint8_t {
   NoteLengthMs,
   Channel,        // 1..16 as users count them
   VelocityCurve,  // exponent applied to the normalised strength
-  Lookahead,      // 0: live (the plugin's model, 512 frames at 44.1 kHz), 1: render (the offline model)
+  Lookahead,      // 0: live (the plugin's model, under 512 frames at 44.1 kHz), 1: render (the offline model)
   GlobalCount
 };
 inline constexpr int kGlobalParamCount = static_cast<int>(Param::GlobalCount);
@@ -84,7 +84,7 @@ inline constexpr std::array<ParamInfo, kGlobalParamCount> kGlobalParams{{
     {"velocity_curve", "Velocity curve", ParamKind::Float, 0.25f, 4.f, 1.f, "",
      "Exponent from hit strength to velocity: below 1 louder, above 1 softer"},
     {"lookahead", "Look-ahead", ParamKind::Enum, 0.f, 1.f, 0.f, "",
-     "Live: 512 frames of latency. Render: 3328 (75 ms), for bouncing: hears 70 ms into each hit, tells the drums apart better"},
+     "Live: under 512 frames of latency (about 10 ms). Render: about 3250 (74 ms), for bouncing: hears 70 ms into each hit, tells the drums apart better"},
 }};
 
 inline constexpr ParamInfo enable_param(int cls) {
