@@ -15,11 +15,12 @@ T=$ROOT/scripts/train
 VARIANT=${3:-live}
 # SEEDS: the offline model is an ensemble of three networks trained alike from three seeds (their
 # activations averaged); the live plugin runs one network, for its CPU budget. FEATURES: the
-# offline model also reads the front end's long-window bands (feature version 2), which lag the
-# onset by more than a live insert may wait.
+# front end's feature version. OFFLINE_FEATURES=2 trains the offline model on the long-window
+# bands too: better on the folds, not shipped yet (scripts/train/README.md).
+OFFLINE_FEATURES=${OFFLINE_FEATURES:-1}
 case "$VARIANT" in
   live) FEATURES=1 NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
-  offline) FEATURES=2 NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version 2"
+  offline) FEATURES=$OFFLINE_FEATURES NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version $OFFLINE_FEATURES"
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS="1 2 3" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac

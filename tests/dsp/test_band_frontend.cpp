@@ -51,9 +51,11 @@ SinePeak sine_peak(BandFrontend& fe, double hz, int first, int count, double rat
 }  // namespace
 
 TEST_CASE("front end: feature version 2 adds long-window bands that resolve the low pitches", "[dsp]") {
+  for (double rate : {22050.0, 44100.0, 48000.0, 96000.0, 192000.0}) {
+  INFO(rate << " Hz");
   BandFrontend v1, v2;
-  v1.init(44100, 1);
-  v2.init(44100, BandFrontend::kLongWindowFeatureVersion);
+  v1.init(rate, 1);
+  v2.init(rate, BandFrontend::kLongWindowFeatureVersion);
   CHECK(v1.feature_count() == BandFrontend::kBandCount);
   CHECK(v2.feature_count() == BandFrontend::kBandCount + BandFrontend::kLongWindowBandCount);
   const int first = BandFrontend::kBandCount, count = BandFrontend::kLongWindowBandCount;
@@ -62,13 +64,41 @@ TEST_CASE("front end: feature version 2 adds long-window bands that resolve the 
   // A kick's, a floor tom's, a mid tom's, a snare's fundamental.
   for (double hz : {55.0, 90.0, 140.0, 200.0}) {
     INFO(hz << " Hz");
-    const SinePeak longw = sine_peak(v2, hz, first, count), shortw = sine_peak(v1, hz, 0, BandFrontend::kBandCount);
+    const SinePeak longw = sine_peak(v2, hz, first, count, rate), shortw = sine_peak(v1, hz, 0, BandFrontend::kBandCount, rate);
     int nearest = first;
     for (int b = first; b < first + count; ++b)
       if (std::abs(v2.band_centre_hz(b) - hz) < std::abs(v2.band_centre_hz(nearest) - hz)) nearest = b;
     CHECK(std::abs(longw.band - nearest) <= 1);
     CHECK(longw.contrast_db > 12.f);
     CHECK(longw.contrast_db > shortw.contrast_db + 6.f);
+  }
+  }
+}
+
+namespace {
+// The loudest long-window band after a second of a sine of amplitude 0.5.
+float loudest_long_band_db(double rate, double hz) {
+  BandFrontend fe;
+  fe.init(rate, BandFrontend::kLongWindowFeatureVersion);
+  for (int i = 0; i < int(rate); ++i) fe.push(0.5f * float(std::sin(2 * M_PI * hz * i / rate)));
+  float loudest = BandFrontend::kFloorDb;
+  for (int b = BandFrontend::kBandCount; b < fe.feature_count(); ++b) loudest = std::max(loudest, fe.features()[b]);
+  return loudest;
+}
+}  // namespace
+
+TEST_CASE("front end: the long window reads a decimated signal, at the same level and without aliases", "[dsp]") {
+  const float reference = loudest_long_band_db(44100, 200.0);
+  CHECK(reference > -20.f);
+  for (double rate : {22050.0, 44100.0, 48000.0, 96000.0, 192000.0}) {
+    INFO(rate << " Hz");
+    // The same tone reads the same at every rate.
+    CHECK(loudest_long_band_db(rate, 200.0) == Approx(reference).margin(1.0));
+    // The decimated rate (at least kLongWindowMinRateHz): a tone 500 Hz below it would fold onto
+    // the 500 Hz band without the low-pass.
+    double low_rate = rate;
+    while (low_rate / 2 >= BandFrontend::kLongWindowMinRateHz) low_rate /= 2;
+    CHECK(loudest_long_band_db(rate, low_rate - 500.0) < loudest_long_band_db(rate, 500.0) - 60.f);
   }
 }
 

@@ -21,6 +21,26 @@ uint32_t next_pow2(uint32_t v) {
   while (p < v) p <<= 1;
   return p;
 }
+// Windowed-sinc low-pass (Blackman) for decimating to low_rate: flat to the long window's top
+// band (1 kHz), and down by over 70 dB from low_rate - 1 kHz, whatever would alias onto the bands.
+std::vector<float> design_lowpass(double rate, double low_rate) {
+  const double transition_hz = low_rate - 2.0 * BandFrontend::kLongWindowHighestHz;
+  const int taps = int(std::ceil(5.5 * rate / transition_hz)) | 1;
+  const double cutoff = 0.5 * low_rate / rate;  // cycles per sample
+  const int mid = taps / 2;
+  std::vector<double> h(static_cast<size_t>(taps));
+  double sum = 0.0;
+  for (int k = 0; k < taps; ++k) {
+    const double t = k - mid;
+    const double sinc = t == 0 ? 2.0 * cutoff : std::sin(2.0 * M_PI * cutoff * t) / (M_PI * t);
+    const double x = 2.0 * M_PI * k / (taps - 1);
+    h[size_t(k)] = sinc * (0.42 - 0.5 * std::cos(x) + 0.08 * std::cos(2.0 * x));
+    sum += h[size_t(k)];
+  }
+  std::vector<float> out(static_cast<size_t>(taps));
+  for (int k = 0; k < taps; ++k) out[size_t(k)] = float(h[size_t(k)] / sum);  // unit gain at DC
+  return out;
+}
 }  // namespace
 
 BandFrontend::BandFrontend() = default;
@@ -48,10 +68,21 @@ void BandFrontend::init(double sample_rate, int feature_version) {
   const double scale = sample_rate / 44100.0;
   hop_ = hop_frames_for(sample_rate);
   free_windows();
+  decimation_ = 0;
+  lowpass_.assign(1, 1.f);
+  if (window_count_ == 2) {
+    decimation_ = 1;
+    while (sample_rate / (2 * decimation_) >= kLongWindowMinRateHz) decimation_ *= 2;
+    if (decimation_ > 1) lowpass_ = design_lowpass(sample_rate, sample_rate / decimation_);
+  }
   for (int wi = 0; wi < window_count_; ++wi) {
     Window& w = windows_[wi];
     w.length = std::max<uint32_t>(hop_, uint32_t(std::lround(kWindowAt44k * scale)));
-    if (wi == 1) w.length *= kLongWindowFactor;
+    w.rate = sample_rate;
+    if (wi == 1) {
+      w.rate = sample_rate / decimation_;
+      w.length = std::max<uint32_t>(1, uint32_t(std::lround(double(w.length) * kLongWindowFactor / decimation_)));
+    }
     w.fft_size = next_pow2(2 * w.length);  // zero-padded: smoother bands at the low end
     w.shape.resize(w.length);
     double window_sum = 0.0;
@@ -69,9 +100,12 @@ void BandFrontend::init(double sample_rate, int feature_version) {
     if (!w.plan) throw std::runtime_error("BandFrontend: FFTW plan failed");
     std::fill(w.fft_in, w.fft_in + w.fft_size, 0.f);
   }
-  const uint32_t ring_size = next_pow2(windows_[window_count_ - 1].length);
+  const uint32_t ring_size = next_pow2(std::max<uint32_t>(windows_[0].length, uint32_t(lowpass_.size())));
   ring_.assign(ring_size, 0.f);
   ring_mask_ = ring_size - 1;
+  const uint32_t low_size = window_count_ == 2 ? next_pow2(windows_[1].length) : 1;
+  low_ring_.assign(low_size, 0.f);
+  low_mask_ = low_size - 1;
 
   centre_hz_.clear();
   band_window_.clear();
@@ -79,15 +113,16 @@ void BandFrontend::init(double sample_rate, int feature_version) {
   band_weight_offset_.clear();
   band_weight_count_.clear();
   band_weights_.clear();
-  add_bands(kBandCount, kLowestHz, kHighestHz, 0, sample_rate);
-  if (window_count_ == 2) add_bands(kLongWindowBandCount, kLowestHz, kLongWindowHighestHz, 1, sample_rate);
+  add_bands(kBandCount, kLowestHz, kHighestHz, 0);
+  if (window_count_ == 2) add_bands(kLongWindowBandCount, kLowestHz, kLongWindowHighestHz, 1);
   features_db_.assign(centre_hz_.size(), kFloorDb);
   reset();
 }
 
-void BandFrontend::add_bands(int count, double lo_hz, double hi_hz, int wi, double sample_rate) {
+void BandFrontend::add_bands(int count, double lo_hz, double hi_hz, int wi) {
   // Triangular bands on the mel scale; each covers at least its nearest bin.
   const uint32_t fft_size = windows_[wi].fft_size;
+  const double sample_rate = windows_[wi].rate;
   const double bin_hz = sample_rate / fft_size;
   const uint32_t bins = fft_size / 2 + 1;
   const double mel_lo = hz_to_mel(lo_hz), mel_hi = hz_to_mel(hi_hz);
@@ -133,24 +168,41 @@ uint32_t BandFrontend::hop_frames_for(double sample_rate) {
 
 void BandFrontend::reset() {
   std::fill(ring_.begin(), ring_.end(), 0.f);
+  std::fill(low_ring_.begin(), low_ring_.end(), 0.f);
+  low_pos_ = 0;
+  phase_ = 0;
   std::fill(features_db_.begin(), features_db_.end(), kFloorDb);
   level_db_ = kFloorDb;
   pos_ = 0;
   filled_ = 0;
 }
 
+void BandFrontend::decimate() {
+  phase_ = 0;
+  // The FIR is symmetric: the newest `taps` input samples, in either order.
+  const uint32_t taps = uint32_t(lowpass_.size()), ring_size = ring_mask_ + 1;
+  const uint32_t start = (pos_ + ring_size - taps) & ring_mask_, first = std::min(taps, ring_size - start);
+  const float* h = lowpass_.data();
+  float y = 0.f;
+  for (uint32_t k = 0; k < first; ++k) y += h[k] * ring_[start + k];
+  for (uint32_t k = first; k < taps; ++k) y += h[k] * ring_[k - first];
+  low_ring_[low_pos_] = y;
+  low_pos_ = (low_pos_ + 1) & low_mask_;
+}
+
 void BandFrontend::compute_frame() {
   // Each window: its last `length` samples, oldest first, windowed; the rest of the FFT input stays 0.
-  const uint32_t ring_size = ring_mask_ + 1;
   for (int wi = 0; wi < window_count_; ++wi) {
     Window& w = windows_[wi];
-    uint32_t idx = (pos_ + ring_size - w.length) & ring_mask_;
+    const std::vector<float>& ring = wi == 0 ? ring_ : low_ring_;
+    const uint32_t mask = wi == 0 ? ring_mask_ : low_mask_;
+    uint32_t idx = ((wi == 0 ? pos_ : low_pos_) + mask + 1 - w.length) & mask;
     double sum_sq = 0.0;
     for (uint32_t i = 0; i < w.length; ++i) {
-      const float x = ring_[idx];
+      const float x = ring[idx];
       sum_sq += double(x) * x;
       w.fft_in[i] = x * w.shape[i];
-      idx = (idx + 1) & ring_mask_;
+      idx = (idx + 1) & mask;
     }
     if (wi == 0) level_db_ = std::max(kFloorDb, float(10.0 * std::log10(sum_sq / w.length + 1e-30)));
     fftwf_execute_dft_r2c(static_cast<fftwf_plan>(w.plan), w.fft_in, static_cast<fftwf_complex*>(w.fft_out));

@@ -23,11 +23,16 @@ class BandFrontend {
   //  2: those, then kLongWindowBandCount bands from kLowestHz to kLongWindowHighestHz of a window
   //     four times as long (46 ms), which resolve the pitch of kicks, toms and bass that the
   //     short window's 86 Hz bins blur. They lag the onset, which an offline model's look-ahead covers.
+  //     The long window reads the signal low-passed and decimated to at least kLongWindowMinRateHz:
+  //     its bands stop at 1 kHz, so a 512-point FFT does what a 4096-point one would at 44.1 kHz.
   static constexpr int kFeatureVersion = 1;
   static constexpr int kLongWindowFeatureVersion = 2;
   static constexpr int kLongWindowBandCount = 24;
   static constexpr double kLongWindowHighestHz = 1000.0;
   static constexpr int kLongWindowFactor = 4;
+  // The long window's signal is decimated to at least this rate: what would fold onto its bands
+  // (up to 1 kHz) then lies 3 kHz or more above them, where the low-pass has cut it.
+  static constexpr double kLongWindowMinRateHz = 5000.0;
   static constexpr int kMaxFeatureCount = kBandCount + kLongWindowBandCount;
   static bool supports_feature_version(int v) { return v == kFeatureVersion || v == kLongWindowFeatureVersion; }
   static int feature_count_for(int v) { return v == kLongWindowFeatureVersion ? kMaxFeatureCount : kBandCount; }
@@ -51,6 +56,7 @@ class BandFrontend {
   bool push(float sample) {
     ring_[pos_] = sample;
     pos_ = (pos_ + 1) & ring_mask_;
+    if (decimation_ && ++phase_ == decimation_) decimate();
     if (++filled_ < hop_) return false;
     filled_ = 0;
     compute_frame();
@@ -62,9 +68,10 @@ class BandFrontend {
   float level_db() const { return level_db_; }  // RMS of the short window, dBFS
 
  private:
-  // One analysis window and its FFT; bands read the bins of one of them.
+  // One analysis window and its FFT, at its own rate; bands read the bins of one of them.
   struct Window {
     uint32_t length = 0, fft_size = 0;
+    double rate = 0.0;
     std::vector<float> shape;
     float power_norm = 1.f;
     float* fft_in = nullptr;
@@ -72,15 +79,22 @@ class BandFrontend {
     void* plan = nullptr;     // fftwf_plan
   };
   void compute_frame();
+  void decimate();  // one low-passed sample into low_ring_
   void free_windows();
   // Appends `count` triangular mel bands from lo_hz to hi_hz read from window `wi`.
-  void add_bands(int count, double lo_hz, double hi_hz, int wi, double sample_rate);
+  void add_bands(int count, double lo_hz, double hi_hz, int wi);
 
   int feature_version_ = kFeatureVersion;
   uint32_t hop_ = 0;
   uint32_t ring_mask_ = 0, pos_ = 0, filled_ = 0;
   std::vector<float> ring_;
   std::array<Window, 2> windows_;  // [0] short, [1] long (feature version 2 only)
+  // Feature version 2: the input low-passed (lowpass_, read back over ring_) and decimated by
+  // decimation_ (0: no long window) into low_ring_, which the long window reads.
+  uint32_t decimation_ = 0, phase_ = 0;
+  std::vector<float> lowpass_;
+  std::vector<float> low_ring_;
+  uint32_t low_mask_ = 0, low_pos_ = 0;
   int window_count_ = 1;
   std::vector<double> centre_hz_;
   // Sparse triangular filters: per band, its window, first bin and weights.
