@@ -6,22 +6,22 @@
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk, for the live
-# variant; the offline one trains three seeds, about 40 min more. Only the dev-split kits and songs are used.
+# variant; the offline one about 30 min more (its features, then 4 runs; 40 min more per extra
+# seed). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
 WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
 VARIANT=${3:-live}
-# SEEDS: the offline model is an ensemble of three networks trained alike from three seeds (their
-# activations averaged); the live plugin runs one network, for its CPU budget. FEATURES: the
-# front end's feature version. OFFLINE_FEATURES=2 trains the offline model on the long-window
-# bands too: better on the folds, not shipped yet (scripts/train/README.md).
-OFFLINE_FEATURES=${OFFLINE_FEATURES:-1}
+# FEATURES: the front end's feature version; the offline model also reads the long window's
+# bands (version 2), which lag the onset by more than a live insert may wait. SEEDS: a network
+# each; several make an ensemble (activations averaged): OFFLINE_SEEDS="1 2 3" trains three
+# (the offline model of 2026-12-17 was three networks on version 1; scripts/train/README.md).
 case "$VARIANT" in
   live) FEATURES=1 NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
-  offline) FEATURES=$OFFLINE_FEATURES NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version $OFFLINE_FEATURES"
-           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS="1 2 3" ;;
+  offline) FEATURES=2 NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version 2"
+           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS=${OFFLINE_SEEDS:-1} ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
