@@ -96,8 +96,8 @@ TEST_CASE("front end: the long window reads a decimated signal, at the same leve
     CHECK(loudest_long_band_db(rate, 200.0) == Approx(reference).margin(1.0));
     // The decimated rate (at least kLongWindowMinRateHz): a tone 500 Hz below it would fold onto
     // the 500 Hz band without the low-pass.
-    double low_rate = rate;
-    while (low_rate / 2 >= BandFrontend::kLongWindowMinRateHz) low_rate /= 2;
+    const double low_rate = rate / BandFrontend::long_window_decimation_for(rate);
+    CHECK(low_rate >= BandFrontend::kLongWindowMinRateHz);
     CHECK(loudest_long_band_db(rate, low_rate - 500.0) < loudest_long_band_db(rate, 500.0) - 60.f);
   }
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "synth_drums.hpp"
+#include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
 
@@ -125,7 +126,7 @@ TEST_CASE("notes leave at the end of the hop that decides them: no frame of late
       det.init(rate);
       const auto hits = run_fixed(det, test::render(ref, rate, int64_t(5 * rate)), 1);
       REQUIRE_FALSE(hits.empty());
-      const int64_t hop = int64_t(std::lround(128.0 * rate / 44100.0));
+      const int64_t hop = int64_t(BandFrontend::hop_frames_for(rate));
       for (const AbsHit& h : hits) CHECK(h.frame % hop == 0);
     }
   }

@@ -71,8 +71,7 @@ void BandFrontend::init(double sample_rate, int feature_version) {
   decimation_ = 0;
   lowpass_.assign(1, 1.f);
   if (window_count_ == 2) {
-    decimation_ = 1;
-    while (sample_rate / (2 * decimation_) >= kLongWindowMinRateHz) decimation_ *= 2;
+    decimation_ = long_window_decimation_for(sample_rate);
     if (decimation_ > 1) lowpass_ = design_lowpass(sample_rate, sample_rate / decimation_);
   }
   for (int wi = 0; wi < window_count_; ++wi) {
@@ -164,6 +163,12 @@ void BandFrontend::add_bands(int count, double lo_hz, double hi_hz, int wi) {
 
 uint32_t BandFrontend::hop_frames_for(double sample_rate) {
   return std::max<uint32_t>(1, uint32_t(std::lround(kHopAt44k * (sample_rate / 44100.0))));
+}
+
+uint32_t BandFrontend::long_window_decimation_for(double sample_rate) {
+  uint32_t d = 1;
+  while (sample_rate / (2 * d) >= kLongWindowMinRateHz) d *= 2;
+  return d;
 }
 
 void BandFrontend::reset() {

@@ -44,6 +44,8 @@ class BandFrontend {
 
   void init(double sample_rate, int feature_version = kFeatureVersion);  // allocates
   static uint32_t hop_frames_for(double sample_rate);  // the hop init(sample_rate) sets
+  // Feature version 2: the factor the long window's signal is decimated by at this rate.
+  static uint32_t long_window_decimation_for(double sample_rate);
   void reset();
   int feature_version() const { return feature_version_; }
   int feature_count() const { return feature_count_for(feature_version_); }
