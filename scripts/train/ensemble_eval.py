@@ -39,7 +39,8 @@ def main():
     ap.add_argument("--hold-songs", action="store_true")
     ap.add_argument("nets", nargs="+")
     a = ap.parse_args()
-    dataset.use_feature_version_of([model.load(p) for p in a.nets])
+    nets = model.on_common_features([model.load(p) for p in a.nets])
+    dataset.use_feature_version_of(nets)
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache)
     if a.hold_songs:
@@ -47,7 +48,7 @@ def main():
         val = [it for it in val if it["song"] in held]
     for it in val:
         it["hits"] = dataset.onsets(it["tsv"])
-    per_net = [[train.activations(model.load(path), it["x"]) for it in val] for path in a.nets]
+    per_net = [[train.activations(net, it["x"]) for it in val] for net in nets]
     rows = {os.path.basename(p): fold_report(val, acts) for p, acts in zip(a.nets, per_net)}
     mean_acts = [np.mean([acts[i] for acts in per_net], axis=0) for i in range(len(val))]
     rows["ensemble"] = fold_report(val, mean_acts)

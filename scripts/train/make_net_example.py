@@ -2,7 +2,7 @@
 """Store a small example for the C++ test that OnsetNetwork computes what torch computes.
 
 usage: make_net_example.py MODEL.txt.pt[,MODEL2.txt.pt...] FEATURES.f32 OUT.txt   (several: an ensemble)
-Writes: frames count, then per frame the 48 input band energies, then per frame the
+Writes: frames count, then per frame the input features (48 or 72), then per frame the
 10 torch activations of the same frames (model output t about frame t - lookahead,
 unshifted, as OnsetNetwork::step() returns them after reset()).
 """
@@ -16,7 +16,7 @@ import model
 
 
 def main():
-    nets = [model.load(path) for path in sys.argv[1].split(",")]
+    nets = model.on_common_features([model.load(path) for path in sys.argv[1].split(",")])
     x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, nets[0].bands)
     # A stretch with hits in it, from the start of the file (silence before, as after reset()).
     x = x[:160]

@@ -62,6 +62,35 @@ def save(net, path):
                 "state": net.state_dict()}, path)
 
 
+def lift(net, feature_version):
+    """The same network reading a later feature version's frames, unchanged in output.
+
+    Version 2's first bands are version 1's, bit for bit (BandFrontend), so a version-1 network
+    reads version-2 frames exactly once its first layer weighs the added bands by zero. That
+    lets networks of both versions form one ensemble on one front end.
+    """
+    if feature_version == net.feature_version:
+        return net
+    if (net.feature_version, feature_version) != (1, 2):
+        raise ValueError(f"cannot lift features {net.feature_version} to {feature_version}")
+    wide = OnsetNet(net.arch, lookahead=net.lookahead, feature_version=feature_version)
+    state = {k: v.clone() for k, v in net.state_dict().items()}
+    extra = wide.bands - net.bands
+    state["mean"] = torch.cat([state["mean"], torch.zeros(extra)])
+    state["scale"] = torch.cat([state["scale"], torch.ones(extra)])
+    w = state["convs.0.weight"]  # [out, in, kernel]
+    state["convs.0.weight"] = torch.cat([w, torch.zeros(w.shape[0], extra, w.shape[2])], 1)
+    wide.load_state_dict(state)
+    wide.eval()
+    return wide
+
+
+def on_common_features(nets):
+    """The networks, those on older features lifted to the newest version among them."""
+    newest = max(n.feature_version for n in nets)
+    return [lift(n, newest) for n in nets]
+
+
 def load(path):
     """A network saved by save() (or a bare state dict of the default ARCH)."""
     blob = torch.load(path)

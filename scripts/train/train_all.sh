@@ -6,22 +6,23 @@
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 90 min on 2 cores (30 of them rendering), 16 GB of memory, 12 GB of disk, for the live
-# variant; the offline one about 30 min more (its features, then 4 runs; 40 min more per extra
-# seed). Only the dev-split kits and songs are used.
+# variant; the offline one about 35 min more (the features of each version, then 4 runs, about
+# 12 min, per member). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
 WORK=${2:-$HOME/.cache}
 T=$ROOT/scripts/train
 VARIANT=${3:-live}
-# FEATURES: the front end's feature version; the offline model also reads the long window's
-# bands (version 2), which lag the onset by more than a live insert may wait. SEEDS: a network
-# each; several make an ensemble (activations averaged): OFFLINE_SEEDS="1 2 3" trains three
-# (the offline model of 2026-12-17 was three networks on version 1; scripts/train/README.md).
+# MEMBERS: the networks of the model, each FEATURES:SEED (the front end's feature version and a
+# training seed); several make an ensemble whose activations are averaged. Version 2 adds the
+# long window's bands, which lag the onset by more than a live insert may wait. A version-1
+# network reads version 2's first bands, which are its own, so the two versions mix in one model
+# (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks.
 case "$VARIANT" in
-  live) FEATURES=1 NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd SEEDS="1" ;;
-  offline) FEATURES=2 NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16 --feature-version 2"
-           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline SEEDS=${OFFLINE_SEEDS:-1} ;;
+  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd MEMBERS="1:1" ;;
+  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16"
+           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"} ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -36,29 +37,35 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcoustic
 nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
 nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
 AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
-# Warm the feature cache once, so the parallel runs below only read it.
-nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import dataset, load_corpus; dataset.FEATURE_VERSION = $FEATURES; k = json.load(open('$T/dev-split.json'))['kits']; \
+VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
+# Warm the feature cache once per version, so the parallel runs below only read it.
+for F in $VERSIONS; do
+  nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import dataset, load_corpus; dataset.FEATURE_VERSION = $F; k = json.load(open('$T/dev-split.json'))['kits']; \
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
+done
 COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
-for S in $SEEDS; do
-  nice $PY "$T/train.py" $COMMON --seed $S --val-kit ColomboAcousticDrumkit --out "$WORK/$TAG-fold-ColomboAcousticDrumkit-s$S.txt" &
-  nice $PY "$T/train.py" $COMMON --seed $S --val-kit TimGM6mb --out "$WORK/$TAG-fold-TimGM6mb-s$S.txt" &
+# A member's files: $WORK/$TAG-v$F-{fold-KIT,final}-s$S.txt(.pt).
+for M in $MEMBERS; do
+  F=${M%%:*} S=${M#*:}
+  RUN="$WORK/$TAG-v$F"
+  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit ColomboAcousticDrumkit --out "$RUN-fold-ColomboAcousticDrumkit-s$S.txt" &
+  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit TimGM6mb --out "$RUN-fold-TimGM6mb-s$S.txt" &
   wait
-  nice $PY "$T/train.py" $COMMON --seed $S --val-kit Audiophob --out "$WORK/$TAG-fold-Audiophob-s$S.txt" &
-  nice $PY "$T/train.py" $COMMON --seed $S --out "$WORK/$TAG-final-s$S.txt" &
+  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit Audiophob --out "$RUN-fold-Audiophob-s$S.txt" &
+  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --out "$RUN-final-s$S.txt" &
   wait
 done
-nets() {  # NAME: the seeds' networks, comma-separated (ship.py's ensemble)
-  local out="" S
-  for S in $SEEDS; do out="$out${out:+,}$WORK/$TAG-$1-s$S.txt.pt"; done
+nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
+  local out="" M
+  for M in $MEMBERS; do out="$out${out:+,}$WORK/$TAG-v${M%%:*}-$1-s${M#*:}.txt.pt"; done
   echo "$out"
 }
 $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
-$TOOL --feature-version $FEATURES "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
+$TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"

@@ -203,8 +203,8 @@ TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the
     return s.f3();
   };
   // The offline model waits 70 ms into each hit: 26 hops of latency, not the plugin's 4.
-  // Measured (2026-12-18), F3 offline / live: FluidR3 drums 0.919 / 0.721, mix 0.808 / 0.562;
-  // TimGM6mb drums 0.976 / 0.878, mix 0.930 / 0.802.
+  // Measured (2026-12-18, the two-network offline model), F3 offline / live: FluidR3 drums
+  // 0.964 / 0.721, mix 0.856 / 0.562; TimGM6mb drums 0.964 / 0.878, mix 0.962 / 0.802.
   double offline_sum = 0, live_sum = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     const double offline = f3_of(file, "", 26), live = f3_of(file, "--live", 4);
@@ -212,7 +212,7 @@ TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the
     offline_sum += offline;
     live_sum += live;
   }
-  CHECK(offline_sum >= live_sum + 0.2);  // 0.67 measured over the four
+  CHECK(offline_sum >= live_sum + 0.2);  // 0.78 measured over the four
 
   const Run both = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --live --model '" + std::string(VDRUM_TEST_MATERIAL_DIR) +
                            "/../nothing.txt' --tsv -o '" + out.string() + "'");
