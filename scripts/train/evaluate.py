@@ -1,8 +1,9 @@
 """Peak picking as in PercussionDetector (C++), and scoring as in the reference bench.
 
 pick() mirrors PercussionDetector::Impl::network_frame(): per scored group the union
-activation 1 - prod(1 - p) must reach the group's threshold and be a local peak
-(>= previous frame, > next frame); the group's most active class is named; hits of one
+activation 1 - prod(1 - p) must reach the group's threshold and, with the peak picker, be a
+local peak (>= previous frame, > next frame), with the rise picker reach the threshold from
+below or rise above it again after falling; the group's most active class is named; hits of one
 class closer than the minimum interval are dropped.
 """
 import numpy as np
@@ -33,6 +34,10 @@ def rise_db(level, j):
     return level[j:j + 3].max() - before
 
 
+# OnsetNetwork::Picker of the model being scored: "peak" or "rise" (set by train.py, ship.py).
+PICKER = "peak"
+
+
 def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None, x=None, min_rise=None, vbands=None):
     """p [T, classes] activations aligned to frames -> [(time_s, class, group)]. With x (the
     band energies), min_rise (dB per class) and vbands ((first, last) band per class), a hit
@@ -46,10 +51,16 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None, x=No
         if only_group is not None and g != only_group:
             continue
         a = u[:, g]
+        thr = thresholds[g]
         prev = np.concatenate([[1.0], a[:-1]])
-        nxt = np.concatenate([a[1:], [0.0]])
-        peaks = np.nonzero((a >= thresholds[g]) & (a >= prev) & (a > nxt))[0]
-        for j in peaks:
+        if PICKER == "rise":
+            before = np.concatenate([[1.0, 1.0], a[:-2]])[:len(a)]
+            fires = np.nonzero((a >= thr) & ((prev < thr) | ((a > prev) & (prev < before))))[0]
+            fires = fires[fires >= 2]
+        else:
+            nxt = np.concatenate([a[1:], [0.0]])
+            fires = np.nonzero((a >= thr) & (a >= prev) & (a > nxt))[0]
+        for j in fires:
             c = members[int(np.argmax(p[j, members]))]
             if min_rise is not None and min_rise[c] > NO_MIN_RISE_DB:
                 if c not in levels:

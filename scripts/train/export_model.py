@@ -42,7 +42,8 @@ def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
              f"classes {len(dataset.CLASSES)}", f"lookahead {net.lookahead}", f"floor_db {FLOOR_DB}", f"onset_offset_hops {offset_hops:.6f}",
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
-             "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES))]
+             "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)),
+             f"picker {evaluate.PICKER}"]
     if len(nets) > 1:
         lines.append(f"members {len(nets)}")
     for n in nets:

@@ -39,7 +39,10 @@ def main():
     ap.add_argument("--tool", required=True)
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
     ap.add_argument("--hold-songs", action="store_true", help="the folds were trained with train.py --hold-songs")
+    ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
+                    help="the detector's picker (OnsetNetwork::Picker): rise spends the peak's frame on look-ahead")
     a = ap.parse_args()
+    evaluate.PICKER = a.picker
     held = load_corpus.held_songs(json.load(open(SPLIT))) if a.hold_songs else None
     val, acts = [], []
     for spec in a.folds:

@@ -152,6 +152,8 @@ def main():
                     help="frames the network sees after a hit (2: the live plugin; more: offline only)")
     ap.add_argument("--feature-version", type=int, default=1,
                     help="BandFrontend features: 1 short window (live), 2 a long window below 1 kHz (offline)")
+    ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
+                    help="the detector's picker the reports (and the exported model) assume")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--aug-no-synth", type=lambda v: [r for r in v.split(",") if r], default=[],
@@ -171,6 +173,7 @@ def main():
     torch.manual_seed(a.seed)
     rng = np.random.default_rng(a.seed)
     dataset.FEATURE_VERSION = a.feature_version
+    evaluate.PICKER = a.picker
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     kits = [k for k in split["kits"] if k != a.val_kit]
     items = load_corpus.load(a.corpus, kits, a.tool, a.cache)

@@ -2,7 +2,11 @@
 // sample rates and parameters, on synthetic drums (baseline) and with the shipped model.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -149,6 +153,51 @@ TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ah
     det.init(rate);
     CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));
   }
+}
+
+TEST_CASE("the rise picker decides a hop sooner than the peak picker, on the same hits", "[dsp]") {
+  const std::string offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (offline.empty()) return;
+  std::ifstream in(offline);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The same model with "picker rise" after its min_rise_db line (in place of its own picker line).
+  if (const size_t at = text.find("\npicker "); at != std::string::npos) text.erase(at, text.find('\n', at + 1) - at);
+  const size_t gate = text.find("\nmin_rise_db ");
+  REQUIRE(gate != std::string::npos);
+  text.insert(text.find('\n', gate + 1) + 1, "picker rise\n");
+  const std::string rise_path = (std::filesystem::temp_directory_path() / "vdrum_rise_picker_model.txt").string();
+  std::ofstream(rise_path) << text;
+  OnsetNetwork peak_net, rise_net;
+  peak_net.load(offline);
+  rise_net.load(rise_path);
+  REQUIRE(peak_net.picker() == OnsetNetwork::Picker::Peak);
+  REQUIRE(rise_net.picker() == OnsetNetwork::Picker::Rise);
+  PercussionDetector peak, rise;
+  peak.load_model(offline);
+  rise.load_model(rise_path);
+  peak.init(44100);
+  rise.init(44100);
+  CHECK(rise.latency_frames() + 128 == peak.latency_frames());
+  const auto ref = test::simple_beat(44100, 120, 4, 22050);
+  const auto audio = test::render(ref, 44100, 44100 * 10);
+  const auto by_peak = run_fixed(peak, audio, 256), by_rise = run_fixed(rise, audio, 256);
+  const Match mp = match(ref, by_peak, peak.latency_frames(), 441), mr = match(ref, by_rise, rise.latency_frames(), 441);
+  CHECK(mp.recall >= 0.8);  // 0.90 measured: synthetic drums, not a kit the model knows
+  CHECK(mr.recall >= mp.recall - 0.05);
+  CHECK(mr.extra <= mp.extra + 2);
+  // Once each latency is compensated, every hit of one is a hit of the other within two hops.
+  auto onsets = [](std::vector<AbsHit> hits, uint32_t latency) {
+    for (AbsHit& h : hits) h.frame -= int64_t(latency);
+    std::sort(hits.begin(), hits.end(), [](const AbsHit& a, const AbsHit& b) { return std::tie(a.drum, a.frame) < std::tie(b.drum, b.frame); });
+    return hits;
+  };
+  const auto p = onsets(by_peak, peak.latency_frames()), r = onsets(by_rise, rise.latency_frames());
+  REQUIRE(r.size() == p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    CHECK(r[i].drum == p[i].drum);
+    CHECK(std::llabs(r[i].frame - p[i].frame) <= 2 * 128);
+  }
+  std::filesystem::remove(rise_path);
 }
 
 TEST_CASE("silence, DC and a quiet hum give no hits", "[dsp]") {

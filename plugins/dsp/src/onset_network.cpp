@@ -85,7 +85,8 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   t.expect("classes");
   if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
   t.expect("lookahead");
-  // Peak picking adds one frame: 2 is the live plugin's latency budget, more is for offline models.
+  // The peak picker adds one frame: 2 (or 3 with the rise picker) is the live plugin's latency
+  // budget, more is for offline models.
   const int lookahead = t.integer(0, kMaxLookaheadFrames);
   t.expect("floor_db");
   const double floor_db = t.number();
@@ -115,6 +116,14 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
       v = float(t.number());
       if (v < kNoMinRiseDb || v > 60.f) t.fail("min_rise_db must be in -100..60");
     }
+    next = t.word();
+  }
+  Picker picker = Picker::Peak;
+  if (next == "picker") {  // optional: models before it were peak-picked
+    const auto kind = t.word();
+    if (kind == "peak") picker = Picker::Peak;
+    else if (kind == "rise") picker = Picker::Rise;
+    else t.fail("picker must be 'peak' or 'rise', got '" + std::string(kind) + "'");
     next = t.word();
   }
   // Format 2: an ensemble, "members K" and K networks; format 1: one network.
@@ -182,6 +191,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   thresholds_ = thr;
   velocity_bands_ = vb;
   min_rise_db_ = min_rise;
+  picker_ = picker;
   settle_on_silence();
 }
 

@@ -15,14 +15,14 @@ namespace vdrum::dsp {
 namespace {
 constexpr int kBands = BandFrontend::kBandCount;
 // Frames of band energies and activations kept (power of two): the rise gate reads 8 frames
-// before an onset that is decided lookahead + 1 frames after it came in.
+// before an onset that is decided up to lookahead + 1 frames after it came in.
 constexpr int kHistory = 64;
 static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "history shorter than the decision's reach");
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
-// Onset hop + the network's look-ahead + the peak picker's frame: 4 hops (512 frames at 44.1
-// kHz) with the live model's 2 frames of look-ahead; the band-flux baseline needs as many. The
+// Onset hop + the network's look-ahead + the peak picker's frame (none with the rise picker):
+// 4 hops (512 frames at 44.1 kHz) for a live model; the band-flux baseline needs as many. The
 // latency is that less the onset's place in its hop.
 constexpr uint32_t kBaselineLatencyHops = 4;
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
@@ -89,7 +89,8 @@ struct PercussionDetector::Impl {
   }
   // A hit is decided when the hop latency_hops() after the start of its onset hop ends.
   uint32_t latency_hops() const {
-    return net().loaded() ? uint32_t(net().lookahead_frames()) + 2 : kBaselineLatencyHops;
+    if (!net().loaded()) return kBaselineLatencyHops;
+    return uint32_t(net().lookahead_frames()) + (net().picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
   }
   // Where in its hop an onset is placed (the model's mean offset, measured in training).
   uint32_t onset_offset_frames() const {
@@ -181,25 +182,28 @@ struct PercussionDetector::Impl {
     const int64_t target = int64_t(f) - network.lookahead_frames();
     if (target < 0) return;
     for (int c = 0; c < kDrumClassCount; ++c) activation[c][target & (kHistory - 1)] = y[c];
-    // Peak-pick frame target - 1 with one frame either side.
-    const int64_t j = target - 1;
-    if (j < 1) return;
+    // Peak: frame target - 1 against one frame either side. Rise: frame target against the two
+    // before it. scripts/train/evaluate.py pick() is the same rule.
+    const bool rise = network.picker() == OnsetNetwork::Picker::Rise;
+    const int64_t j = rise ? target : target - 1;
+    if (j < (rise ? 2 : 1)) return;
     const bool full_mix = p(Param::Source) >= 0.5f;
     const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
     if (!gate_open(uint64_t(j))) return;
     std::array<float, kHistory> joined{};
     for (int g = 0; g < kGroupCount; ++g) {
       const DrumGroup grp = kDrumGroups[g];
-      // Joined activation of the group at frames j - 1, j, j + 1.
-      for (int64_t k = j - 1; k <= j + 1; ++k) {
+      // Joined activation of the group at frames j - 2 .. j + 1 (the last unknown yet with rise).
+      for (int64_t k = j - 2; k <= (rise ? j : j + 1); ++k) {
         float none = 1.f;
         for (int c = grp.first; c < grp.first + grp.count; ++c) none *= 1.f - activation[c][k & (kHistory - 1)];
         joined[k & (kHistory - 1)] = 1.f - none;
       }
-      const float prev = joined[(j - 1) & (kHistory - 1)], here = joined[j & (kHistory - 1)],
-                  next = joined[(j + 1) & (kHistory - 1)];
+      const float before = joined[(j - 2) & (kHistory - 1)], prev = joined[(j - 1) & (kHistory - 1)],
+                  here = joined[j & (kHistory - 1)], next = joined[(j + 1) & (kHistory - 1)];
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
-      if (here < thr || here < prev || here <= next) continue;
+      if (here < thr) continue;
+      if (rise ? prev >= thr && !(here > prev && prev < before) : here < prev || here <= next) continue;
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;

@@ -26,6 +26,11 @@ inline constexpr std::array<DrumGroup, kGroupCount> kDrumGroups{{{0, 1}, {1, 1},
 class OnsetNetwork {
  public:
   enum class Activation : uint8_t { None, Relu, Sigmoid };
+  // How the detector picks a hit from a group's activation. Peak: a local peak over the
+  // threshold, which needs the frame after it (one hop of latency). Rise: where the activation
+  // reaches the threshold, or rises above it again after falling, with no frame after; a live
+  // model spends that hop on its look-ahead instead.
+  enum class Picker : uint8_t { Peak, Rise };
   struct Layer {
     int in = 0, out = 0, kernel = 1, dilation = 1;
     Activation act = Activation::None;
@@ -70,6 +75,7 @@ class OnsetNetwork {
   static constexpr float kNoMinRiseDb = -100.f;
   float min_rise_db(int cls) const { return min_rise_db_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
+  Picker picker() const { return picker_; }
   int member_count() const { return int(members_.size()); }
 
  private:
@@ -83,6 +89,7 @@ class OnsetNetwork {
   int input_count_ = 0;
   float floor_db_ = -120.f;  // band energies below are raised to it before the net
   double onset_offset_hops_ = 0.5;
+  Picker picker_ = Picker::Peak;
   std::array<std::array<float, kGroupCount>, 2> thresholds_{};
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
   std::array<float, kDrumClassCount> min_rise_db_{};
