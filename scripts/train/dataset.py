@@ -46,7 +46,7 @@ def features(tool, audio_path, cache_dir):
 
 
 def use_feature_version_of(nets):
-    """Features for these networks from now on (they must agree: model.on_common_features)."""
+    """Features for these networks from now on (they must agree: model.load_ensemble)."""
     global FEATURE_VERSION
     versions = {n.feature_version for n in nets}
     if len(versions) != 1:

@@ -39,7 +39,7 @@ def main():
     ap.add_argument("--hold-songs", action="store_true")
     ap.add_argument("nets", nargs="+")
     a = ap.parse_args()
-    nets = model.on_common_features([model.load(p) for p in a.nets])
+    nets = model.load_ensemble(a.nets)
     dataset.use_feature_version_of(nets)
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache)

@@ -32,8 +32,9 @@ def fmt(values):
     return " ".join(f"{float(v):.9g}" for v in values)
 
 
-def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
-    """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged)."""
+def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None, picker="peak"):
+    """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged);
+    picker: the detector's picker the thresholds were chosen with (OnsetNetwork::Picker)."""
     nets = nets if isinstance(nets, (list, tuple)) else [nets]
     net = nets[0]
     if any(n.lookahead != net.lookahead or n.feature_version != net.feature_version for n in nets):
@@ -43,7 +44,7 @@ def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None):
              "thresholds_drum_bus " + fmt(thr_drums), "thresholds_full_mix " + fmt(thr_mix),
              "velocity_bands " + " ".join(f"{a} {b}" for a, b in velocity_bands()),
              "min_rise_db " + fmt(min_rise_db if min_rise_db is not None else [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)),
-             f"picker {evaluate.PICKER}"]
+             f"picker {picker}"]
     if len(nets) > 1:
         lines.append(f"members {len(nets)}")
     for n in nets:

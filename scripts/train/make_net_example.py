@@ -16,7 +16,7 @@ import model
 
 
 def main():
-    nets = model.on_common_features([model.load(path) for path in sys.argv[1].split(",")])
+    nets = model.load_ensemble(sys.argv[1])
     x = np.fromfile(sys.argv[2], dtype=np.float32).reshape(-1, nets[0].bands)
     # A stretch with hits in it, from the start of the file (silence before, as after reset()).
     x = x[:160]

@@ -91,6 +91,12 @@ def on_common_features(nets):
     return [lift(n, newest) for n in nets]
 
 
+def load_ensemble(paths):
+    """The networks saved at these paths (a list, or comma-separated), on their common features."""
+    paths = paths.split(",") if isinstance(paths, str) else paths
+    return on_common_features([load(p) for p in paths])
+
+
 def load(path):
     """A network saved by save() (or a bare state dict of the default ARCH)."""
     blob = torch.load(path)

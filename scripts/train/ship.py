@@ -47,7 +47,7 @@ def main():
     val, acts = [], []
     for spec in a.folds:
         paths, kit = spec.rsplit(":", 1)
-        nets = model.on_common_features([model.load(p) for p in paths.split(",")])
+        nets = model.load_ensemble(paths)
         dataset.use_feature_version_of(nets)
         items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
         if held is not None:
@@ -91,8 +91,8 @@ def main():
         for c in members:
             min_rise[c] = best
         print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()}, "->", best)
-    final = model.on_common_features([model.load(p) for p in a.final.split(",")])
-    export_model.export(final, a.out, thr["drums"], thr["mix"], offset, min_rise)
+    final = model.load_ensemble(a.final)
+    export_model.export(final, a.out, thr["drums"], thr["mix"], offset, min_rise, a.picker)
     print("offset", round(offset, 3), "hops; wrote", a.out)
 
 

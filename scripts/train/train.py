@@ -244,7 +244,8 @@ def main():
         report["thresholds_drums"] = fixed["thresholds_drums"]
         report["thresholds_mix"] = fixed["thresholds_mix"]
         report["onset_offset_hops"] = offset = fixed["onset_offset_hops"]
-    export_model.export(net, a.out, report.get("thresholds_drums", [0.5] * 5), report.get("thresholds_mix", [0.5] * 5), offset)
+    export_model.export(net, a.out, report.get("thresholds_drums", [0.5] * 5), report.get("thresholds_mix", [0.5] * 5), offset,
+                         picker=a.picker)
     if a.report:
         json.dump(report, open(a.report, "w"), indent=1)
 

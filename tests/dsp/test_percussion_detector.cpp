@@ -177,7 +177,8 @@ TEST_CASE("the rise picker decides a hop sooner than the peak picker, on the sam
   rise.load_model(rise_path);
   peak.init(44100);
   rise.init(44100);
-  CHECK(rise.latency_frames() + 128 == peak.latency_frames());
+  const int64_t hop = int64_t(BandFrontend::hop_frames_for(44100));
+  CHECK(rise.latency_frames() + hop == peak.latency_frames());
   const auto ref = test::simple_beat(44100, 120, 4, 22050);
   const auto audio = test::render(ref, 44100, 44100 * 10);
   const auto by_peak = run_fixed(peak, audio, 256), by_rise = run_fixed(rise, audio, 256);
@@ -195,7 +196,7 @@ TEST_CASE("the rise picker decides a hop sooner than the peak picker, on the sam
   REQUIRE(r.size() == p.size());
   for (size_t i = 0; i < p.size(); ++i) {
     CHECK(r[i].drum == p[i].drum);
-    CHECK(std::llabs(r[i].frame - p[i].frame) <= 2 * 128);
+    CHECK(std::llabs(r[i].frame - p[i].frame) <= 2 * hop);
   }
   std::filesystem::remove(rise_path);
 }

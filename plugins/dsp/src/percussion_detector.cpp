@@ -36,6 +36,14 @@ constexpr double kBaselineOnsetOffsetHops = 0.5;
 constexpr std::array<DrumClass, kBaselineGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
 
 float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
+
+// Whether a group's joined activation fires at frame j (here), given frames j-2, j-1 and, for
+// the peak picker only, j+1. scripts/train/evaluate.py pick() is the same rule.
+bool fires(OnsetNetwork::Picker picker, float before, float prev, float here, float next, float thr) {
+  if (here < thr) return false;
+  if (picker == OnsetNetwork::Picker::Rise) return prev < thr || (here > prev && prev < before);
+  return here >= prev && here > next;
+}
 }  // namespace
 
 struct PercussionDetector::Impl {
@@ -183,27 +191,26 @@ struct PercussionDetector::Impl {
     if (target < 0) return;
     for (int c = 0; c < kDrumClassCount; ++c) activation[c][target & (kHistory - 1)] = y[c];
     // Peak: frame target - 1 against one frame either side. Rise: frame target against the two
-    // before it. scripts/train/evaluate.py pick() is the same rule.
+    // before it.
     const bool rise = network.picker() == OnsetNetwork::Picker::Rise;
     const int64_t j = rise ? target : target - 1;
     if (j < (rise ? 2 : 1)) return;
+    const int64_t first = rise ? j - 2 : j - 1, last = rise ? j : j + 1;
     const bool full_mix = p(Param::Source) >= 0.5f;
     const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
     if (!gate_open(uint64_t(j))) return;
     std::array<float, kHistory> joined{};
     for (int g = 0; g < kGroupCount; ++g) {
       const DrumGroup grp = kDrumGroups[g];
-      // Joined activation of the group at frames j - 2 .. j + 1 (the last unknown yet with rise).
-      for (int64_t k = j - 2; k <= (rise ? j : j + 1); ++k) {
+      // Joined activation of the group at the frames the picker reads.
+      for (int64_t k = first; k <= last; ++k) {
         float none = 1.f;
         for (int c = grp.first; c < grp.first + grp.count; ++c) none *= 1.f - activation[c][k & (kHistory - 1)];
         joined[k & (kHistory - 1)] = 1.f - none;
       }
-      const float before = joined[(j - 2) & (kHistory - 1)], prev = joined[(j - 1) & (kHistory - 1)],
-                  here = joined[j & (kHistory - 1)], next = joined[(j + 1) & (kHistory - 1)];
+      auto at = [&](int64_t k) { return joined[k & (kHistory - 1)]; };
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
-      if (here < thr) continue;
-      if (rise ? prev >= thr && !(here > prev && prev < before) : here < prev || here <= next) continue;
+      if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr)) continue;
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
