@@ -19,6 +19,9 @@ def union(p):
     return np.stack([1 - np.prod(1 - p[:, g], axis=1) for g in dataset.GROUPS], axis=1)
 
 
+# OnsetNetwork::Picker of the model being scored: "peak" or "rise" (set by train.py, ship.py).
+PICKER = "peak"
+
 # PercussionDetector's rise gate: an onset at frame j against the loudest of j-8 .. j-3.
 RISE_FROM_HOPS, RISE_TO_HOPS = 8, 3
 NO_MIN_RISE_DB = -100.0
@@ -29,13 +32,15 @@ def bands_level_db(x, first, last):
     return 10 * np.log10(np.sum(10 ** (x[:, first:last + 1] / 10), axis=1) + 1e-12)
 
 
+# An onset's level is the loudest of its frame and ONSET_SPAN_HOPS after it (kOnsetSpanHops),
+# one more with the rise picker, which names a hit up to a hop before the peak picker would.
+ONSET_SPAN_HOPS = 2
+
+
 def rise_db(level, j):
     before = level[max(0, j - RISE_FROM_HOPS):max(0, j - RISE_TO_HOPS) + 1].max()
-    return level[j:j + 3].max() - before
-
-
-# OnsetNetwork::Picker of the model being scored: "peak" or "rise" (set by train.py, ship.py).
-PICKER = "peak"
+    span = ONSET_SPAN_HOPS + (1 if PICKER == "rise" else 0)
+    return level[j:j + span + 1].max() - before
 
 
 def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None, x=None, min_rise=None, vbands=None):

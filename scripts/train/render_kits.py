@@ -11,10 +11,13 @@ the development songs' drum parts, alone and over the songs' accompaniment.
 Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.json
 with each kit's recipe (source kit per piece, and the one development kit it never uses).
 
-usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills]
+usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
 --normalise-levels brings every piece of every source kit to one peak level first.
+--wide makes kits further from the dev kits: membranes (snares, toms) from a modal synthesiser
+  (a circular membrane's modes, a pitch glide, snare wires, a stick), dev pieces layered with
+  synthesised ones, re-pitched by up to 6 semitones.
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -169,6 +172,60 @@ def synth_piece(role, note, rng, p):
     return x / (np.abs(x).max() + 1e-9)
 
 
+# A circular membrane's first modes, as ratios to its fundamental (zeros of the Bessel functions).
+MEMBRANE_RATIOS = (1.0, 1.594, 2.136, 2.296, 2.653, 2.918)
+
+
+def membrane(t, p, rng):
+    """The modes of a struck head: each decays faster than the one below, all glide down
+    from a pitch the strike raised."""
+    glide = 1 + p["glide"] * _env(t, p["tg"])
+    x = np.zeros(len(t))
+    for k in range(p["modes"]):
+        f = p["f"] * MEMBRANE_RATIOS[k] * glide
+        x += p["amps"][k] * np.sin(2 * np.pi * np.cumsum(f) / SR + rng.uniform(0, 6.3)) * _env(t, p["tt"] / (1 + 0.7 * k))
+    return x
+
+
+def wide_synth_piece(role, note, rng, p):
+    """Snares and toms of --wide kits: a membrane and what else sounds with it (the side stick
+    and the other roles as synth_piece makes them)."""
+    if role == "snare" and note != 37:
+        t = np.arange(int(0.8 * SR)) / SR
+        head = membrane(t, p, rng)
+        d = int(p["wire_delay_s"] * SR)  # the wires answer the bottom head a moment later
+        wires = np.zeros(len(t))
+        wires[d:] = _band(_noise(rng, len(t) - d), p["lo"], p["hi"]) * _env(t[: len(t) - d], p["tn"]) * (1 - _env(t[: len(t) - d], 0.001))
+        x = head / (np.abs(head).max() + 1e-9) + p["mix"] * wires / (np.abs(wires).max() + 1e-9)
+        if p["ring"]:
+            x += p["ring"] * np.sin(2 * np.pi * p["ring_f"] * t) * _env(t, p["ring_tau"])
+    elif role == "toms":
+        t = np.arange(int(1.4 * SR)) / SR
+        q = dict(p, f=p["f"] * 2 ** (ROLES["toms"].index(note) * p["step"] / 12))
+        x = membrane(t, q, rng)
+        x = x / (np.abs(x).max() + 1e-9)
+    else:
+        return synth_piece(role, note, rng, p)
+    x = x + p["stick"] * _band(_noise(rng, len(t)), 1500, 12000) * _env(t, 0.002)
+    x = x.astype(np.float32)
+    return x / (np.abs(x).max() + 1e-9)
+
+
+def wide_synth_params(role, rng):
+    u = rng.uniform
+    logu = lambda lo, hi: float(np.exp(u(np.log(lo), np.log(hi))))  # noqa: E731
+    if role == "snare":
+        modes = int(rng.integers(2, 7))
+        return {"f": logu(140, 380), "modes": modes, "amps": list(u(0.2, 1.0, 6)), "glide": u(0, 0.25), "tg": u(0.005, 0.03),
+                "tt": u(0.03, 0.25), "wire_delay_s": u(0, 0.003), "lo": logu(150, 2500), "hi": logu(4000, 16000),
+                "tn": u(0.05, 0.45), "mix": logu(0.3, 4), "stick": u(0, 0.8),
+                "ring": u(0.1, 0.6) if rng.random() < 0.3 else 0.0, "ring_f": logu(400, 1000), "ring_tau": u(0.05, 0.2)}
+    if role == "toms":
+        return {"f": logu(60, 200), "step": u(2, 7), "modes": int(rng.integers(2, 6)), "amps": list(u(0.2, 1.0, 6)),
+                "glide": u(0, 0.6), "tg": u(0.01, 0.08), "tt": u(0.15, 0.8), "stick": u(0.05, 0.5)}
+    return synth_params(role, rng)
+
+
 def synth_params(role, rng):
     u = rng.uniform
     if role == "kick":
@@ -184,11 +241,11 @@ def synth_params(role, rng):
     return {"tp": u(1.0, 3.0), "tn": u(0.05, 0.4), "lo": u(3000, 8000), "pmix": u(1.0, 3.0), "partials": list(u(500, 7000, 10))}
 
 
-def synth_bank(role, rng):
-    p = synth_params(role, rng)
+def synth_bank(role, rng, wide=False):
+    p = wide_synth_params(role, rng) if wide else synth_params(role, rng)
     bank = {}
     for n in ROLES[role]:
-        x = synth_piece(role, n, rng, p)
+        x = wide_synth_piece(role, n, rng, p) if wide else synth_piece(role, n, rng, p)
         layers = []
         for lo, hi, bright in ((0.0, 0.45, 0.35), (0.45, 0.8, 0.7), (0.8, 1.0, 1.0)):
             # Softer hits are darker: a gentler lowpass the harder the hit.
@@ -225,16 +282,51 @@ def peaking(f, g_db, q):
     return b / a[0], a / a[0]
 
 
-def make_kit(rng, src_banks, allowed):
+def layered(bank, synth, ratio):
+    """Each of a dev piece's layers with a synthesised one of its velocity under it, `ratio` as loud."""
+    out = {}
+    for note, layers in bank.items():
+        if note not in synth:
+            out[note] = layers
+            continue
+        mixed = []
+        for lo, hi, x in layers:
+            y = min(synth[note], key=lambda l: abs((l[0] + l[1]) / 2 - (lo + hi) / 2))[2]
+            n = max(len(x), len(y))
+            z = np.zeros((n, 2), dtype=np.float32)
+            z[: len(x)] += x
+            z[: len(y)] += y * (ratio * np.abs(x).max() / (np.abs(y).max() + 1e-9))
+            mixed.append((lo, hi, z))
+        out[note] = mixed
+    return out
+
+
+# --wide: the pieces whose variety unseen kits showed the dev kits lack, and how they are drawn
+WIDE_ROLES = ("snare", "toms")
+
+
+def make_kit(rng, src_banks, allowed, wide=False):
     """A new kit {note: [(lo, hi, audio)]} and its recipe."""
     kit, recipe = {}, {}
     for role, notes in ROLES.items():
-        if rng.random() < 0.2:
+        layer_db = None
+        draw = rng.random()
+        if wide and role in WIDE_ROLES:
+            if draw < 0.4:
+                bank, src = synth_bank(role, rng, wide=True), "synth"
+            else:
+                src = str(rng.choice(allowed))
+                bank = src_banks[src]
+                if draw < 0.7:
+                    layer_db = rng.uniform(-12, 0)
+                    bank = layered(bank, synth_bank(role, rng, wide=True), 10 ** (layer_db / 20))
+        elif draw < 0.2:
             bank, src = synth_bank(role, rng), "synth"
         else:
             src = str(rng.choice(allowed))
             bank = src_banks[src]
-        semis = rng.uniform(-4, 4) if rng.random() < 0.8 else 0.0
+        semis_max = 6 if wide else 4
+        semis = rng.uniform(-semis_max, semis_max) if rng.random() < 0.8 else 0.0
         eq = [(float(np.exp(rng.uniform(np.log(60), np.log(12000)))), rng.uniform(-10, 10), rng.uniform(0.5, 2.0))
               for _ in range(rng.integers(0, 4))]
         decay = rng.uniform(0.08, 0.6) * (4 if role in ("crash", "ride") else 1) if rng.random() < 0.3 else None
@@ -249,7 +341,8 @@ def make_kit(rng, src_banks, allowed):
                 continue
             kit[n] = [(lo, hi, transform(x * pan, rng, semis, eq, decay, gain)) for lo, hi, x in bank[m]]
         recipe[role] = {"source": src, "semitones": round(float(semis), 2), "eq": len(eq),
-                        "decay_s": decay and round(float(decay), 3), "gain_db": round(float(20 * np.log10(gain)), 1)}
+                        "decay_s": decay and round(float(decay), 3), "gain_db": round(float(20 * np.log10(gain)), 1),
+                        **({"synth_layer_db": round(float(layer_db), 1)} if layer_db is not None else {})}
     room = rng.random() < 0.5
     recipe["room"] = {"tau_s": round(float(rng.uniform(0.08, 0.6)), 3), "wet_db": round(float(rng.uniform(-22, -8)), 1)} if room else None
     recipe["drive"] = round(float(rng.uniform(1.5, 6)), 2) if rng.random() < 0.3 else None
@@ -380,6 +473,7 @@ def main():
     exclude = arg("--exclude", None)
     with_fills = "--fills" in sys.argv
     with_noise = "--no-noise" not in sys.argv
+    wide = "--wide" in sys.argv
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
@@ -396,7 +490,7 @@ def main():
         if done and name in manifest:
             continue
         rng = np.random.default_rng(seed * 1000003 + i)
-        kit, recipe = make_kit(rng, src_banks, allowed)
+        kit, recipe = make_kit(rng, src_banks, allowed, wide)
         recipe["excludes"] = exclude
         if done:  # rendered by a run whose kits.json another run overwrote: the recipe again
             manifest[name] = recipe

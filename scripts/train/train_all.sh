@@ -1,5 +1,6 @@
 #!/bin/bash
-# Reproduces plugins/dsp/model/onset_net.txt (live: the plugin's model, 2 frames of look-ahead)
+# Reproduces plugins/dsp/model/onset_net.txt (live: the plugin's model, 3 frames of look-ahead and
+# the rise picker)
 # or onset_net_offline.txt (offline: vdrum-transcribe's, 24 frames, 70 ms, of look-ahead and a
 # longer reach) from the repository and Debian packages.
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
@@ -20,9 +21,11 @@ VARIANT=${3:-live}
 # network reads version 2's first bands, which are its own, so the two versions mix in one model
 # (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks.
 case "$VARIANT" in
-  live) NET="" MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd MEMBERS="1:1" ;;
-  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16"
-           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"} ;;
+  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS="1:2"
+        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
+  offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
+           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
+           AUG_SETS="vd-aug vd-aug2 vd-aug3" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -32,19 +35,22 @@ nice $PY "$T/render_corpus.py" "$WORK/vd-corpus" "$T/dev-split.json"
 nice $PY "$T/render_patterns.py" "$WORK/vd-patterns" --per-kit 6
 # Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
 # first and third sets never use ColomboAcousticDrumkit, so its fold sees a kit it never heard.
-for d in vd-aug vd-aug2 vd-aug3; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
+# The fourth (--wide) has snares and toms further from the dev kits' (synthesised membranes,
+# dev pieces layered with them, re-pitched more): the live model needs it for unseen snares.
+for d in vd-aug vd-aug2 vd-aug3 vd-aug4; do mkdir -p "$WORK/$d"; cp -n "$WORK"/vd-patterns/acc_*.npy "$WORK/$d/"; done
 nice $PY "$T/render_kits.py" "$WORK/vd-aug" --kits 240 --exclude ColomboAcousticDrumkit --no-noise
 nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
 nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
-AUG="--aug $WORK/vd-aug --aug $WORK/vd-aug2 --aug $WORK/vd-aug3 --aug-share 0.25"
+nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --seed 17 --wide
+AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share 0.25"
 VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
 # Warm the feature cache once per version, so the parallel runs below only read it.
 for F in $VERSIONS; do
   nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import dataset, load_corpus; dataset.FEATURE_VERSION = $F; k = json.load(open('$T/dev-split.json'))['kits']; \
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
-[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in ('vd-aug', 'vd-aug2', 'vd-aug3')]"
+[load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in '$AUG_SETS'.split()]"
 done
-COMMON="$NET --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
+COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
@@ -64,7 +70,7 @@ nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
   for M in $MEMBERS; do out="$out${out:+,}$WORK/$TAG-v${M%%:*}-$1-s${M#*:}.txt.pt"; done
   echo "$out"
 }
-$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 $TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")

@@ -110,7 +110,8 @@ TEST_CASE("latency: four hops less the onset's place in its hop, under 512 frame
   if (model_available()) {  // the plugin's model keeps the live budget
     OnsetNetwork net;
     net.load(VDRUM_DETECTOR_MODEL_PATH);
-    REQUIRE(net.lookahead_frames() == 2);
+    // Its look-ahead and its picker's frame (a peak needs the frame after it) fill the budget.
+    REQUIRE(net.lookahead_frames() + (net.picker() == OnsetNetwork::Picker::Peak ? 1 : 0) == 3);
     det.load_model(VDRUM_DETECTOR_MODEL_PATH);
     det.init(44100);
     CHECK(det.latency_frames() == expected_latency(4, net.onset_offset_hops(), 128));
@@ -329,21 +330,28 @@ TEST_CASE("parameters: enable, note, gain, gate and minimum interval", "[dsp]") 
   CHECK(det.param(static_cast<int>(Param::Sensitivity)) == 0.5f);
 }
 
+// With every engine: the rise picker (the plugin's model) names a hit up to a hop before its
+// energy is in the bands, and must still read the hit's level, not the silence before it.
 TEST_CASE("velocity follows how hard the drum was hit", "[dsp]") {
   const double rate = 44100;
   std::vector<PlacedHit> ref;
   for (int i = 0; i < 8; ++i) ref.push_back({int64_t((0.5 + 0.5 * i) * rate), DrumClass::Kick, i % 2 ? 0.9f : 0.15f});
   const auto audio = test::render(ref, rate, int64_t(5 * rate));
-  PercussionDetector det;
-  det.init(rate);
-  const auto hits = run_fixed(det, audio, 256);
-  std::vector<int> loud, soft;
-  for (auto& h : hits)
-    if (h.drum == DrumClass::Kick) {
-      const int64_t idx = std::lround(double(h.frame - det.latency_frames() - int64_t(0.5 * rate)) / (0.5 * rate));
-      (idx % 2 ? loud : soft).push_back(h.velocity);
-    }
-  REQUIRE(loud.size() >= 3);
-  REQUIRE(soft.size() >= 3);
-  CHECK(*std::min_element(loud.begin(), loud.end()) > *std::max_element(soft.begin(), soft.end()));
+  for (const std::string& model : engines()) {
+    CAPTURE(model);
+    PercussionDetector det;
+    det.load_model(model);
+    det.init(rate);
+    const auto hits = run_fixed(det, audio, 256);
+    std::vector<int> loud, soft;
+    for (auto& h : hits)
+      if (h.drum == DrumClass::Kick) {
+        const int64_t idx = std::lround(double(h.frame - det.latency_frames() - int64_t(0.5 * rate)) / (0.5 * rate));
+        (idx % 2 ? loud : soft).push_back(h.velocity);
+      }
+    REQUIRE(loud.size() >= 3);
+    REQUIRE(soft.size() >= 3);
+    CHECK(*std::min_element(loud.begin(), loud.end()) > *std::max_element(soft.begin(), soft.end()));
+    CHECK(*std::min_element(loud.begin(), loud.end()) >= 64);
+  }
 }

@@ -223,11 +223,20 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   std::fprintf(stderr, "e2e: the plugin sent %zu MIDI notes while observed, the visualizer logged %zu\n", sent_keys.size(),
                logged_keys.size());
   REQUIRE(logged_keys.size() == sent_keys.size());
+  // Matched one to one, not by sorted position: notes of one frame (a kick with a snare) may
+  // sort either way once the two clocks round their times.
   int same = 0;
-  for (size_t i = 0; i < sent_keys.size(); ++i)
-    same += std::get<1>(logged_keys[i]) == std::get<1>(sent_keys[i]) && std::get<2>(logged_keys[i]) == std::get<2>(sent_keys[i]) &&
-            std::get<3>(logged_keys[i]) == std::get<3>(sent_keys[i]) &&
-            std::abs(std::get<0>(logged_keys[i]) - std::get<0>(sent_keys[i])) < 0.0005;
+  std::vector<bool> taken(logged_keys.size(), false);
+  for (const Key& k : sent_keys)
+    for (size_t i = 0; i < logged_keys.size(); ++i) {
+      const Key& l = logged_keys[i];
+      if (taken[i] || std::get<1>(l) != std::get<1>(k) || std::get<2>(l) != std::get<2>(k) || std::get<3>(l) != std::get<3>(k) ||
+          std::abs(std::get<0>(l) - std::get<0>(k)) >= 0.0005)
+        continue;
+      taken[i] = true;
+      ++same;
+      break;
+    }
   CHECK(same == int(sent_keys.size()));
   // The summary counts them as JACK notes.
   const auto s = live_app::summary_of(lines);

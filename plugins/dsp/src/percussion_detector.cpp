@@ -21,6 +21,8 @@ static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "histor
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
+// An onset's level (velocity, silence gate, rise gate) is the loudest of its frame and these after it.
+constexpr uint64_t kOnsetSpanHops = 2;
 // Onset hop + the network's look-ahead + the peak picker's frame (none with the rise picker):
 // 4 hops (512 frames at 44.1 kHz) for a live model; the band-flux baseline needs as many. The
 // latency is that less the onset's place in its hop.
@@ -140,9 +142,10 @@ struct PercussionDetector::Impl {
     return best;
   }
 
-  // The loudest of the onset's frames (the onset frame and the two after it) in the given bands.
-  float onset_level_db(uint64_t onset_frame, int first_band, int last_band) const {
-    return bands_level_db(onset_frame, std::min(onset_frame + 2, step - 1), first_band, last_band);
+  // An onset's level in the given bands: the loudest of its frame and the `span` after it (the
+  // frames the energy of a hit takes to reach the short window).
+  float onset_level_db(uint64_t onset_frame, int first_band, int last_band, uint64_t span = kOnsetSpanHops) const {
+    return bands_level_db(onset_frame, std::min(onset_frame + span, step - 1), first_band, last_band);
   }
 
   // Velocity from the onset's level in the bands of its class.
@@ -152,9 +155,9 @@ struct PercussionDetector::Impl {
     return uint8_t(clampf(1.f + std::round(curved * 126.f), 1.f, 127.f));
   }
 
-  bool gate_open(uint64_t onset_frame) const {
+  bool gate_open(uint64_t onset_frame, uint64_t span = kOnsetSpanHops) const {
     float best = BandFrontend::kFloorDb;
-    for (uint64_t f = onset_frame; f < step && f <= onset_frame + 2; ++f) best = std::max(best, level_db[f & (kHistory - 1)]);
+    for (uint64_t f = onset_frame; f < step && f <= onset_frame + span; ++f) best = std::max(best, level_db[f & (kHistory - 1)]);
     return best >= p(Param::SilenceGateDb);
   }
 
@@ -198,7 +201,10 @@ struct PercussionDetector::Impl {
     const int64_t first = rise ? j - 2 : j - 1, last = rise ? j : j + 1;
     const bool full_mix = p(Param::Source) >= 0.5f;
     const float sens_scale = std::exp((0.5f - p(Param::Sensitivity)) * 2.0f);
-    if (!gate_open(uint64_t(j))) return;
+    // The rise picker names a hit where its activation crosses the threshold, up to a hop before
+    // the peak picker would: its level is read one frame further, to the same last frame.
+    const uint64_t span = kOnsetSpanHops + (rise ? 1 : 0);
+    if (!gate_open(uint64_t(j), span)) return;
     std::array<float, kHistory> joined{};
     for (int g = 0; g < kGroupCount; ++g) {
       const DrumGroup grp = kDrumGroups[g];
@@ -215,7 +221,7 @@ struct PercussionDetector::Impl {
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
       const auto [lo, hi] = network.velocity_bands(best);
-      const float onset_db = onset_level_db(uint64_t(j), lo, hi);
+      const float onset_db = onset_level_db(uint64_t(j), lo, hi, span);
       // A hit that adds nothing in its own bands is another drum's: a snare read as a tom, a
       // kick's tail under a hi-hat (ship.py decides per class whether the gate pays).
       if (network.min_rise_db(best) > OnsetNetwork::kNoMinRiseDb) {
