@@ -203,7 +203,7 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
   for (int n : {36, 38, 42}) CHECK(found[n] >= expected[n] * 9 / 10);
   // (Extra notes are the recogniser's business, reported but not asserted here: its accuracy has its own tests.)
   REQUIRE_FALSE(delays.empty());
-  // The plugin reports about 490 frames (10.2 ms) of latency; a 256-frame period adds up to 5.3 ms.
+  // The plugin reports about 430 frames (9.0 ms at 48 kHz) of latency; a 256-frame period adds up to 5.3 ms.
   CHECK(median < 0.040);
   CHECK(worst < 0.100);
   CHECK(late <= int(pattern.size()) / 4);  // a loaded machine may read a few late; not most
