@@ -67,8 +67,8 @@ def split_midi(path, tmp):
     return m, res
 
 
-def fluid(sf2, mid, wav):
-    subprocess.run(["fluidsynth", "-ni", "-q", "-g", "0.5", "-r", str(SR), "-F", wav, sf2, mid],
+def fluid(sf2, mid, wav, gain=0.5):
+    subprocess.run(["fluidsynth", "-ni", "-q", "-g", str(gain), "-r", str(SR), "-F", wav, sf2, mid],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     x, sr = sf.read(wav, dtype="float32", always_2d=True)
     assert sr == SR

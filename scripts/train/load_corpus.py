@@ -31,13 +31,14 @@ def load(corpus_dir, kits, tool, cache_dir, kinds=("drums", "mix")):
 
 
 def augmented_kits(aug_dir, without=None, no_synth=()):
-    """Kits of a render_kits.py corpus that never use the development kit `without`, nor
-    the synthesiser for the pieces in no_synth ("toms", "kick", ...)."""
+    """Kits of a render_kits.py corpus that never use the development kit `without` (a kit or
+    a list of kits), nor the synthesiser for the pieces in no_synth ("toms", "kick", ...)."""
     recipes = json.load(open(os.path.join(aug_dir, "kits.json")))
+    without = {without} if isinstance(without, str) else set(without or ())
     out = []
     for name, r in sorted(recipes.items()):
         sources = {v["source"] for v in r.values() if isinstance(v, dict) and "source" in v}
-        if without not in sources and all(r[role]["source"] != "synth" for role in no_synth):
+        if not sources & without and all(r[role]["source"] != "synth" for role in no_synth):
             out.append(name)
     return out
 

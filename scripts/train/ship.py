@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Export the final network with thresholds and timing chosen on kits it was not trained on.
 
-usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] FOLD.pt:KIT...
+usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] FOLD.pt:KIT[,KIT]...
 The final network is trained on every dev kit, so it has no held-out data of its own.
 An ensemble is several networks trained alike from other seeds, their activations averaged:
 FINAL as A.pt,B.pt,C.pt and each fold as A.pt,B.pt,C.pt:KIT.
@@ -49,7 +49,7 @@ def main():
         paths, kit = spec.rsplit(":", 1)
         nets = model.load_ensemble(paths)
         dataset.use_feature_version_of(nets)
-        items = load_corpus.load(a.corpus, [kit], a.tool, a.cache)
+        items = load_corpus.load(a.corpus, kit.split(","), a.tool, a.cache)
         if held is not None:
             items = [it for it in items if it["song"] in held]
         for it in items:

@@ -144,7 +144,8 @@ def main():
                     help="corpus of augmented kits (render_kits.py); repeatable")
     ap.add_argument("--tool", required=True)
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
-    ap.add_argument("--val-kit", default=None)
+    ap.add_argument("--val-kit", default=None,
+                    help="the dev kit left out and validated on; KIT,KIT leaves out kits of one family together")
     ap.add_argument("--thresholds", default=None, help="JSON report whose thresholds to ship (final run)")
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
@@ -175,16 +176,17 @@ def main():
     dataset.FEATURE_VERSION = a.feature_version
     evaluate.PICKER = a.picker
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
-    kits = [k for k in split["kits"] if k != a.val_kit]
+    val_kits = a.val_kit.split(",") if a.val_kit else []
+    kits = [k for k in split["kits"] if k not in val_kits]
     items = load_corpus.load(a.corpus, kits, a.tool, a.cache)
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
     for d in a.aug:
-        more = load_corpus.load(d, load_corpus.augmented_kits(d, a.val_kit, a.aug_no_synth), a.tool, a.cache)
+        more = load_corpus.load(d, load_corpus.augmented_kits(d, val_kits, a.aug_no_synth), a.tool, a.cache)
         for it in more:
             it["augmented"] = True
         items += more
-    val = load_corpus.load(a.corpus, [a.val_kit], a.tool, a.cache) if a.val_kit else []
+    val = load_corpus.load(a.corpus, val_kits, a.tool, a.cache) if val_kits else []
     if a.hold_songs:
         held = load_corpus.held_songs(split)
         items = load_corpus.without_songs(items, held)

@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+"""Mix a rendered corpus again over accompaniments unlike the ones it was rendered with.
+
+usage: remix_accompaniment.py SRC DST [--variants N] [--seed S] [--kits A,B,...]
+
+Every accompaniment of the training renders is a dev song's non-drum part played by FluidR3,
+so a network learns to ignore those 14 songs' very sounds, and unseen songs' guitars, bass and
+keys still turn into drum notes. A variant here is a dev song's non-drum part with each channel
+given another General MIDI program (half the time from the same family, so a bass stays a
+bass), the whole part transposed, rendered with FluidR3: material we make ourselves.
+DST gets SRC's layout (KIT/NAME.{drums,mix}.flac, NAME.tsv, kits.json); the drums and labels
+are linked, and each mix is the drums over a random stretch of a random variant, at the level
+the accompaniment had in SRC's mix (mix - drums), so the levels a corpus was made with stand;
+or, for --buried-share of them, far louder than the drums: the dev songs rendered by a
+soundfont have their accompaniment 3 to 23 dB over the drums (median 12), the augmented kits'
+mixes at most 8.
+"""
+import argparse
+import glob
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+import mido
+import numpy as np
+import soundfile as sf
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import render_corpus as rc  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MELODIC_PROGRAMS = 112  # 112..127 are GM's percussive and sound-effect programs: drum-like
+MAX_PEAK = 0.99
+VARIANT_GAIN = 0.15  # fluidsynth's; other programs can be far louder than the song's own
+
+
+def variant_midi(src, dst, rng):
+    """Write SRC (a song's non-drum part) with new programs and one transposition to DST."""
+    m = mido.MidiFile(src)
+    programs = {}
+    for ch in range(16):
+        if rng.random() < 0.5:
+            programs[ch] = int(rng.integers(MELODIC_PROGRAMS))
+        else:  # same family: a bass stays a bass, so the register stays plausible
+            programs[ch] = -1
+    family_pick = rng.integers(8, size=16)
+    shift = int(rng.integers(-5, 7))
+
+    def program_for(ch, old):
+        return programs[ch] if programs[ch] >= 0 else min(MELODIC_PROGRAMS - 1, old // 8 * 8 + int(family_pick[ch]))
+
+    out = mido.MidiFile(type=m.type, ticks_per_beat=m.ticks_per_beat)
+    for tr in m.tracks:
+        nt = mido.MidiTrack()
+        for msg in tr:
+            if msg.type == "program_change":
+                msg = msg.copy(program=program_for(msg.channel, msg.program))
+            elif msg.type in ("note_on", "note_off"):
+                msg = msg.copy(note=int(np.clip(msg.note + shift, 0, 127)))
+            nt.append(msg)
+        out.tracks.append(nt)
+    # A channel that never changes program plays piano (program 0): give it one too.
+    first = mido.MidiTrack([mido.Message("program_change", channel=ch, program=program_for(ch, 0), time=0)
+                            for ch in range(16) if ch != 9])
+    if out.type == 0:
+        out.tracks[0] = mido.MidiTrack(list(first) + list(out.tracks[0]))
+    else:
+        out.tracks.insert(0, first)
+    out.save(dst)
+
+
+def variants(songs, cache_dir, per_song, seed):
+    """[float32 [frames, 2]] of per_song variants of each dev song's accompaniment."""
+    os.makedirs(cache_dir, exist_ok=True)
+    out = []
+    for si, song in enumerate(songs):
+        for v in range(per_song):
+            cache = os.path.join(cache_dir, f"accvar_{song}_s{seed}_{v}.npy")
+            if not os.path.exists(cache):
+                rng = np.random.default_rng([seed, si, v])
+                with tempfile.TemporaryDirectory() as tmp:
+                    _, parts = rc.split_midi(os.path.join(rc.SONGS, song + ".mid"), tmp)
+                    var = os.path.join(tmp, "v.mid")
+                    variant_midi(parts["acc"], var, rng)
+                    np.save(cache, rc.fluid(rc.SF2["FluidR3"], var, os.path.join(tmp, "v.wav"), VARIANT_GAIN))
+            out.append(np.load(cache, mmap_mode="r"))
+    return out
+
+
+def rms(x):
+    return float(np.sqrt(np.mean(np.square(x, dtype=np.float64)) + 1e-12))
+
+
+def remix(drums, mix, acc, start, over_drums_db=None):
+    """The drums over acc from frame start, at the level mix - drums had (or over_drums_db
+    above the drums); peak at most MAX_PEAK."""
+    a = np.array(acc[start:start + len(drums)], dtype=np.float32)
+    a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
+    target = rms(mix - drums) if over_drums_db is None else rms(drums) * 10 ** (over_drums_db / 20)
+    out = drums + a * (target / rms(a))
+    peak = float(np.abs(out).max(initial=0.0))
+    return out * (MAX_PEAK / peak) if peak > MAX_PEAK else out
+
+
+def pick_stretch(accs, songs, name, per_song, rng, min_rms=1e-3):
+    """(variant, start frame): a dev song's own clip gets one of its own variants from the
+    start, in time with its drums; any other clip a random stretch that is not silence."""
+    if name in songs:
+        return accs[songs.index(name) * per_song + int(rng.integers(per_song))], 0
+    for _ in range(8):
+        acc = accs[int(rng.integers(len(accs)))]
+        start = int(rng.integers(0, max(1, len(acc) // 2)))
+        if rms(acc[start:start + rc.SR * 5]) > min_rms:
+            break
+    return acc, start
+
+
+def link(src, dst):
+    if not os.path.lexists(dst):
+        os.symlink(os.path.abspath(src), dst)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("src")
+    ap.add_argument("dst")
+    ap.add_argument("--variants", type=int, default=3, help="variants per dev song")
+    ap.add_argument("--seed", type=int, default=23)
+    ap.add_argument("--kits", default=None, help="comma-separated kits of SRC (default: all)")
+    ap.add_argument("--buried-share", type=float, default=0.0,
+                    help="share of mixes whose accompaniment is drawn from --buried-db above the drums")
+    ap.add_argument("--buried-db", type=float, nargs=2, default=(8.0, 22.0), metavar=("LO", "HI"))
+    a = ap.parse_args()
+    split = json.load(open(os.path.join(HERE, "dev-split.json")))
+    accs = variants(split["songs"], a.dst, a.variants, a.seed)
+    os.makedirs(a.dst, exist_ok=True)
+    if os.path.exists(os.path.join(a.src, "kits.json")):
+        shutil.copy(os.path.join(a.src, "kits.json"), os.path.join(a.dst, "kits.json"))
+    kits = a.kits.split(",") if a.kits else sorted(d for d in os.listdir(a.src) if os.path.isdir(os.path.join(a.src, d)))
+    rng = np.random.default_rng(a.seed)
+    for kit in kits:
+        os.makedirs(os.path.join(a.dst, kit), exist_ok=True)
+        for tsv in sorted(glob.glob(os.path.join(a.src, kit, "*.tsv"))):
+            name = os.path.basename(tsv)[:-4]
+            acc, start = pick_stretch(accs, split["songs"], name, a.variants, rng)
+            out_mix = os.path.join(a.dst, kit, name + ".mix.flac")
+            if os.path.exists(out_mix):
+                continue
+            drums, sr = sf.read(os.path.join(a.src, kit, name + ".drums.flac"), dtype="float32", always_2d=True)
+            mix, _ = sf.read(os.path.join(a.src, kit, name + ".mix.flac"), dtype="float32", always_2d=True)
+            n = min(len(drums), len(mix))
+            link(tsv, os.path.join(a.dst, kit, name + ".tsv"))
+            link(os.path.join(a.src, kit, name + ".drums.flac"), os.path.join(a.dst, kit, name + ".drums.flac"))
+            level = float(rng.uniform(*a.buried_db)) if rng.random() < a.buried_share else None
+            sf.write(out_mix + ".part.flac", remix(drums[:n], mix[:n], acc, start, level), sr, subtype="PCM_16")
+            os.replace(out_mix + ".part.flac", out_mix)
+        print(kit, "remixed", flush=True)
+
+
+if __name__ == "__main__":
+    main()
