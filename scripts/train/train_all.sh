@@ -6,7 +6,7 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 105 min on 2 cores (40 of them rendering), 16 GB of memory, 20 GB of disk, for the live
+# About an hour on 2 cores (half of it rendering; measured 2026-12-18), 16 GB of memory, 25 GB of disk, for the live
 # variant; the offline one about 35 min more (the features of each version, then 4 runs, about
 # 12 min, per member). Only the dev-split kits and songs are used.
 set -euo pipefail
