@@ -37,7 +37,7 @@ def augmented_kits(aug_dir, without=None, no_synth=()):
     without = {without} if isinstance(without, str) else set(without or ())
     out = []
     for name, r in sorted(recipes.items()):
-        sources = {v["source"] for v in r.values() if isinstance(v, dict) and "source" in v}
+        sources = {v[key] for v in r.values() if isinstance(v, dict) for key in ("source", "source2") if key in v}
         if not sources & without and all(r[role]["source"] != "synth" for role in no_synth):
             out.append(name)
     return out

@@ -11,13 +11,15 @@ the development songs' drum parts, alone and over the songs' accompaniment.
 Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.json
 with each kit's recipe (source kit per piece, and the one development kit it never uses).
 
-usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide]
+usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide [--hybrids]]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
 --normalise-levels brings every piece of every source kit to one peak level first.
 --wide makes kits further from the dev kits: membranes (snares, toms) from a modal synthesiser
   (a circular membrane's modes, a pitch glide, snare wires, a stick), dev pieces layered with
   synthesised ones, re-pitched by up to 6 semitones.
+--hybrids (with --wide) crosses most dev snares with another dev kit's: one's body under the
+  other's wires, split at 500 Hz to 3 kHz (hybrid).
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -301,15 +303,47 @@ def layered(bank, synth, ratio):
     return out
 
 
+def onset_index(x, rel=0.1):
+    a = np.abs(x).max(1)
+    idx = np.nonzero(a > rel * (a.max() + 1e-12))[0]
+    return int(idx[0]) if len(idx) else 0
+
+
+def hybrid(body_bank, wire_bank, crossover_hz, wire_db):
+    """A snare of two dev kits: one's body (below crossover_hz) under the other's wires (above),
+    their onsets aligned, the wires wire_db against the body's peak."""
+    low = sig.butter(4, crossover_hz, "lowpass", fs=SR, output="sos")
+    high = sig.butter(4, crossover_hz, "highpass", fs=SR, output="sos")
+    out = {}
+    for note, layers in body_bank.items():
+        if note not in wire_bank:
+            out[note] = layers
+            continue
+        mixed = []
+        for lo, hi, x in layers:
+            y = min(wire_bank[note], key=lambda l: abs((l[0] + l[1]) / 2 - (lo + hi) / 2))[2]
+            body, wires = sig.sosfilt(low, x, axis=0), sig.sosfilt(high, y, axis=0)
+            shift = onset_index(x) - onset_index(y)
+            wires = np.pad(wires, ((max(0, shift), 0), (0, 0)))[max(0, -shift):]
+            z = np.zeros((max(len(body), len(wires)), 2), dtype=np.float32)
+            z[: len(body)] += body
+            z[: len(wires)] += wires * (10 ** (wire_db / 20) * np.abs(body).max() / (np.abs(wires).max() + 1e-9))
+            mixed.append((lo, hi, trim(z)))
+        out[note] = mixed
+    return out
+
+
 # --wide: the pieces whose variety unseen kits showed the dev kits lack, and how they are drawn
 WIDE_ROLES = ("snare", "toms")
 
 
-def make_kit(rng, src_banks, allowed, wide=False):
-    """A new kit {note: [(lo, hi, audio)]} and its recipe."""
+def make_kit(rng, src_banks, allowed, wide=False, hybrids=False):
+    """A new kit {note: [(lo, hi, audio)]} and its recipe. With hybrids, most dev snares are
+    two dev kits' snares crossed (hybrid)."""
     kit, recipe = {}, {}
     for role, notes in ROLES.items():
         layer_db = None
+        cross = None
         draw = rng.random()
         if wide and role in WIDE_ROLES:
             if draw < 0.4:
@@ -317,6 +351,11 @@ def make_kit(rng, src_banks, allowed, wide=False):
             else:
                 src = str(rng.choice(allowed))
                 bank = src_banks[src]
+                if hybrids and role == "snare" and rng.random() < 0.7:
+                    other = str(rng.choice([k for k in allowed if k != src]))
+                    cross = {"source2": other, "crossover_hz": round(float(np.exp(rng.uniform(np.log(500), np.log(3000)))), 1),
+                             "wires_db": round(float(rng.uniform(-9, 6)), 1)}
+                    bank = hybrid(bank, src_banks[other], cross["crossover_hz"], cross["wires_db"])
                 if draw < 0.7:
                     layer_db = rng.uniform(-12, 0)
                     bank = layered(bank, synth_bank(role, rng, wide=True), 10 ** (layer_db / 20))
@@ -342,7 +381,7 @@ def make_kit(rng, src_banks, allowed, wide=False):
             kit[n] = [(lo, hi, transform(x * pan, rng, semis, eq, decay, gain)) for lo, hi, x in bank[m]]
         recipe[role] = {"source": src, "semitones": round(float(semis), 2), "eq": len(eq),
                         "decay_s": decay and round(float(decay), 3), "gain_db": round(float(20 * np.log10(gain)), 1),
-                        **({"synth_layer_db": round(float(layer_db), 1)} if layer_db is not None else {})}
+                        **({"synth_layer_db": round(float(layer_db), 1)} if layer_db is not None else {}), **(cross or {})}
     room = rng.random() < 0.5
     recipe["room"] = {"tau_s": round(float(rng.uniform(0.08, 0.6)), 3), "wet_db": round(float(rng.uniform(-22, -8)), 1)} if room else None
     recipe["drive"] = round(float(rng.uniform(1.5, 6)), 2) if rng.random() < 0.3 else None
@@ -474,6 +513,7 @@ def main():
     with_fills = "--fills" in sys.argv
     with_noise = "--no-noise" not in sys.argv
     wide = "--wide" in sys.argv
+    hybrids = "--hybrids" in sys.argv  # with --wide
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
@@ -490,7 +530,7 @@ def main():
         if done and name in manifest:
             continue
         rng = np.random.default_rng(seed * 1000003 + i)
-        kit, recipe = make_kit(rng, src_banks, allowed, wide)
+        kit, recipe = make_kit(rng, src_banks, allowed, wide, hybrids)
         recipe["excludes"] = exclude
         if done:  # rendered by a run whose kits.json another run overwrote: the recipe again
             manifest[name] = recipe
