@@ -284,23 +284,25 @@ def peaking(f, g_db, q):
     return b / a[0], a / a[0]
 
 
+def combine_banks(bank, other, combine):
+    """Each layer x of a bank's notes as combine(x, y), y the layer of other's same note nearest
+    its velocity; notes other lacks stay as they are."""
+    def nearest(layers, lo, hi):
+        return min(layers, key=lambda l: abs((l[0] + l[1]) / 2 - (lo + hi) / 2))[2]
+    return {note: layers if note not in other else [(lo, hi, combine(x, nearest(other[note], lo, hi))) for lo, hi, x in layers]
+            for note, layers in bank.items()}
+
+
+def sum_padded(x, y):
+    z = np.zeros((max(len(x), len(y)), 2), dtype=np.float32)
+    z[: len(x)] += x
+    z[: len(y)] += y
+    return z
+
+
 def layered(bank, synth, ratio):
     """Each of a dev piece's layers with a synthesised one of its velocity under it, `ratio` as loud."""
-    out = {}
-    for note, layers in bank.items():
-        if note not in synth:
-            out[note] = layers
-            continue
-        mixed = []
-        for lo, hi, x in layers:
-            y = min(synth[note], key=lambda l: abs((l[0] + l[1]) / 2 - (lo + hi) / 2))[2]
-            n = max(len(x), len(y))
-            z = np.zeros((n, 2), dtype=np.float32)
-            z[: len(x)] += x
-            z[: len(y)] += y * (ratio * np.abs(x).max() / (np.abs(y).max() + 1e-9))
-            mixed.append((lo, hi, z))
-        out[note] = mixed
-    return out
+    return combine_banks(bank, synth, lambda x, y: sum_padded(x, y * (ratio * np.abs(x).max() / (np.abs(y).max() + 1e-9))))
 
 
 def onset_index(x, rel=0.1):
@@ -314,23 +316,13 @@ def hybrid(body_bank, wire_bank, crossover_hz, wire_db):
     their onsets aligned, the wires wire_db against the body's peak."""
     low = sig.butter(4, crossover_hz, "lowpass", fs=SR, output="sos")
     high = sig.butter(4, crossover_hz, "highpass", fs=SR, output="sos")
-    out = {}
-    for note, layers in body_bank.items():
-        if note not in wire_bank:
-            out[note] = layers
-            continue
-        mixed = []
-        for lo, hi, x in layers:
-            y = min(wire_bank[note], key=lambda l: abs((l[0] + l[1]) / 2 - (lo + hi) / 2))[2]
-            body, wires = sig.sosfilt(low, x, axis=0), sig.sosfilt(high, y, axis=0)
-            shift = onset_index(x) - onset_index(y)
-            wires = np.pad(wires, ((max(0, shift), 0), (0, 0)))[max(0, -shift):]
-            z = np.zeros((max(len(body), len(wires)), 2), dtype=np.float32)
-            z[: len(body)] += body
-            z[: len(wires)] += wires * (10 ** (wire_db / 20) * np.abs(body).max() / (np.abs(wires).max() + 1e-9))
-            mixed.append((lo, hi, trim(z)))
-        out[note] = mixed
-    return out
+
+    def cross(x, y):
+        body, wires = sig.sosfilt(low, x, axis=0), sig.sosfilt(high, y, axis=0)
+        shift = onset_index(x) - onset_index(y)
+        wires = np.pad(wires, ((max(0, shift), 0), (0, 0)))[max(0, -shift):]
+        return trim(sum_padded(body, wires * (10 ** (wire_db / 20) * np.abs(body).max() / (np.abs(wires).max() + 1e-9))))
+    return combine_banks(body_bank, wire_bank, cross)
 
 
 # --wide: the pieces whose variety unseen kits showed the dev kits lack, and how they are drawn
