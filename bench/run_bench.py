@@ -13,9 +13,12 @@ budget and the allocations/frees/locks made inside run().
 
 usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
                           [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
+                          [--model FILE]
 --presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
 --render runs the plugin with its look-ahead set to Render (the offline model, about 3250 frames
 of latency), as vdrum-transcribe runs by default.
+--model FILE runs vdrum-transcribe with that detector model alone: the transcribe rows are then a
+candidate model's held-out figures (a live model there gives what the plugin would).
 """
 import argparse, json, os, resource, subprocess, sys, time
 
@@ -51,6 +54,8 @@ def main():
     ap.add_argument("--presets", action="store_true")
     ap.add_argument("--render", action="store_true", help="the plugin's look-ahead set to Render")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--model", default=None,
+                    help="vdrum-transcribe runs this detector model file alone (a candidate's held-out figures; the plugin keeps its own)")
     a = ap.parse_args()
     build = os.path.abspath(a.build)
     out = os.path.abspath(a.out or os.path.join(build, "bench", "results"))
@@ -107,6 +112,7 @@ def main():
                 stats["preempted_blocks"] += s["preempted_blocks"]; stats["blocks"] += s["blocks"]
                 stats["latency_frames"] = s["latency_frames"]
                 cli_preset = (["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else [])
+                cli_preset += ["--model", os.path.abspath(a.model)] if a.model else []
                 c0 = child_cpu()
                 run([transcribe, audio, "--tsv", "-q", "-o", est_cli] + cli_preset)
                 stats["transcribe_cpu_s"] += child_cpu() - c0

@@ -505,7 +505,9 @@ def main():
     with_fills = "--fills" in sys.argv
     with_noise = "--no-noise" not in sys.argv
     wide = "--wide" in sys.argv
-    hybrids = "--hybrids" in sys.argv  # with --wide
+    hybrids = "--hybrids" in sys.argv
+    if hybrids and not wide:
+        sys.exit("render_kits.py: --hybrids crosses the snares --wide draws from dev kits: give --wide too")
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
