@@ -10,11 +10,17 @@ import numpy as np
 
 BANDS = 48         # BandFrontend::kBandCount: the mel bands of the short window, 30 Hz .. 16 kHz
 LONG_WINDOW_BANDS = 24  # BandFrontend::kLongWindowBandCount, 30 Hz .. 1 kHz, feature version 2 only
-HOP = 128          # frames at 44.1 kHz, BandFrontend::kHopAt44k
 RATE = 44100
-# BandFrontend's feature versions: 1 the short window's bands (the live model), 2 those and the
-# long window's (offline models). Set before any features() call, as train.py does.
+# BandFrontend's feature versions: 1 the short window's bands, 2 those and the long window's
+# (offline models), 3 version 1's bands at a shorter hop (the live model: one more frame of
+# look-ahead within 512 frames). Set before any features() call, as train.py does.
 FEATURE_VERSION = 1
+# Frames at 44.1 kHz per feature frame: BandFrontend::kHopAt44k, kShortHopAt44k for version 3.
+HOPS = {1: 128, 2: 128, 3: 120}
+
+
+def hop(version=None):
+    return HOPS[version or FEATURE_VERSION]
 
 
 def feature_count(version=None):
@@ -72,7 +78,7 @@ def labels(hits, frames):
     """[frames, classes] targets: 1 on the hop that holds the onset sample."""
     y = np.zeros((frames, len(CLASSES)), dtype=np.float32)
     for t, c, _ in hits:
-        j = int(round(t * RATE)) // HOP
+        j = int(round(t * RATE)) // hop()
         if 0 <= j < frames:
             y[j, c] = 1.0
     return y

@@ -51,7 +51,7 @@ def pick(p, thresholds, offset_hops, min_interval_s=0.030, only_group=None, x=No
     levels = {}
     out = []
     last = np.full(len(dataset.CLASSES), -1e9)
-    hop_s = dataset.HOP / dataset.RATE
+    hop_s = dataset.hop() / dataset.RATE
     for g, members in enumerate(dataset.GROUPS):
         if only_group is not None and g != only_group:
             continue

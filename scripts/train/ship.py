@@ -41,6 +41,8 @@ def main():
     ap.add_argument("--hold-songs", action="store_true", help="the folds were trained with train.py --hold-songs")
     ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
                     help="the detector's picker (OnsetNetwork::Picker): rise spends the peak's frame on look-ahead")
+    ap.add_argument("--max-latency", type=int, default=None,
+                    help="refuse a model whose latency at 44.1 kHz (PercussionDetector's) exceeds this many frames")
     a = ap.parse_args()
     evaluate.PICKER = a.picker
     held = load_corpus.held_songs(json.load(open(SPLIT))) if a.hold_songs else None
@@ -61,7 +63,7 @@ def main():
     for it, p in zip(val, acts):
         if it["kind"] == "drums":
             offs += evaluate.counts(it["hits"], evaluate.pick(p, [0.5] * 5, 0.0))[1]
-    offset = float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+    offset = float(np.clip(-np.median(offs) / (dataset.hop() / dataset.RATE), 0.0, 0.99))
     thr = {}
     for kind in ("drums", "mix"):
         sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
@@ -92,6 +94,13 @@ def main():
             min_rise[c] = best
         print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()}, "->", best)
     final = model.load_ensemble(a.final)
+    # The decision waits for the onset's hop, the look-ahead and the peak picker's frame; the
+    # note leaves then, the onset's place in its hop after the hop's start.
+    hop = dataset.hop(final[0].feature_version)
+    latency = (final[0].lookahead + (2 if a.picker == "peak" else 1)) * hop - int(np.floor(offset * hop + 0.5))  # std::lround
+    print("latency", latency, "frames at 44.1 kHz")
+    if a.max_latency is not None and latency > a.max_latency:
+        sys.exit(f"ship.py: latency {latency} frames exceeds --max-latency {a.max_latency}; nothing written")
     export_model.export(final, a.out, thr["drums"], thr["mix"], offset, min_rise, a.picker)
     print("offset", round(offset, 3), "hops; wrote", a.out)
 

@@ -121,7 +121,7 @@ def onset_offset(items, acts):
     for it, p in zip(items, acts):
         if it["kind"] == "drums":
             offs += evaluate.counts(it["hits"], evaluate.pick(p, thr0, 0.0))[1]
-    return float(np.clip(-np.median(offs) / (dataset.HOP / dataset.RATE), 0.0, 0.99))
+    return float(np.clip(-np.median(offs) / (dataset.hop() / dataset.RATE), 0.0, 0.99))
 
 
 def score(items, acts, thr, offset_hops, window):
@@ -150,9 +150,9 @@ def main():
     ap.add_argument("--steps", type=int, default=3000)
     ap.add_argument("--arch", default=None, help="layers as CHANNELSxKERNELxDILATION,... (default model.ARCH)")
     ap.add_argument("--lookahead", type=int, default=model.LOOKAHEAD,
-                    help="frames the network sees after a hit (2: the live plugin; more: offline only)")
+                    help="frames the network sees after a hit (3, or 4 on feature version 3, fit the live budget; more: offline only)")
     ap.add_argument("--feature-version", type=int, default=1,
-                    help="BandFrontend features: 1 short window (live), 2 a long window below 1 kHz (offline)")
+                    help="BandFrontend features: 1 short window, 2 a long window below 1 kHz (offline), 3 version 1 at a 120-frame hop")
     ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
                     help="the detector's picker the reports (and the exported model) assume")
     ap.add_argument("--threads", type=int, default=2)

@@ -22,10 +22,11 @@ VARIANT=${3:-live}
 # (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks.
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS="1:2"
+        SHIP="--max-latency 512"  # the issue's live budget at 44.1 kHz
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
-           AUG_SETS="vd-aug vd-aug2 vd-aug3" ;;
+           AUG_SETS="vd-aug vd-aug2 vd-aug3" SHIP="" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -70,7 +71,7 @@ nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
   for M in $MEMBERS; do out="$out${out:+,}$WORK/$TAG-v${M%%:*}-$1-s${M#*:}.txt.pt"; done
   echo "$out"
 }
-$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 $TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")

@@ -126,6 +126,33 @@ TEST_CASE("front end: feature version 2 begins with version 1's bands, unchanged
 }
 TEST_CASE("front end: an unknown feature version is refused", "[dsp]") {
   BandFrontend fe;
-  CHECK_THROWS(fe.init(44100, 3));
+  CHECK_THROWS(fe.init(44100, BandFrontend::kShortHopFeatureVersion + 1));
   CHECK_THROWS(fe.init(44100, 0));
+}
+
+TEST_CASE("front end: feature version 3 is version 1's bands at a shorter hop", "[dsp]") {
+  for (double rate : {22050.0, 44100.0, 96000.0}) {
+    INFO(rate << " Hz");
+    BandFrontend v1, v3;
+    v1.init(rate, 1);
+    v3.init(rate, BandFrontend::kShortHopFeatureVersion);
+    CHECK(v3.feature_count() == BandFrontend::kBandCount);
+    CHECK(v3.hop_frames() == BandFrontend::hop_frames_for(rate, BandFrontend::kShortHopFeatureVersion));
+    CHECK(v3.hop_frames() < v1.hop_frames());
+    CHECK(v3.window_frames() == v1.window_frames());
+    // Whenever both finish a frame on the same sample, they read the same window: equal bands.
+    uint32_t seed = 1, same = 0, frames3 = 0;
+    for (int i = 0; i < int(rate); ++i) {
+      seed = seed * 1664525u + 1013904223u;
+      const float x = float(seed >> 8) / float(1 << 24) - 0.5f;
+      const bool a = v1.push(x), b = v3.push(x);
+      frames3 += b;
+      if (a && b) {
+        ++same;
+        for (int k = 0; k < BandFrontend::kBandCount; ++k) REQUIRE(v3.bands_db()[k] == v1.bands_db()[k]);
+      }
+    }
+    CHECK(frames3 == uint32_t(rate) / v3.hop_frames());
+    CHECK(same >= 5);
+  }
 }

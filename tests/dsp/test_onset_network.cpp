@@ -256,7 +256,12 @@ TEST_CASE("model parser: a model of feature version 2 reads the long window's ba
   // The band count must be the version's; velocity bands stay among the short window's 48.
   CHECK_THROWS_WITH(net.parse(model_head(1, 1, 2, 48) + member_text(3) + "end\n", "m"), Catch::Contains("line 3: band count"));
   CHECK_THROWS_WITH(net.parse(model_head(1, 1, 1, wide) + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("line 3: band count"));
-  CHECK_THROWS_WITH(net.parse(model_head(1, 1, 3, wide), "m"), Catch::Contains("line 2: model was trained on other features"));
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1, BandFrontend::kShortHopFeatureVersion + 1, wide), "m"),
+                    Catch::Contains("line 2: model was trained on other features"));
+  // Version 3 is version 1's bands at a shorter hop: 48 of them.
+  CHECK_THROWS_WITH(net.parse(model_head(1, 1, 3, wide) + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("line 3: band count"));
+  net.parse(model_head(1, 1, 3, 48) + member_text(3) + "end\n", "v3");
+  CHECK(net.feature_version() == 3);
   std::string head = model_head(1, 1, 2, wide);
   head.replace(head.find("25 47\n"), 6, "25 60\n");
   CHECK_THROWS_WITH(net.parse(head + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("expected an integer in 25..47"));

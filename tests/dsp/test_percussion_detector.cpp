@@ -110,14 +110,17 @@ TEST_CASE("latency: four hops less the onset's place in its hop, under 512 frame
   if (model_available()) {  // the plugin's model keeps the live budget
     OnsetNetwork net;
     net.load(VDRUM_DETECTOR_MODEL_PATH);
-    // Its look-ahead and its picker's frame (a peak needs the frame after it) fill the budget.
-    REQUIRE(net.lookahead_frames() + (net.picker() == OnsetNetwork::Picker::Peak ? 1 : 0) == 3);
+    // The onset's hop, the look-ahead and the picker's frame (a peak needs the frame after it).
+    const uint32_t hops = uint32_t(net.lookahead_frames()) + (net.picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
+    const uint32_t hop = BandFrontend::hop_frames_for(44100, net.feature_version());
     det.load_model(VDRUM_DETECTOR_MODEL_PATH);
     det.init(44100);
-    CHECK(det.latency_frames() == expected_latency(4, net.onset_offset_hops(), 128));
+    CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), hop));
     CHECK(det.latency_frames() <= 512);
+    // It fills the budget: one more frame of look-ahead would pass it.
+    CHECK(expected_latency(hops + 1, net.onset_offset_hops(), hop) > 512);
     det.init(48000);
-    CHECK(det.latency_frames() == expected_latency(4, net.onset_offset_hops(), 139));
+    CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), BandFrontend::hop_frames_for(48000, net.feature_version())));
   }
 }
 
@@ -131,7 +134,14 @@ TEST_CASE("notes leave at the end of the hop that decides them: no frame of late
       det.init(rate);
       const auto hits = run_fixed(det, test::render(ref, rate, int64_t(5 * rate)), 1);
       REQUIRE_FALSE(hits.empty());
-      const int64_t hop = int64_t(BandFrontend::hop_frames_for(rate));
+      const int64_t hop = int64_t(det.hop_frames());
+      int feature_version = BandFrontend::kFeatureVersion;
+      if (!model.empty()) {
+        OnsetNetwork net;
+        net.load(model);
+        feature_version = net.feature_version();
+      }
+      CHECK(hop == int64_t(BandFrontend::hop_frames_for(rate, feature_version)));
       for (const AbsHit& h : hits) CHECK(h.frame % hop == 0);
     }
   }
@@ -154,6 +164,43 @@ TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ah
     det.init(rate);
     CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));
   }
+}
+
+TEST_CASE("the hop follows the active model's front end: a live model on feature version 3 beside a render model on 128 frames", "[dsp]") {
+  const std::string offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (offline.empty() || !model_available()) return;
+  // The plugin's live network read on feature version 3 (the same 48 bands, a 120-frame hop).
+  std::ifstream in(VDRUM_DETECTOR_MODEL_PATH);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("\nfeature_version 1\n");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, 19, "\nfeature_version 3\n");
+  const std::string short_hop_path = (std::filesystem::temp_directory_path() / "vdrum_short_hop_model.txt").string();
+  std::ofstream(short_hop_path) << text;
+  OnsetNetwork live_net, render_net;
+  live_net.load(short_hop_path);
+  render_net.load(offline);
+  REQUIRE(live_net.feature_version() == BandFrontend::kShortHopFeatureVersion);
+  PercussionDetector det;
+  det.load_model(short_hop_path);
+  det.load_render_model(offline);
+  det.init(44100);
+  const auto audio = test::render(test::simple_beat(44100, 120, 4, 22050), 44100, 44100 * 4);
+  const int lookahead = static_cast<int>(Param::Lookahead);
+  for (float mode : {0.f, 1.f, 0.f}) {
+    CAPTURE(mode);
+    det.set_param(lookahead, mode);
+    const OnsetNetwork& net = mode > 0.5f ? render_net : live_net;
+    const uint32_t hop = BandFrontend::hop_frames_for(44100, net.feature_version());
+    CHECK(det.hop_frames() == hop);
+    const uint32_t hops = uint32_t(net.lookahead_frames()) + (net.picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
+    CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), hop));
+    det.reset();
+    const auto hits = run(det, audio, [] { return 333; });
+    REQUIRE_FALSE(hits.empty());
+    for (const AbsHit& h : hits) CHECK(h.frame % int64_t(hop) == 0);
+  }
+  CHECK(live_net.lookahead_frames() + 1 < render_net.lookahead_frames());  // two latencies, two hops
 }
 
 TEST_CASE("the rise picker decides a hop sooner than the peak picker, on the same hits", "[dsp]") {

@@ -90,8 +90,8 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
     render.set_control("lookahead", 1.f);
     const RunResult l = live.run(pattern(kit, "mix"), fixed_blocks(256));
     const RunResult r = render.run(pattern(kit, "mix"), fixed_blocks(256));
-    // Live: 4 hops (the onset's, 2 of look-ahead, the peak picker's) less the onset's place in
-    // its hop; Render: 26 hops less it.
+    // Live: at most 512 frames (the onset's hop and the look-ahead less the onset's place in its
+    // hop); Render: 26 hops of 128 frames (the onset's, 24 of look-ahead, the peak picker's) less it.
     CHECK(l.latency_frames > 3 * 128.f);
     CHECK(l.latency_frames <= 512.f);
     CHECK(r.latency_frames > 25 * 128.f);

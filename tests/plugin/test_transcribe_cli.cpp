@@ -186,8 +186,8 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
 
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {
   const fs::path out = scratch() / "models.tsv";
-  // hops: the latency in hops of 128 frames, less the onset's place in its hop (under one hop).
-  auto f3_of = [&](const std::string& file, const std::string& mode, int hops) {
+  // The latency must lie in (above, at_most] frames.
+  auto f3_of = [&](const std::string& file, const std::string& mode, int above, int at_most) {
     const Run r = run_cli("'" + material(file) + "' " + mode + " --tsv -o '" + out.string() + "'");
     INFO(file << " " << mode << "\n" << r.err);
     REQUIRE(r.exit_code == 0);
@@ -195,19 +195,20 @@ TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the
     REQUIRE(at != std::string::npos);
     const int latency = std::atoi(r.err.c_str() + at + 9);
     CHECK(r.err.find(" frames compensated)", at) != std::string::npos);
-    CHECK(latency > (hops - 1) * 128);
-    CHECK(latency <= hops * 128);
+    CHECK(latency > above);
+    CHECK(latency <= at_most);
     const TranscriptionScore s = score_at(transcribe::read_drum_notes(out.string()));
     INFO(s.report());
     CHECK(std::abs(s.median_offset_s()) <= 0.005);  // either latency is compensated exactly
     return s.f3();
   };
-  // The offline model waits 70 ms into each hit: 26 hops of latency, not the plugin's 4.
+  // The offline model waits 70 ms into each hit: 26 hops of 128 frames less the onset's place in
+  // its hop; the plugin's Live model at most 512 frames.
   // Measured (2026-12-18, the two-network offline model), F3 offline / live: FluidR3 drums
   // 0.964 / 0.721, mix 0.856 / 0.562; TimGM6mb drums 0.964 / 0.878, mix 0.962 / 0.802.
   double offline_sum = 0, live_sum = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
-    const double offline = f3_of(file, "", 26), live = f3_of(file, "--live", 4);
+    const double offline = f3_of(file, "", 25 * 128, 26 * 128), live = f3_of(file, "--live", 3 * 128, 512);
     CHECK(offline >= 0.65);
     offline_sum += offline;
     live_sum += live;

@@ -66,7 +66,7 @@ void BandFrontend::init(double sample_rate, int feature_version) {
   feature_version_ = feature_version;
   window_count_ = feature_version == kLongWindowFeatureVersion ? 2 : 1;
   const double scale = sample_rate / 44100.0;
-  hop_ = hop_frames_for(sample_rate);
+  hop_ = hop_frames_for(sample_rate, feature_version);
   free_windows();
   decimation_ = 0;
   lowpass_.assign(1, 1.f);
@@ -161,8 +161,9 @@ void BandFrontend::add_bands(int count, double lo_hz, double hi_hz, int wi) {
   }
 }
 
-uint32_t BandFrontend::hop_frames_for(double sample_rate) {
-  return std::max<uint32_t>(1, uint32_t(std::lround(kHopAt44k * (sample_rate / 44100.0))));
+uint32_t BandFrontend::hop_frames_for(double sample_rate, int feature_version) {
+  const double hop_at_44k = feature_version == kShortHopFeatureVersion ? kShortHopAt44k : kHopAt44k;
+  return std::max<uint32_t>(1, uint32_t(std::lround(hop_at_44k * (sample_rate / 44100.0))));
 }
 
 uint32_t BandFrontend::long_window_decimation_for(double sample_rate) {

@@ -85,8 +85,8 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   t.expect("classes");
   if (t.integer(1, 4096) != kDrumClassCount) t.fail("class count does not match");
   t.expect("lookahead");
-  // The peak picker adds one frame: 2 (or 3 with the rise picker) is the live plugin's latency
-  // budget, more is for offline models.
+  // The peak picker adds one frame. The live budget (512 frames) holds 3 with the rise picker,
+  // 4 on feature version 3's shorter hop; more is for offline models.
   const int lookahead = t.integer(0, kMaxLookaheadFrames);
   t.expect("floor_db");
   const double floor_db = t.number();

@@ -24,8 +24,8 @@ constexpr int kRiseFromHops = 8, kRiseToHops = 3;
 // An onset's level (velocity, silence gate, rise gate) is the loudest of its frame and these after it.
 constexpr uint64_t kOnsetSpanHops = 2;
 // Onset hop + the network's look-ahead + the peak picker's frame (none with the rise picker):
-// 4 hops (512 frames at 44.1 kHz) for a live model; the band-flux baseline needs as many. The
-// latency is that less the onset's place in its hop.
+// 4 hops (512 frames at 44.1 kHz) for the band-flux baseline and the live model; 5 of 120 frames
+// for a live model on feature version 3. The latency is that less the onset's place in its hop.
 constexpr uint32_t kBaselineLatencyHops = 4;
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
 
@@ -87,15 +87,19 @@ struct PercussionDetector::Impl {
   void select_slot() {
     const int slot = wanted_slot();
     if (slot == active) return;
-    active = slot;
-    if (initialised) clear_state();
+    activate(slot);
   }
   void load_slot(int slot, const std::string& path) {
     if (path.empty()) return;
     networks[size_t(slot)].load(path);
     if (initialised) init_frontend(slot);
-    active = wanted_slot();
-    if (initialised) clear_state();
+    activate(wanted_slot());
+  }
+  void activate(int slot) {
+    active = slot;
+    if (!initialised) return;
+    hop = frontend().hop_frames();  // the models' features may differ in hop
+    clear_state();
   }
   // A hit is decided when the hop latency_hops() after the start of its onset hop ends.
   uint32_t latency_hops() const {
@@ -300,7 +304,7 @@ void PercussionDetector::init(double sample_rate) {
   Impl& d = *impl_;
   d.sample_rate = sample_rate;
   for (int slot = 0; slot < 2; ++slot) d.init_frontend(slot);
-  d.hop = d.frontends[0].hop_frames();
+  d.hop = d.frontend().hop_frames();
   for (int g = 0; g < kBaselineGroupCount; ++g) {
     int first = -1, last = -1;
     for (int i = 0; i < kBands; ++i) {
@@ -338,7 +342,10 @@ float PercussionDetector::param(int index) const {
 
 uint32_t PercussionDetector::latency_frames() const { return impl_->latency(); }
 
+uint32_t PercussionDetector::hop_frames() const { return impl_->hop; }
+
 uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
+  // Feature version 1's hop is the longest.
   return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) *
          BandFrontend::hop_frames_for(sample_rate);
 }

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     argc -= 2;
   }
   if (argc != 3 || !vdrum::dsp::BandFrontend::supports_feature_version(version)) {
-    std::fprintf(stderr, "usage: vdrum-dsp-features [--feature-version 1|2] IN OUT.f32\n");
+    std::fprintf(stderr, "usage: vdrum-dsp-features [--feature-version 1|2|3] IN OUT.f32\n");
     return 2;
   }
   try {

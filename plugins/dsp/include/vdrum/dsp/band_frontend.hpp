@@ -10,10 +10,12 @@ namespace vdrum::dsp {
 
 class BandFrontend {
  public:
-  // Same layout at every rate: a hop of about 2.9 ms, a window of about 11.6 ms (short, so an onset shows within a few hops), bands
-  // fixed in Hz (bands above Nyquist stay at the floor).
+  // Same layout at every rate: a hop of about 2.9 ms (2.7 ms for feature version 3), a window of
+  // about 11.6 ms (short, so an onset shows within a few hops), bands fixed in Hz (bands above
+  // Nyquist stay at the floor).
   static constexpr int kBandCount = 48;
   static constexpr double kHopAt44k = 128.0;
+  static constexpr double kShortHopAt44k = 120.0;
   static constexpr double kWindowAt44k = 512.0;
   static constexpr double kLowestHz = 30.0;
   static constexpr double kHighestHz = 16000.0;
@@ -25,8 +27,11 @@ class BandFrontend {
   //     short window's 86 Hz bins blur. They lag the onset, which an offline model's look-ahead covers.
   //     The long window reads the signal low-passed and decimated to at least kLongWindowMinRateHz:
   //     its bands stop at 1 kHz, so a 512-point FFT does what a 4096-point one would at 44.1 kHz.
+  //  3: version 1's bands every kShortHopAt44k frames: a live model may then look one frame
+  //     further ahead (4 frames and the onset's, 600 frames) and still report at most 512.
   static constexpr int kFeatureVersion = 1;
   static constexpr int kLongWindowFeatureVersion = 2;
+  static constexpr int kShortHopFeatureVersion = 3;
   static constexpr int kLongWindowBandCount = 24;
   static constexpr double kLongWindowHighestHz = 1000.0;
   static constexpr int kLongWindowFactor = 4;
@@ -34,7 +39,7 @@ class BandFrontend {
   // (up to 1 kHz) then lies 3 kHz or more above them, where the low-pass has cut it.
   static constexpr double kLongWindowMinRateHz = 5000.0;
   static constexpr int kMaxFeatureCount = kBandCount + kLongWindowBandCount;
-  static bool supports_feature_version(int v) { return v == kFeatureVersion || v == kLongWindowFeatureVersion; }
+  static bool supports_feature_version(int v) { return v >= kFeatureVersion && v <= kShortHopFeatureVersion; }
   static int feature_count_for(int v) { return v == kLongWindowFeatureVersion ? kMaxFeatureCount : kBandCount; }
 
   BandFrontend();
@@ -43,7 +48,8 @@ class BandFrontend {
   BandFrontend& operator=(const BandFrontend&) = delete;
 
   void init(double sample_rate, int feature_version = kFeatureVersion);  // allocates
-  static uint32_t hop_frames_for(double sample_rate);  // the hop init(sample_rate) sets
+  // The hop init(sample_rate, feature_version) sets; version 1's is the longest.
+  static uint32_t hop_frames_for(double sample_rate, int feature_version = kFeatureVersion);
   // Feature version 2: the factor the long window's signal is decimated by at this rate.
   static uint32_t long_window_decimation_for(double sample_rate);
   void reset();

@@ -44,6 +44,8 @@ class PercussionDetector {
 
   // The fixed delay from a hit in the audio to its note, in frames at the init rate.
   uint32_t latency_frames() const;
+  // Frames per hop of the active model's front end: notes leave on multiples of it.
+  uint32_t hop_frames() const;
   // The most latency_frames() can be at this rate, with any model (the latency port's maximum).
   static uint32_t max_latency_frames(double sample_rate);
 
