@@ -12,7 +12,7 @@ BANDS = 48         # BandFrontend::kBandCount: the mel bands of the short window
 LONG_WINDOW_BANDS = 24  # BandFrontend::kLongWindowBandCount, 30 Hz .. 1 kHz, feature version 2 only
 RATE = 44100
 # BandFrontend's feature versions: 1 the short window's bands, 2 those and the long window's
-# (offline models), 3 version 1's bands at a shorter hop (the live model: one more frame of
+# (offline models), 3 version 1's bands at a shorter hop (for a live model: one more frame of
 # look-ahead within 512 frames). Set before any features() call, as train.py does.
 FEATURE_VERSION = 1
 # Frames at 44.1 kHz per feature frame: BandFrontend::kHopAt44k, kShortHopAt44k for version 3.
