@@ -19,9 +19,10 @@ VARIANT=${3:-live}
 # training seed); several make an ensemble whose activations are averaged. Version 2 adds the
 # long window's bands, which lag the onset by more than a live insert may wait. A version-1
 # network reads version 2's first bands, which are its own, so the two versions mix in one model
-# (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks.
+# (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks,
+# LIVE_MEMBERS="1:1 1:2" two live ones (the seed lottery in scripts/train/README.md).
 case "$VARIANT" in
-  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS="1:2"
+  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:2"}
         SHIP="--max-latency 512"  # the issue's live budget at 44.1 kHz
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
