@@ -59,11 +59,7 @@ def main():
             val.append(it)
             acts.append(np.mean([train.activations(n, it["x"]) for n in nets], axis=0))
     # Timing first (drums alone, matched at a neutral threshold), then the thresholds.
-    offs = []
-    for it, p in zip(val, acts):
-        if it["kind"] == "drums":
-            offs += evaluate.counts(it["hits"], evaluate.pick(p, [0.5] * 5, 0.0))[1]
-    offset = float(np.clip(-np.median(offs) / (dataset.hop() / dataset.RATE), 0.0, 0.99))
+    offset = train.onset_offset(val, acts)
     thr = {}
     for kind in ("drums", "mix"):
         sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]

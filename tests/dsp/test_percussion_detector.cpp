@@ -52,6 +52,17 @@ std::vector<AbsHit> run_fixed(PercussionDetector& det, const std::vector<float>&
   return run(det, audio, [block] { return block; });
 }
 
+// A copy of the model file at `path` with `edit` applied to its text, in the temporary directory.
+template <typename Edit>
+std::string edited_model(const std::string& path, const std::string& file_name, Edit edit) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  edit(text);
+  const std::string out = (std::filesystem::temp_directory_path() / file_name).string();
+  std::ofstream(out) << text;
+  return out;
+}
+
 bool model_available() {
   std::FILE* f = std::fopen(VDRUM_DETECTOR_MODEL_PATH, "rb");
   if (f) std::fclose(f);
@@ -170,13 +181,11 @@ TEST_CASE("the hop follows the active model's front end: a live model on feature
   const std::string offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
   if (offline.empty() || !model_available()) return;
   // The plugin's live network read on feature version 3 (the same 48 bands, a 120-frame hop).
-  std::ifstream in(VDRUM_DETECTOR_MODEL_PATH);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t at = text.find("\nfeature_version 1\n");
-  REQUIRE(at != std::string::npos);
-  text.replace(at, 19, "\nfeature_version 3\n");
-  const std::string short_hop_path = (std::filesystem::temp_directory_path() / "vdrum_short_hop_model.txt").string();
-  std::ofstream(short_hop_path) << text;
+  const std::string short_hop_path = edited_model(VDRUM_DETECTOR_MODEL_PATH, "vdrum_short_hop_model.txt", [](std::string& text) {
+    const size_t at = text.find("\nfeature_version 1\n");
+    REQUIRE(at != std::string::npos);
+    text.replace(at, 19, "\nfeature_version 3\n");
+  });
   OnsetNetwork live_net, render_net;
   live_net.load(short_hop_path);
   render_net.load(offline);
@@ -206,15 +215,13 @@ TEST_CASE("the hop follows the active model's front end: a live model on feature
 TEST_CASE("the rise picker decides a hop sooner than the peak picker, on the same hits", "[dsp]") {
   const std::string offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
   if (offline.empty()) return;
-  std::ifstream in(offline);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // The same model with "picker rise" after its min_rise_db line (in place of its own picker line).
-  if (const size_t at = text.find("\npicker "); at != std::string::npos) text.erase(at, text.find('\n', at + 1) - at);
-  const size_t gate = text.find("\nmin_rise_db ");
-  REQUIRE(gate != std::string::npos);
-  text.insert(text.find('\n', gate + 1) + 1, "picker rise\n");
-  const std::string rise_path = (std::filesystem::temp_directory_path() / "vdrum_rise_picker_model.txt").string();
-  std::ofstream(rise_path) << text;
+  const std::string rise_path = edited_model(offline, "vdrum_rise_picker_model.txt", [](std::string& text) {
+    if (const size_t at = text.find("\npicker "); at != std::string::npos) text.erase(at, text.find('\n', at + 1) - at);
+    const size_t gate = text.find("\nmin_rise_db ");
+    REQUIRE(gate != std::string::npos);
+    text.insert(text.find('\n', gate + 1) + 1, "picker rise\n");
+  });
   OnsetNetwork peak_net, rise_net;
   peak_net.load(offline);
   rise_net.load(rise_path);
