@@ -220,26 +220,35 @@ TEST_CASE("end to end: fluidsynth audio -> jalv percussion-detect.lv2 -> JACK MI
     if (m.time_s >= spy_from && m.time_s < observed_until - 0.1) sent_keys.emplace_back(m.time_s, m.bytes[1], (m.bytes[0] & 0xF0) == 0x80 ? 0 : m.bytes[2], (m.bytes[0] & 0x0F) + 1);
   std::sort(logged_keys.begin(), logged_keys.end());
   std::sort(sent_keys.begin(), sent_keys.end());
-  std::fprintf(stderr, "e2e: the plugin sent %zu MIDI notes while observed, the visualizer logged %zu\n", sent_keys.size(),
-               logged_keys.size());
-  REQUIRE(logged_keys.size() == sent_keys.size());
   // Matched one to one, not by sorted position: notes of one frame (a kick with a snare) may
   // sort either way once the two clocks round their times.
   int same = 0;
-  std::vector<bool> taken(logged_keys.size(), false);
-  for (const Key& k : sent_keys)
+  std::vector<bool> taken(logged_keys.size(), false), sent_matched(sent_keys.size(), false);
+  for (size_t si = 0; si < sent_keys.size(); ++si)
     for (size_t i = 0; i < logged_keys.size(); ++i) {
+      const Key& k = sent_keys[si];
       const Key& l = logged_keys[i];
       if (taken[i] || std::get<1>(l) != std::get<1>(k) || std::get<2>(l) != std::get<2>(k) || std::get<3>(l) != std::get<3>(k) ||
           std::abs(std::get<0>(l) - std::get<0>(k)) >= 0.0005)
         continue;
-      taken[i] = true;
+      taken[i] = sent_matched[si] = true;
       ++same;
       break;
     }
-  CHECK(same == int(sent_keys.size()));
-  // The summary counts them as JACK notes.
   const auto s = live_app::summary_of(lines);
   REQUIRE(s.is_object());
+  std::fprintf(stderr, "e2e: the plugin sent %zu MIDI notes while observed, the visualizer logged %zu; xruns seen by the spy %llu, by the visualizer %lld\n",
+               sent_keys.size(), logged_keys.size(), static_cast<unsigned long long>(spy.xruns()), s.value("jack_xruns", -1LL));
+  // What one side has and the other lacks, to tell a lost cycle from a wrong time.
+  auto print_key = [](const char* side, const Key& k) {
+    std::fprintf(stderr, "e2e: only %s: t=%.6f note %d velocity %d channel %d\n", side, std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k));
+  };
+  for (size_t i = 0; i < sent_keys.size(); ++i)
+    if (!sent_matched[i]) print_key("sent", sent_keys[i]);
+  for (size_t i = 0; i < logged_keys.size(); ++i)
+    if (!taken[i]) print_key("logged", logged_keys[i]);
+  CHECK(logged_keys.size() == sent_keys.size());
+  CHECK(same == int(sent_keys.size()));
+  // The summary counts them as JACK notes.
   CHECK(s["received"]["jack"].get<long>() >= long(notes.size()));
 }

@@ -34,7 +34,7 @@ struct JackMidiClient::Impl {
   jack_ringbuffer_t* in_ring = nullptr;
   jack_ringbuffer_t* out_ring = nullptr;
   std::atomic<uint32_t> input_latency{0};
-  std::atomic<uint64_t> dropped_in{0}, dropped_out{0};
+  std::atomic<uint64_t> dropped_in{0}, dropped_out{0}, xruns{0};
   double steady_minus_jack_s = 0;  // both clocks are monotonic; their offset is fixed
   bool have_pending = false;       // an output event read from the ring but not yet due
   WireEvent pending{};
@@ -87,6 +87,11 @@ struct JackMidiClient::Impl {
     return 0;
   }
 
+  static int xrun(void* arg) {
+    static_cast<Impl*>(arg)->xruns.fetch_add(1, std::memory_order_relaxed);
+    return 0;
+  }
+
   static void latency(jack_latency_callback_mode_t mode, void* arg) {
     Impl* self = static_cast<Impl*>(arg);
     if (mode != JackPlaybackLatency || !self->in) return;
@@ -129,6 +134,7 @@ JackMidiClient::JackMidiClient(const JackMidiConfig& config) : impl_(std::make_u
   impl_->steady_minus_jack_s = steady_now_s() - double(jack_get_time()) * 1e-6;
   jack_set_process_callback(impl_->client, &Impl::process, impl_.get());
   jack_set_latency_callback(impl_->client, &Impl::latency, impl_.get());
+  jack_set_xrun_callback(impl_->client, &Impl::xrun, impl_.get());
   if (jack_activate(impl_->client) != 0) fail("cannot activate the client");
 }
 
@@ -196,6 +202,7 @@ TransportState JackMidiClient::transport() const {
 
 uint64_t JackMidiClient::dropped_input() const { return impl_->dropped_in.load(); }
 uint64_t JackMidiClient::dropped_output() const { return impl_->dropped_out.load(); }
+uint64_t JackMidiClient::xruns() const { return impl_->xruns.load(); }
 
 double JackMidiClient::steady_s_of_frames(uint32_t frames) const {
   return double(jack_frames_to_time(impl_->client, frames)) * 1e-6 + impl_->steady_minus_jack_s;

@@ -141,6 +141,7 @@ SessionSummary LiveSession::stop() {
   s.jack_notes = jack_notes_;
   s.jack_other = jack_other_;
   s.dropped_jack = jack_ ? jack_->dropped_input() : 0;
+  s.jack_xruns = jack_ ? jack_->xruns() : 0;
   s.planner = planner_.counters();
   s.frames_drawn = frames_drawn_.load();
   if (log_) {
@@ -160,6 +161,7 @@ std::string LiveSession::summary_json(const SessionSummary& s) {
                            {"wrong_types", s.osc_rejected_wrong_types}, {"out_of_range", s.osc_rejected_out_of_range},
                            {"not_a_note", s.osc_rejected_not_a_note},   {"jack_not_a_note", s.jack_other}};
   j["dropped"] = {{"kernel", s.dropped_kernel}, {"queue_full", s.dropped_queue_full}, {"jack", s.dropped_jack}};
+  j["jack_xruns"] = s.jack_xruns;
   j["logged_notes"] = s.planner.notes_in;
   j["played"] = s.planner.played;
   nlohmann::json why = nlohmann::json::object();

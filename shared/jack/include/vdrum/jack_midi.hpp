@@ -54,6 +54,8 @@ class JackMidiClient {
 
   uint64_t dropped_input() const;
   uint64_t dropped_output() const;
+  // Cycles the server reported late since the client started (any client's: a loaded machine).
+  uint64_t xruns() const;
 
   // Seconds on the steady clock at a JACK frame time, and back.
   double steady_s_of_frames(uint32_t frames) const;

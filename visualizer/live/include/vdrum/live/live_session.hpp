@@ -38,6 +38,7 @@ struct SessionSummary {
            osc_rejected_out_of_range = 0, osc_rejected_not_a_note = 0;
   uint64_t osc_packets = 0;
   uint64_t dropped_kernel = 0, dropped_queue_full = 0, dropped_jack = 0;
+  uint64_t jack_xruns = 0;  // late cycles the JACK server reported: MIDI may have been lost there
   PlannerCounters planner;
   uint64_t frames_drawn = 0;
 };
