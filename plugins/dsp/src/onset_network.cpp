@@ -229,41 +229,39 @@ void OnsetNetwork::reset() {
 }
 
 namespace {
-constexpr int kBlock = 16;  // outputs kept in registers at once
+// y[o0..o0+B) = bias + sum_k sum_i w[k][i][o] * x_k[i], the B accumulators in registers while
+// each input is read once. Every block size adds in the same order, so the sums do not depend on it.
+template <int B>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void conv_block(const OnsetNetwork::Layer& l, int o0, float* __restrict y) {
+  const int ring_mask = l.ring - 1;
+  float acc[B];
+  for (int j = 0; j < B; ++j) acc[j] = l.bias[o0 + j];
+  for (int k = 0; k < l.kernel; ++k) {
+    const int age = (l.kernel - 1 - k) * l.dilation;
+    const float* __restrict in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
+    const float* __restrict w = l.weight.data() + size_t(k) * l.in * l.out + o0;
+    for (int i = 0; i < l.in; ++i) {
+      const float xi = in[i];
+      for (int j = 0; j < B; ++j) acc[j] += w[size_t(i) * l.out + j] * xi;
+    }
+  }
+  for (int j = 0; j < B; ++j) y[o0 + j] = acc[j];
+}
 
-// y[o] = bias[o] + sum_k sum_i w[k][i][o] * x_k[i], outputs in blocks of kBlock so the
-// accumulators stay in registers. Built for AVX2 too (no FMA: the same sums as SSE,
-// so every machine computes the same hits).
+// Outputs in blocks of 32, 16 and 8, then one by one. Built for AVX2 too (no FMA: the same sums
+// as SSE, so every machine computes the same hits).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
-  const int ring_mask = l.ring - 1;
   int o0 = 0;
-  for (; o0 + kBlock <= l.out; o0 += kBlock) {
-    float acc[kBlock];
-    for (int j = 0; j < kBlock; ++j) acc[j] = l.bias[o0 + j];
-    for (int k = 0; k < l.kernel; ++k) {
-      const int age = (l.kernel - 1 - k) * l.dilation;
-      const float* __restrict in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
-      const float* __restrict w = l.weight.data() + size_t(k) * l.in * l.out + o0;
-      for (int i = 0; i < l.in; ++i) {
-        const float xi = in[i];
-        for (int j = 0; j < kBlock; ++j) acc[j] += w[size_t(i) * l.out + j] * xi;
-      }
-    }
-    for (int j = 0; j < kBlock; ++j) y[o0 + j] = acc[j];
-  }
-  for (int o = o0; o < l.out; ++o) {
-    float acc = l.bias[o];
-    for (int k = 0; k < l.kernel; ++k) {
-      const int age = (l.kernel - 1 - k) * l.dilation;
-      const float* in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
-      const float* w = l.weight.data() + size_t(k) * l.in * l.out + o;
-      for (int i = 0; i < l.in; ++i) acc += w[size_t(i) * l.out] * in[i];
-    }
-    y[o] = acc;
-  }
+  for (; o0 + 32 <= l.out; o0 += 32) conv_block<32>(l, o0, y);
+  for (; o0 + 16 <= l.out; o0 += 16) conv_block<16>(l, o0, y);
+  for (; o0 + 8 <= l.out; o0 += 8) conv_block<8>(l, o0, y);
+  for (; o0 < l.out; ++o0) conv_block<1>(l, o0, y);
 }
 }  // namespace
 
