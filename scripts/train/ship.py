@@ -14,6 +14,7 @@ import argparse
 import json
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -27,7 +28,36 @@ import train  # noqa: E402
 
 
 SPLIT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dev-split.json")
-RISE_GRID_DB = [evaluate.NO_MIN_RISE_DB, 0.0, 3.0, 6.0]
+RISE_GRID_DB = [evaluate.NO_MIN_RISE_DB, 0.0, 1.0, 2.0, 3.0, 6.0]
+# Steady noise is no drum: past its first STEADY_AFTER_S, a burst of white noise must give no
+# hit (PercussionDetector's contract; tests/plugin "steady noise inside a burst"). Our own
+# noise, two levels, NOISE_BURSTS bursts each of NOISE_BURST_S.
+NOISE_BURSTS, NOISE_BURST_S, NOISE_GAP_S, STEADY_AFTER_S = 10, 0.3, 0.8, 0.06
+NOISE_RMS = (0.02, 0.2)
+
+
+def steady_noise(tool, work_dir):
+    """Band features of white-noise bursts in silence, and the (start, end) in seconds of each
+    burst's steady part."""
+    import soundfile
+    rng = np.random.default_rng(20261218)
+    period = NOISE_BURST_S + NOISE_GAP_S
+    audio = np.zeros((int(dataset.RATE * (NOISE_GAP_S + period * NOISE_BURSTS * len(NOISE_RMS))), 2), np.float32)
+    steady = []
+    for b in range(NOISE_BURSTS * len(NOISE_RMS)):
+        start = NOISE_GAP_S + b * period
+        n = int(dataset.RATE * NOISE_BURST_S)
+        i = int(dataset.RATE * start)
+        audio[i:i + n] = rng.normal(0.0, NOISE_RMS[b % len(NOISE_RMS)], (n, 2))
+        steady.append((start + STEADY_AFTER_S, start + NOISE_BURST_S))
+    path = os.path.join(work_dir, "steady_noise.flac")
+    soundfile.write(path, audio, dataset.RATE)
+    return dataset.features(tool, path, work_dir), steady
+
+
+def hits_in_steady_noise(p, x, steady, thresholds, offset, g, min_rise, vbands):
+    est = evaluate.pick(p, thresholds, offset, only_group=g, x=x, min_rise=min_rise, vbands=vbands)
+    return sum(1 for t, _, _ in est if any(a <= t < b for a, b in steady))
 
 
 def main():
@@ -67,11 +97,17 @@ def main():
         r = train.score([s[0] for s in sel], [s[1] for s in sel], thr[kind], offset, 0.05)
         print(kind, "pooled folds:", {k: round(v, 3) for k, v in r["F"].items()}, "F3", round(r["F3"], 3),
               "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
-    # The rise gate per group: the value that gives the best F summed over both pools.
+    # The rise gate per group: the value that gives the best F summed over both pools, among
+    # those with which the shipped networks hear no hit in steady noise (in either mode).
+    final = model.load_ensemble(a.final)
+    with tempfile.TemporaryDirectory() as tmp:
+        noise_x, steady = steady_noise(a.tool, tmp)
+        noise_x = np.array(noise_x)
+    noise_p = np.mean([train.activations(n, noise_x) for n in final], axis=0)
     vbands = export_model.velocity_bands()
     min_rise = [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)
     for g, members in enumerate(dataset.GROUPS):
-        scores = {}
+        scores, noise_hits = {}, {}
         for gate in RISE_GRID_DB:
             trial = list(min_rise)
             for c in members:
@@ -85,11 +121,16 @@ def main():
                         c3 += evaluate.counts(it["hits"], est)[0][g]
                 f += evaluate.fscores(c3[None])[0]
             scores[gate] = f / 2
-        best = max(RISE_GRID_DB, key=lambda v: scores[v])
+            noise_hits[gate] = sum(hits_in_steady_noise(noise_p, noise_x, steady, thr[kind], offset, g, trial, vbands)
+                                   for kind in ("drums", "mix"))
+        quiet = [v for v in RISE_GRID_DB if noise_hits[v] == 0] or [RISE_GRID_DB[-1]]
+        best = max(quiet, key=lambda v: scores[v])
         for c in members:
             min_rise[c] = best
-        print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()}, "->", best)
-    final = model.load_ensemble(a.final)
+        print(evaluate.GROUP_NAMES[g], "rise gate (dB):", {k: round(v, 3) for k, v in scores.items()},
+              "hits in steady noise:", noise_hits, "->", best)
+        if noise_hits[best]:
+            print(f"ship.py: warning: {evaluate.GROUP_NAMES[g]} still fires {noise_hits[best]} times in steady noise")
     # The decision waits for the onset's hop, the look-ahead and the peak picker's frame; the
     # note leaves then, the onset's place in its hop after the hop's start.
     hop = dataset.hop(final[0].feature_version)

@@ -6,8 +6,8 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About an hour on 2 cores (half of it rendering; measured 2026-12-18), 16 GB of memory, 25 GB of disk, for the live
-# variant; the offline one about 35 min more (the features of each version, then 4 runs, about
+# About 45 minutes on 2 cores (26 min rendering, 5 min features, 10 min for the two networks;
+# measured on a fresh machine 2026-12-18), 16 GB of memory, 25 GB of disk, for the live variant; the offline one about 35 min more (the features of each version, then 4 runs, about
 # 12 min, per member). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -20,9 +20,10 @@ VARIANT=${3:-live}
 # long window's bands, which lag the onset by more than a live insert may wait. A version-1
 # network reads version 2's first bands, which are its own, so the two versions mix in one model
 # (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks,
-# LIVE_MEMBERS="1:1 1:2" two live ones (the seed lottery in scripts/train/README.md).
+# LIVE_MEMBERS="1:2" one live network (the live model is two seeds averaged since 2026-12-18:
+# the seed lottery in scripts/train/README.md).
 case "$VARIANT" in
-  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:2"}
+  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         SHIP="--max-latency 512"  # the issue's live budget at 44.1 kHz
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak

@@ -90,11 +90,12 @@ TEST_CASE("shipped model: kick, snare and hi-hat of a rendered pattern, on time"
     CAPTURE(g, ref[g].size(), est[g].size());
     const int m = matches(ref[g], est[g], 0.05, &offsets);
     const double f = 2.0 * m / double(ref[g].size() + est[g].size());
-    // Measured with the shipped model (2026-12-18): kick 0.88, snare 0.83 (5 of 7), hi-hat
-    // 0.76; the model of 2026-12-15 had 0.75, 0.83, 0.75. Reading a rise-picked hit's level
-    // from its crossing frame only (one frame short) lost kicks to the silence gate: 0.80.
-    // A floor against regressions, not a goal.
-    CHECK(f >= (g == 0 ? 0.85 : g == 1 ? 0.80 : 0.70));
+    // Measured with the shipped model (two networks averaged, 2026-12-18): kick 0.85, snare
+    // 0.92, hi-hat 0.72; the single network before it 0.88, 0.83, 0.76 (held out it is the
+    // weaker: scripts/train/README.md), the model of 2026-12-15 0.75, 0.83, 0.75. Reading a
+    // rise-picked hit's level from its crossing frame only (one frame short) lost kicks to the
+    // silence gate: 0.80. A floor against regressions, not a goal.
+    CHECK(f >= (g == 0 ? 0.82 : g == 1 ? 0.85 : 0.70));
   }
   std::sort(offsets.begin(), offsets.end());
   REQUIRE_FALSE(offsets.empty());

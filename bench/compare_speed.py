@@ -1,0 +1,45 @@
+#!/usr/bin/python3
+"""Real-time factor of percussion-detect bundles side by side (one model against another).
+
+usage: bench/compare_speed.py LV2_DIR [LV2_DIR...] [--corpus DIR] [--block 256] [--repeats 2]
+Each LV2_DIR holds a percussion-detect.lv2 (a copy of build/lv2 with another onset_net.txt, say).
+Every file of the corpus goes through build/bench/vdrum-lv2-bench once per bundle, the bundles
+in turn file by file, so a busy machine slows them alike; the factor is audio seconds over the
+CPU seconds spent in run(), summed over all files and repeats.
+"""
+import argparse, glob, json, os, subprocess, sys, tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("bundles", nargs="+", help="directories to use as LV2_PATH")
+    ap.add_argument("--corpus", default=os.path.expanduser("~/.cache/vdrum-bench/eval"))
+    ap.add_argument("--host", default=os.path.join(ROOT, "build", "bench", "vdrum-lv2-bench"))
+    ap.add_argument("--block", type=int, default=256)
+    ap.add_argument("--repeats", type=int, default=2)
+    a = ap.parse_args()
+    files = sorted(glob.glob(os.path.join(a.corpus, "*", "*.flac")))
+    if not files:
+        sys.exit(f"compare_speed: no .flac files under {a.corpus}/*/ (bench/run_bench.py renders them)")
+    for d in a.bundles:
+        if not os.path.isdir(os.path.join(d, "percussion-detect.lv2")):
+            sys.exit(f"compare_speed: {d} has no percussion-detect.lv2")
+    totals = {d: [0.0, 0.0] for d in a.bundles}
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "notes.tsv")
+        for _ in range(a.repeats):
+            for f in files:
+                for d in a.bundles:
+                    run = subprocess.run([a.host, f, "-o", out, "-b", str(a.block)], env=dict(os.environ, LV2_PATH=d),
+                                         capture_output=True, text=True, check=True)
+                    j = json.loads(run.stdout.strip().splitlines()[-1])
+                    totals[d][0] += j["seconds"]
+                    totals[d][1] += j["cpu_s"]
+    for d, (audio_s, cpu_s) in totals.items():
+        print(f"{d}: {len(files)} files x {a.repeats} at {a.block}-frame blocks: {audio_s / cpu_s:.0f}x real time")
+
+
+if __name__ == "__main__":
+    main()
