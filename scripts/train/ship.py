@@ -8,7 +8,9 @@ FINAL as A.pt,B.pt,C.pt and each fold as A.pt,B.pt,C.pt:KIT.
 Each leave-one-kit-out fold network is run on its left-out kit's songs; the activations of
 all folds are pooled, and one threshold per group (drums alone, full mix) is chosen to
 maximise F on the pool, as is the onset offset. Pooling weighs every hit alike, where
-averaging each fold's own choice let one odd kit pull a group's threshold far off.
+averaging each fold's own choice let one odd kit pull a group's threshold far off. Each
+group's rise gate is the best on the pool among those with which the final networks give no
+hit inside steady white noise.
 """
 import argparse
 import json
@@ -17,6 +19,7 @@ import sys
 import tempfile
 
 import numpy as np
+import soundfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dataset  # noqa: E402
@@ -39,7 +42,6 @@ NOISE_RMS = (0.02, 0.2)
 def steady_noise(tool, work_dir):
     """Band features of white-noise bursts in silence, and the (start, end) in seconds of each
     burst's steady part."""
-    import soundfile
     rng = np.random.default_rng(20261218)
     period = NOISE_BURST_S + NOISE_GAP_S
     audio = np.zeros((int(dataset.RATE * (NOISE_GAP_S + period * NOISE_BURSTS * len(NOISE_RMS))), 2), np.float32)
