@@ -7,7 +7,9 @@ Every file of the corpus goes through build/bench/vdrum-lv2-bench once per bundl
 in turn file by file, so a busy machine slows them alike; the factor is audio seconds over the
 CPU seconds spent in run(), summed over all files and repeats.
 """
-import argparse, glob, json, os, subprocess, sys, tempfile
+import argparse, glob, json, os, sys, tempfile
+
+from run_bench import run  # the same runner: a failing host ends with its stderr
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -32,9 +34,7 @@ def main():
         for _ in range(a.repeats):
             for f in files:
                 for d in a.bundles:
-                    run = subprocess.run([a.host, f, "-o", out, "-b", str(a.block)], env=dict(os.environ, LV2_PATH=d),
-                                         capture_output=True, text=True, check=True)
-                    j = json.loads(run.stdout.strip().splitlines()[-1])
+                    j = json.loads(run([a.host, f, "-o", out, "-b", str(a.block)], env=dict(os.environ, LV2_PATH=d)))
                     totals[d][0] += j["seconds"]
                     totals[d][1] += j["cpu_s"]
     for d, (audio_s, cpu_s) in totals.items():

@@ -104,7 +104,7 @@ def main():
     final = model.load_ensemble(a.final)
     with tempfile.TemporaryDirectory() as tmp:
         noise_x, steady = steady_noise(a.tool, tmp)
-        noise_x = np.array(noise_x)
+        noise_x = np.array(noise_x)  # read now: the cached features go with the directory
     noise_p = np.mean([train.activations(n, noise_x) for n in final], axis=0)
     vbands = export_model.velocity_bands()
     min_rise = [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)
