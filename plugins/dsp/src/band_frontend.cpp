@@ -41,6 +41,24 @@ std::vector<float> design_lowpass(double rate, double low_rate) {
   for (int k = 0; k < taps; ++k) out[size_t(k)] = float(h[size_t(k)] / sum);  // unit gain at DC
   return out;
 }
+void multiply(const float* __restrict a, const float* __restrict b, float* __restrict out, size_t n) {
+  for (size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+}
+
+// Samples start.. of the ring, `first` of them before it wraps to 0, `count` in all: four
+// running sums in double, so the loop vectorises.
+double sum_of_squares(const float* __restrict ring, uint32_t start, uint32_t first, uint32_t count) {
+  double acc[4] = {0.0, 0.0, 0.0, 0.0};
+  auto add = [&](const float* __restrict x, size_t n) {
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+      for (int j = 0; j < 4; ++j) acc[j] += double(x[i + j]) * x[i + j];
+    for (; i < n; ++i) acc[0] += double(x[i]) * x[i];
+  };
+  add(ring + start, first);
+  add(ring, count - first);
+  return (acc[0] + acc[1]) + (acc[2] + acc[3]);
+}
 }  // namespace
 
 BandFrontend::BandFrontend() = default;
@@ -98,6 +116,7 @@ void BandFrontend::init(double sample_rate, int feature_version) {
     w.plan = fftwf_plan_dft_r2c_1d(int(w.fft_size), w.fft_in, static_cast<fftwf_complex*>(w.fft_out), FFTW_ESTIMATE);
     if (!w.plan) throw std::runtime_error("BandFrontend: FFTW plan failed");
     std::fill(w.fft_in, w.fft_in + w.fft_size, 0.f);
+    w.power.assign(w.fft_size / 2 + 1, 0.f);
   }
   const uint32_t ring_size = next_pow2(std::max<uint32_t>(windows_[0].length, uint32_t(lowpass_.size())));
   ring_.assign(ring_size, 0.f);
@@ -198,20 +217,23 @@ void BandFrontend::decimate() {
 
 void BandFrontend::compute_frame() {
   // Each window: its last `length` samples, oldest first, windowed; the rest of the FFT input stays 0.
+  // The ring is read as its two contiguous pieces, so the products vectorise.
   for (int wi = 0; wi < window_count_; ++wi) {
     Window& w = windows_[wi];
-    const std::vector<float>& ring = wi == 0 ? ring_ : low_ring_;
-    const uint32_t mask = wi == 0 ? ring_mask_ : low_mask_;
-    uint32_t idx = ((wi == 0 ? pos_ : low_pos_) + mask + 1 - w.length) & mask;
-    double sum_sq = 0.0;
-    for (uint32_t i = 0; i < w.length; ++i) {
-      const float x = ring[idx];
-      sum_sq += double(x) * x;
-      w.fft_in[i] = x * w.shape[i];
-      idx = (idx + 1) & mask;
-    }
-    if (wi == 0) level_db_ = std::max(kFloorDb, float(10.0 * std::log10(sum_sq / w.length + 1e-30)));
+    const float* __restrict ring = (wi == 0 ? ring_ : low_ring_).data();
+    const uint32_t size = (wi == 0 ? ring_mask_ : low_mask_) + 1;
+    const uint32_t start = ((wi == 0 ? pos_ : low_pos_) + size - w.length) & (size - 1);
+    const uint32_t first = std::min(w.length, size - start);
+    const float* __restrict shape = w.shape.data();
+    float* __restrict in = w.fft_in;
+    multiply(ring + start, shape, in, first);
+    multiply(ring, shape + first, in + first, w.length - first);
+    if (wi == 0) level_db_ = std::max(kFloorDb, float(10.0 * std::log10(sum_of_squares(ring, start, first, w.length) / w.length + 1e-30)));
     fftwf_execute_dft_r2c(static_cast<fftwf_plan>(w.plan), w.fft_in, static_cast<fftwf_complex*>(w.fft_out));
+    // Each bin's power once: neighbouring bands share their bins.
+    const auto* out = static_cast<const fftwf_complex*>(w.fft_out);
+    float* __restrict power = w.power.data();
+    for (size_t k = 0; k < w.power.size(); ++k) power[k] = out[k][0] * out[k][0] + out[k][1] * out[k][1];
   }
   for (size_t b = 0; b < features_db_.size(); ++b) {
     const uint32_t count = band_weight_count_[b];
@@ -220,14 +242,10 @@ void BandFrontend::compute_frame() {
       continue;
     }
     const Window& win = windows_[band_window_[b]];
-    const auto* out = static_cast<const fftwf_complex*>(win.fft_out);
+    const float* power = win.power.data() + band_first_bin_[b];
     const float* w = band_weights_.data() + band_weight_offset_[b];
-    const uint32_t first = band_first_bin_[b];
     float p = 0.f;
-    for (uint32_t k = 0; k < count; ++k) {
-      const float re = out[first + k][0], im = out[first + k][1];
-      p += w[k] * (re * re + im * im);
-    }
+    for (uint32_t k = 0; k < count; ++k) p += w[k] * power[k];
     features_db_[b] = std::max(kFloorDb, 10.f * std::log10(p * win.power_norm + 1e-12f));
   }
 }

@@ -82,6 +82,7 @@ class BandFrontend {
     double rate = 0.0;
     std::vector<float> shape;
     float power_norm = 1.f;
+    std::vector<float> power;  // |bin|^2 of the last frame, fft_size / 2 + 1 bins
     float* fft_in = nullptr;
     void* fft_out = nullptr;  // fftwf_complex*
     void* plan = nullptr;     // fftwf_plan
