@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """Real-time factor of percussion-detect bundles side by side (one model against another).
 
-usage: bench/compare_speed.py LV2_DIR [LV2_DIR...] [--corpus DIR] [--block 256] [--repeats 2]
+usage: bench/compare_speed.py LV2_DIR [LV2_DIR...] [--corpus DIR] [--block 256] [--repeats 2] [--same-notes]
 Each LV2_DIR holds a percussion-detect.lv2 (a copy of build/lv2 with another onset_net.txt, say).
 Every file of the corpus goes through build/bench/vdrum-lv2-bench once per bundle, the bundles
 in turn file by file, so a busy machine slows them alike; the factor is audio seconds over the
-CPU seconds spent in run(), summed over all files and repeats.
+CPU seconds spent in run(), summed over all files and repeats. With --same-notes, a change
+meant to leave the hits alone (a faster front end, say) is checked too: every bundle must write
+the first one's notes for every file.
 """
 import argparse, glob, json, os, sys, tempfile
 
@@ -21,6 +23,7 @@ def main():
     ap.add_argument("--host", default=os.path.join(ROOT, "build", "bench", "vdrum-lv2-bench"))
     ap.add_argument("--block", type=int, default=256)
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--same-notes", action="store_true", help="fail unless every bundle writes the same notes")
     a = ap.parse_args()
     files = sorted(glob.glob(os.path.join(a.corpus, "*", "*.flac")))
     if not files:
@@ -29,16 +32,28 @@ def main():
         if not os.path.isdir(os.path.join(d, "percussion-detect.lv2")):
             sys.exit(f"compare_speed: {d} has no percussion-detect.lv2")
     totals = {d: [0.0, 0.0] for d in a.bundles}
+    differ = set()
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "notes.tsv")
         for _ in range(a.repeats):
             for f in files:
+                notes = {}
                 for d in a.bundles:
                     j = json.loads(run([a.host, f, "-o", out, "-b", str(a.block)], env=dict(os.environ, LV2_PATH=d)))
                     totals[d][0] += j["seconds"]
                     totals[d][1] += j["cpu_s"]
+                    notes[d] = open(out).read()
+                for d in a.bundles[1:]:
+                    if notes[d] != notes[a.bundles[0]]:
+                        differ.add((f, d))
     for d, (audio_s, cpu_s) in totals.items():
         print(f"{d}: {len(files)} files x {a.repeats} at {a.block}-frame blocks: {audio_s / cpu_s:.0f}x real time")
+    if a.same_notes:
+        for d in a.bundles[1:]:
+            n = len({f for f, e in differ if e == d})
+            print(f"{d}: notes differ from {a.bundles[0]}'s in {n} of {len(files)} files")
+        if differ:
+            sys.exit(1)
 
 
 if __name__ == "__main__":
