@@ -39,9 +39,9 @@ NOISE_BURSTS, NOISE_BURST_S, NOISE_GAP_S, STEADY_AFTER_S = 10, 0.3, 0.8, 0.06
 NOISE_RMS = (0.02, 0.2)
 
 
-def steady_noise(tool, work_dir):
-    """Band features of white-noise bursts in silence, and the (start, end) in seconds of each
-    burst's steady part."""
+def write_steady_noise(path):
+    """Writes white-noise bursts in silence to `path`; returns the (start, end) in seconds of
+    each burst's steady part."""
     rng = np.random.default_rng(20261218)
     period = NOISE_BURST_S + NOISE_GAP_S
     audio = np.zeros((int(dataset.RATE * (NOISE_GAP_S + period * NOISE_BURSTS * len(NOISE_RMS))), 2), np.float32)
@@ -52,8 +52,14 @@ def steady_noise(tool, work_dir):
         i = int(dataset.RATE * start)
         audio[i:i + n] = rng.normal(0.0, NOISE_RMS[b % len(NOISE_RMS)], (n, 2))
         steady.append((start + STEADY_AFTER_S, start + NOISE_BURST_S))
-    path = os.path.join(work_dir, "steady_noise.flac")
     soundfile.write(path, audio, dataset.RATE)
+    return steady
+
+
+def steady_noise(tool, work_dir):
+    """Band features of write_steady_noise's bursts, and their steady parts."""
+    path = os.path.join(work_dir, "steady_noise.flac")
+    steady = write_steady_noise(path)
     return dataset.features(tool, path, work_dir), steady
 
 

@@ -387,18 +387,25 @@ TEST_CASE("input: white-noise bursts give a bounded number of notes, none outsid
 }
 
 // Inside 300 ms of white noise the network must not fire again once its 93 ms context is
-// full of noise (the model before 2026-12-15 did; see scripts/train/README.md).
+// full of noise (the live model before 2026-12-15 did, the offline one before 2026-12-20; see
+// scripts/train/README.md). Both models (look-ahead Live and Render), both sources.
 TEST_CASE("input: steady noise inside a burst does not retrigger notes", "[plugin]") {
   const NoiseBursts bursts;
-  Lv2TestHost host(kRate);
-  const RunResult r = host.run(bursts.audio, fixed_blocks(256));
-  for (const MidiOut& m : r.note_ons()) {
-    const double hit = double(m.frame) - r.latency_frames;
-    bool near_start = false;
-    for (size_t s : bursts.starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
-    INFO("note " << int(m.data1) << " at " << hit / kRate << " s, not within 60 ms of a burst's start");
-    CHECK(near_start);
-  }
+  for (float lookahead : {0.f, 1.f})
+    for (float source : {0.f, 1.f}) {
+      Lv2TestHost host(kRate);
+      host.set_control("lookahead", lookahead);
+      host.set_control("source", source);
+      const RunResult r = host.run(bursts.audio, fixed_blocks(256));
+      for (const MidiOut& m : r.note_ons()) {
+        const double hit = double(m.frame) - r.latency_frames;
+        bool near_start = false;
+        for (size_t s : bursts.starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
+        INFO("look-ahead " << lookahead << ", source " << source << ": note " << int(m.data1) << " at " << hit / kRate
+                           << " s, not within 60 ms of a burst's start");
+        CHECK(near_start);
+      }
+    }
 }
 
 TEST_CASE("output: a small atom buffer is never overrun, and the notes that fit come out", "[plugin]") {

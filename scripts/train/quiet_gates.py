@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""Raise a shipped model's rise gates until steady noise is quiet, without its networks.
+
+usage: quiet_gates.py MODEL.txt --transcribe build/bin/vdrum-transcribe [-o OUT.txt]
+ship.py chooses each group's gate among the quiet ones by its F on the folds; a model whose
+fold networks are gone cannot be weighed so. Here each group's gate becomes the smallest value
+of ship.py's grid, never below its present one, with which vdrum-transcribe (the detector's own
+code, on the model file as it ships) names no hit inside ship.py's steady noise with either
+preset. No drum recording is read: the rule spends nothing of the held-out material.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dataset  # noqa: E402
+import evaluate  # noqa: E402
+import ship  # noqa: E402
+
+PRESETS = ("drum_bus", "full_mix")
+
+
+def read_gates(lines):
+    for i, line in enumerate(lines):
+        if line.startswith("min_rise_db "):
+            return i, [float(v) for v in line.split()[1:]]
+    sys.exit("quiet_gates.py: the model has no min_rise_db line")
+
+
+def hits_per_group(transcribe, model_path, noise_path, steady):
+    """Hits inside the steady parts, per group, summed over both presets."""
+    hits = [0] * len(dataset.GROUPS)
+    group_of = {c: g for g, members in enumerate(dataset.GROUPS) for c in members}
+    for preset in PRESETS:
+        out = subprocess.run([transcribe, noise_path, "--model", model_path, "--preset", preset, "--tsv", "-o", "-", "-q"],
+                             check=True, capture_output=True, text=True).stdout
+        for row in out.splitlines():
+            t, note = float(row.split("\t")[0]), int(row.split("\t")[1])
+            if note in dataset.NOTE_CLASS and any(a <= t < b for a, b in steady):
+                hits[group_of[dataset.NOTE_CLASS[note]]] += 1
+    return hits
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("model")
+    ap.add_argument("--transcribe", required=True)
+    ap.add_argument("-o", "--out", help="default: rewrite MODEL")
+    a = ap.parse_args()
+    lines = open(a.model).read().split("\n")
+    at, present = read_gates(lines)
+    with tempfile.TemporaryDirectory() as tmp:
+        noise_path = os.path.join(tmp, "steady_noise.flac")
+        steady = ship.write_steady_noise(noise_path)
+        hits = {}
+        for gate in ship.RISE_GRID_DB:
+            trial = list(lines)
+            trial[at] = "min_rise_db " + " ".join(f"{max(p, gate):g}" for p in present)
+            path = os.path.join(tmp, "trial.txt")
+            open(path, "w").write("\n".join(trial))
+            hits[gate] = hits_per_group(a.transcribe, path, noise_path, steady)
+    gates = list(present)
+    for g, members in enumerate(dataset.GROUPS):
+        quiet = [v for v in ship.RISE_GRID_DB if hits[v][g] == 0] or [ship.RISE_GRID_DB[-1]]
+        for c in members:
+            gates[c] = max(present[c], quiet[0])
+        print(evaluate.GROUP_NAMES[g], "hits in steady noise per gate (dB):", {v: hits[v][g] for v in ship.RISE_GRID_DB},
+              "->", [gates[c] for c in members])
+        if hits[quiet[0]][g]:
+            print(f"quiet_gates.py: warning: {evaluate.GROUP_NAMES[g]} still fires in steady noise")
+    lines[at] = "min_rise_db " + " ".join(f"{v:g}" for v in gates)
+    open(a.out or a.model, "w").write("\n".join(lines))
+    print("wrote", a.out or a.model)
+
+
+if __name__ == "__main__":
+    main()
