@@ -30,6 +30,16 @@ def load(corpus_dir, kits, tool, cache_dir, kinds=("drums", "mix")):
     return items
 
 
+def load_negatives(noise_dir, tool, cache_dir):
+    """render_noise.py's files: sound in which no drum is struck (every frame a negative)."""
+    items = []
+    for audio in sorted(glob.glob(os.path.join(noise_dir, "*.flac"))):
+        x = dataset.features(tool, audio, cache_dir)
+        items.append({"kit": "noise", "song": os.path.basename(audio)[:-5], "kind": "drums", "x": x, "negative": True,
+                      "y": dataset.labels([], len(x)), "tsv": audio[:-5] + ".tsv", "audio": audio})
+    return items
+
+
 def augmented_kits(aug_dir, without=None, no_synth=()):
     """Kits of a render_kits.py corpus that never use the development kit `without` (a kit or
     a list of kits), nor the synthesiser for the pieces in no_synth ("toms", "kick", ...)."""

@@ -35,13 +35,18 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0):
+def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0):
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
+    neg = np.array([bool(i.get("negative")) for i in items])
+    if neg.any():
+        lengths_all, lengths = lengths, np.where(neg, 0.0, lengths)
     prob = lengths / lengths.sum()
     aug = np.array([bool(i.get("augmented")) for i in items])
     if aug_share is not None and aug.any() and (~aug).any():
         # Augmented kits get this share of the batches, however many frames they have.
         prob = np.where(aug, aug_share * prob / prob[aug].sum(), (1 - aug_share) * prob / prob[~aug].sum())
+    if neg.any():  # render_noise.py's files get noise_share of the crops
+        prob = np.where(neg, noise_share * lengths_all / lengths_all[neg].sum(), (1 - noise_share) * prob)
     while True:
         xs, ys = [], []
         for k in rng.choice(len(items), size=batch, p=prob):
@@ -165,6 +170,8 @@ def main():
                     help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--eq-db", type=float, default=0.0,
                     help="random broad equaliser bumps of up to this many dB on every training crop")
+    ap.add_argument("--noise", default=None, help="render_noise.py's files: noise in which no drum is struck")
+    ap.add_argument("--noise-share", type=float, default=0.05, help="share of the crops drawn from --noise")
     ap.add_argument("--hold-songs", action="store_true",
                     help="also leave out every third dev song (load_corpus.held_songs); validate on those")
     ap.add_argument("--out", required=True)
@@ -186,6 +193,8 @@ def main():
         for it in more:
             it["augmented"] = True
         items += more
+    if a.noise:
+        items += load_corpus.load_negatives(a.noise, a.tool, a.cache)
     val = load_corpus.load(a.corpus, val_kits, a.tool, a.cache) if val_kits else []
     if a.hold_songs:
         held = load_corpus.held_songs(split)
@@ -198,7 +207,7 @@ def main():
 
     net = OnsetNet(model.parse_arch(a.arch) if a.arch else model.ARCH, lookahead=a.lookahead,
                    feature_version=a.feature_version)
-    allx = np.maximum(np.concatenate([i["x"][::7] for i in items]), model.FLOOR_DB)
+    allx = np.maximum(np.concatenate([i["x"][::7] for i in items if not i.get("negative")]), model.FLOOR_DB)
     net.mean.copy_(torch.from_numpy(allx.mean(0)))
     net.scale.copy_(torch.from_numpy(1.0 / (allx.std(0) + 1.0)))
     opt = torch.optim.Adam(net.parameters(), lr=3e-3)
@@ -206,7 +215,7 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db)
+    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)
