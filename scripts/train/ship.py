@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Export the final network with thresholds and timing chosen on kits it was not trained on.
 
-usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] FOLD.pt:KIT[,KIT]...
+usage: ship.py FINAL.pt OUT.txt --corpus DIR --tool TOOL [--cache DIR] [--val-kits DIR] FOLD.pt:KIT[,KIT]...
 The final network is trained on every dev kit, so it has no held-out data of its own.
 An ensemble is several networks trained alike from other seeds, their activations averaged:
 FINAL as A.pt,B.pt,C.pt and each fold as A.pt,B.pt,C.pt:KIT.
@@ -10,7 +10,9 @@ all folds are pooled, and one threshold per group (drums alone, full mix) is cho
 maximise F on the pool, as is the onset offset. Pooling weighs every hit alike, where
 averaging each fold's own choice let one odd kit pull a group's threshold far off. Each
 group's rise gate is the best on the pool among those with which the final networks give no
-hit inside steady white noise.
+hit inside steady white noise. --val-kits adds kits that no network trained on (made by
+render_kits.py): the final networks' activations on them join both pools; the timing offset
+stays the folds'.
 """
 import argparse
 import json
@@ -77,6 +79,9 @@ def main():
     ap.add_argument("--tool", required=True)
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-feat"))
     ap.add_argument("--hold-songs", action="store_true", help="the folds were trained with train.py --hold-songs")
+    ap.add_argument("--val-kits", action="append", default=[],
+                    help="a render_kits.py corpus no network trained on: the final networks' activations on it join "
+                         "the pools that choose thresholds and rise gates (repeatable)")
     ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
                     help="the detector's picker (OnsetNetwork::Picker): rise spends the peak's frame on look-ahead")
     ap.add_argument("--max-latency", type=int, default=None,
@@ -98,6 +103,12 @@ def main():
             acts.append(np.mean([train.activations(n, it["x"]) for n in nets], axis=0))
     # Timing first (drums alone, matched at a neutral threshold), then the thresholds.
     offset = train.onset_offset(val, acts)
+    final = model.load_ensemble(a.final)
+    for d in a.val_kits:
+        for it in load_corpus.load(d, load_corpus.augmented_kits(d), a.tool, a.cache):
+            it["hits"] = dataset.onsets(it["tsv"], it["playable"])
+            val.append(it)
+            acts.append(np.mean([train.activations(n, it["x"]) for n in final], axis=0))
     thr = {}
     for kind in ("drums", "mix"):
         sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
@@ -107,7 +118,6 @@ def main():
               "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
     # The rise gate per group: the value that gives the best F summed over both pools, among
     # those with which the shipped networks hear no hit in steady noise (in either mode).
-    final = model.load_ensemble(a.final)
     with tempfile.TemporaryDirectory() as tmp:
         noise_x, steady = steady_noise(a.tool, tmp)
         noise_x = np.array(noise_x)  # read now: the cached features go with the directory
