@@ -6,7 +6,7 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 55 minutes on 2 cores (33 min rendering, 5 min features, 10 min for the two networks,
+# About 60 minutes on 2 cores (36 min rendering, 5 min features, 10 min for the two networks,
 # 2 min to ship; measured on fresh machines 2026-12-18 and 2026-12-20), 16 GB of memory, 25 GB of disk, for the live variant;
 # the offline one about 35 min more (the features of each version, then 4 runs, about 12 min,
 # per member). Only the dev-split kits and songs are used.
@@ -25,7 +25,7 @@ VARIANT=${3:-live}
 # the seed lottery in scripts/train/README.md).
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
-        SHIP="--max-latency 512 --val-kits $WORK/vd-val"  # the issue's live budget at 44.1 kHz; kits no network heard
+        SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
@@ -48,7 +48,10 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude Co
 nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --seed 17 --wide
 # Kits of the fourth set's kind that no network trains on: ship.py chooses the live model's
 # thresholds on them too (scripts/train/README.md, "Thresholds also from kits no network heard").
-if [ "$VARIANT" = live ]; then nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide; fi
+if [ "$VARIANT" = live ]; then
+  nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
+  nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
+fi
 AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share 0.25"
 VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
 # Warm the feature cache once per version, so the parallel runs below only read it.
