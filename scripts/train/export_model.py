@@ -32,6 +32,20 @@ def fmt(values):
     return " ".join(f"{float(v):.9g}" for v in values)
 
 
+def read_line(lines, key):
+    """The values of a model file's `key` line (the file as a list of lines)."""
+    for line in lines:
+        if line.startswith(key + " "):
+            return [float(v) for v in line.split()[1:]]
+    raise ValueError(f"the model has no {key} line")
+
+
+def with_line(lines, key, values):
+    """The model file's lines with its `key` line holding `values`: a tuned constant rewritten,
+    the weights left as they are."""
+    return [f"{key} {fmt(values)}" if line.startswith(key + " ") else line for line in lines]
+
+
 def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None, picker="peak"):
     """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged);
     picker: the detector's picker the thresholds were chosen with (OnsetNetwork::Picker)."""

@@ -22,15 +22,12 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dataset  # noqa: E402
 import evaluate  # noqa: E402
+import export_model  # noqa: E402
 import kit_playable  # noqa: E402
 import load_corpus  # noqa: E402
 
 GRID = np.round(np.arange(0.15, 0.751, 0.05), 2)
 MODES = {"drums": ("drum_bus", "thresholds_drum_bus"), "mix": ("full_mix", "thresholds_full_mix")}
-
-
-def with_thresholds(lines, key, values):
-    return [f"{key} " + " ".join(f"{v:g}" for v in values) if ln.startswith(key + " ") else ln for ln in lines]
 
 
 def main():
@@ -68,7 +65,7 @@ def main():
             path = os.path.join(tmp, f"model_{threshold:g}.txt")
             trial = lines
             for _, key in MODES.values():
-                trial = with_thresholds(trial, key, [threshold] * len(dataset.GROUPS))
+                trial = export_model.with_line(trial, key, [threshold] * len(dataset.GROUPS))
             open(path, "w").write("\n".join(trial))
             out = {}
             for kind, (preset, _) in MODES.items():
@@ -89,7 +86,7 @@ def main():
         best = [float(GRID[int(np.argmax([scores[t][kind][g] for t in GRID]))]) for g in range(len(dataset.GROUPS))]
         for g, name in enumerate(evaluate.GROUP_NAMES):
             print(kind, name, {float(t): round(scores[t][kind][g], 3) for t in GRID}, "->", best[g])
-        lines = with_thresholds(lines, key, best)
+        lines = export_model.with_line(lines, key, best)
     open(a.out or a.model, "w").write("\n".join(lines))
     print("wrote", a.out or a.model)
 

@@ -17,16 +17,10 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dataset  # noqa: E402
 import evaluate  # noqa: E402
+import export_model  # noqa: E402
 import ship  # noqa: E402
 
 PRESETS = ("drum_bus", "full_mix")
-
-
-def read_gates(lines):
-    for i, line in enumerate(lines):
-        if line.startswith("min_rise_db "):
-            return i, [float(v) for v in line.split()[1:]]
-    sys.exit("quiet_gates.py: the model has no min_rise_db line")
 
 
 def hits_per_group(transcribe, model_path, noise_path, steady):
@@ -50,16 +44,14 @@ def main():
     ap.add_argument("-o", "--out", help="default: rewrite MODEL")
     a = ap.parse_args()
     lines = open(a.model).read().split("\n")
-    at, present = read_gates(lines)
+    present = export_model.read_line(lines, "min_rise_db")
     with tempfile.TemporaryDirectory() as tmp:
         noise_path = os.path.join(tmp, "steady_noise.flac")
         steady = ship.write_steady_noise(noise_path)
         hits = {}
         for gate in ship.RISE_GRID_DB:
-            trial = list(lines)
-            trial[at] = "min_rise_db " + " ".join(f"{max(p, gate):g}" for p in present)
             path = os.path.join(tmp, "trial.txt")
-            open(path, "w").write("\n".join(trial))
+            open(path, "w").write("\n".join(export_model.with_line(lines, "min_rise_db", [max(p, gate) for p in present])))
             hits[gate] = hits_per_group(a.transcribe, path, noise_path, steady)
     gates = list(present)
     for g, members in enumerate(dataset.GROUPS):
@@ -70,8 +62,7 @@ def main():
               "->", [gates[c] for c in members])
         if hits[quiet[0]][g]:
             print(f"quiet_gates.py: warning: {evaluate.GROUP_NAMES[g]} still fires in steady noise")
-    lines[at] = "min_rise_db " + " ".join(f"{v:g}" for v in gates)
-    open(a.out or a.model, "w").write("\n".join(lines))
+    open(a.out or a.model, "w").write("\n".join(export_model.with_line(lines, "min_rise_db", gates)))
     print("wrote", a.out or a.model)
 
 

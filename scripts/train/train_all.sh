@@ -7,8 +7,8 @@
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 60 minutes on 2 cores (36 min rendering, 5 min features, 10 min for the two networks,
-# 2 min to ship; measured on fresh machines 2026-12-18 and 2026-12-20), 16 GB of memory, 25 GB of disk, for the live variant;
-# the offline one about 35 min more (the features of each version, then 4 runs, about 12 min,
+# 2 min to ship; measured on fresh machines 2026-12-18 and 2026-12-20), 16 GB of memory, 25 GB
+# of disk, for the live variant; the offline one about 35 min more (the features of each version, then 4 runs, about 12 min,
 # per member). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)

@@ -92,8 +92,8 @@ TEST_CASE("shipped model: kick, snare and hi-hat of a rendered pattern, on time"
     const double f = 2.0 * m / double(ref[g].size() + est[g].size());
     // Measured with the shipped model (two networks averaged, thresholds of 2026-12-20): kick
     // 0.85, snare 0.92, hi-hat 0.75 (0.72 with the thresholds of 2026-12-18); the single
-    // network before it 0.88, 0.83, 0.76 (held out it is the
-    // weaker: scripts/train/README.md), the model of 2026-12-15 0.75, 0.83, 0.75. Reading a
+    // network before it 0.88, 0.83, 0.76 (held out it is the weaker: scripts/train/README.md),
+    // the model of 2026-12-15 0.75, 0.83, 0.75. Reading a
     // rise-picked hit's level from its crossing frame only (one frame short) lost kicks to the
     // silence gate: 0.80. A floor against regressions, not a goal.
     CHECK(f >= (g == 0 ? 0.82 : g == 1 ? 0.85 : 0.70));
