@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Mix a rendered corpus again over accompaniments unlike the ones it was rendered with.
 
-usage: remix_accompaniment.py SRC DST [--variants N] [--seed S] [--kits A,B,...]
+usage: remix_accompaniment.py SRC DST [--variants N] [--seed S] [--kits A,B,...] [--bass-lines N]
 
 Every accompaniment of the training renders is a dev song's non-drum part played by FluidR3,
 so a network learns to ignore those 14 songs' very sounds, and unseen songs' guitars, bass and
@@ -14,6 +14,12 @@ the accompaniment had in SRC's mix (mix - drums), so the levels a corpus was mad
 or, for --buried-share of them, far louder than the drums: the dev songs rendered by a
 soundfont have their accompaniment 3 to 23 dB over the drums (median 12), the augmented kits'
 mixes at most 8.
+
+With --bass-lines N the mix keeps SRC's accompaniment and gets a bass line on top instead: N
+lines of random plucked notes (GM basses 32..39, E1..E3, on a 16th grid at 70..170 BPM,
+staccato to legato), played by FluidR3 or TimGM6mb, --bass-db above the drums; DST then holds
+only the mixes (SRC has the drums). Unseen songs' bass plucks are what the live model reads as
+toms on mixes (scripts/train/README.md).
 """
 import argparse
 import glob
@@ -89,8 +95,64 @@ def variants(songs, cache_dir, per_song, seed):
     return out
 
 
+BASS_PROGRAMS = range(32, 40)
+BASS_NOTES = (28, 52)  # E1..E3
+BASS_LINE_S = 90
+
+
+def bass_line_midi(dst, rng):
+    """A random bass line, the way bass parts move: mostly one root, octave and fifth jumps,
+    rests, repeated notes; one program and one tempo per line."""
+    bpm = float(rng.uniform(70, 170))
+    step_s = 60.0 / bpm / 4
+    tpb = 480
+    step_ticks = tpb // 4
+    m = mido.MidiFile(type=0, ticks_per_beat=tpb)
+    tr = mido.MidiTrack()
+    m.tracks.append(tr)
+    tr.append(mido.MetaMessage("set_tempo", tempo=int(60e6 / bpm), time=0))
+    tr.append(mido.Message("program_change", channel=0, program=int(rng.choice(BASS_PROGRAMS)), time=0))
+    root = int(rng.integers(BASS_NOTES[0], BASS_NOTES[1] - 12))
+    density = float(rng.uniform(0.25, 0.8))
+    pending = 0  # ticks since the last event
+    for step in range(int(BASS_LINE_S / step_s)):
+        if step % 16 == 0 and rng.random() < 0.4:
+            root = int(np.clip(root + rng.choice([-7, -5, -2, 2, 5, 7]), BASS_NOTES[0], BASS_NOTES[1] - 12))
+        if rng.random() >= density:
+            pending += step_ticks
+            continue
+        note = root + int(rng.choice([0, 0, 0, 0, 12, 7, 5, 3, 10]))
+        length = max(20, int(step_ticks * rng.uniform(0.2, 1.0)))
+        tr.append(mido.Message("note_on", channel=0, note=note, velocity=int(rng.integers(50, 128)), time=pending))
+        tr.append(mido.Message("note_off", channel=0, note=note, velocity=0, time=length))
+        pending = step_ticks - length
+    m.save(dst)
+
+
+def bass_lines(cache_dir, count, seed):
+    """[float32 [frames, 2]] of count random bass lines (bass_line_midi), rendered once."""
+    os.makedirs(cache_dir, exist_ok=True)
+    out = []
+    for i in range(count):
+        cache = os.path.join(cache_dir, f"bass_s{seed}_{i}.npy")
+        if not os.path.exists(cache):
+            rng = np.random.default_rng([seed, 7, i])
+            sf2 = rc.SF2["FluidR3" if i % 2 == 0 else "TimGM6mb"]
+            with tempfile.TemporaryDirectory() as tmp:
+                bass_line_midi(os.path.join(tmp, "b.mid"), rng)
+                np.save(cache, rc.fluid(sf2, os.path.join(tmp, "b.mid"), os.path.join(tmp, "b.wav"), VARIANT_GAIN))
+        out.append(np.load(cache, mmap_mode="r"))
+    return out
+
+
 def rms(x):
     return float(np.sqrt(np.mean(np.square(x, dtype=np.float64)) + 1e-12))
+
+
+def limited(x):
+    """x scaled down to a peak of MAX_PEAK if it goes over."""
+    peak = float(np.abs(x).max(initial=0.0))
+    return x * (MAX_PEAK / peak) if peak > MAX_PEAK else x
 
 
 def remix(drums, mix, acc, start, over_drums_db=None):
@@ -99,9 +161,14 @@ def remix(drums, mix, acc, start, over_drums_db=None):
     a = np.array(acc[start:start + len(drums)], dtype=np.float32)
     a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
     target = rms(mix - drums) if over_drums_db is None else rms(drums) * 10 ** (over_drums_db / 20)
-    out = drums + a * (target / rms(a))
-    peak = float(np.abs(out).max(initial=0.0))
-    return out * (MAX_PEAK / peak) if peak > MAX_PEAK else out
+    return limited(drums + a * (target / rms(a)))
+
+
+def with_bass(drums, mix, bass, start, over_drums_db):
+    """mix with bass from frame start over_drums_db above the drums; peak at most MAX_PEAK."""
+    b = np.array(bass[start:start + len(drums)], dtype=np.float32)
+    b = np.pad(b, ((0, len(drums) - len(b)), (0, 0)))
+    return limited(mix + b * (rms(drums) * 10 ** (over_drums_db / 20) / rms(b)))
 
 
 def pick_stretch(accs, songs, name, per_song, rng, min_rms=1e-3):
@@ -132,9 +199,16 @@ def main():
     ap.add_argument("--buried-share", type=float, default=0.0,
                     help="share of mixes whose accompaniment is drawn from --buried-db above the drums")
     ap.add_argument("--buried-db", type=float, nargs=2, default=(8.0, 22.0), metavar=("LO", "HI"))
+    ap.add_argument("--bass-lines", type=int, default=0,
+                    help="keep SRC's accompaniment and add one of N random bass lines to every mix")
+    ap.add_argument("--bass-db", type=float, nargs=2, default=(-9.0, 3.0), metavar=("LO", "HI"),
+                    help="the bass line's level over the drums (RMS)")
     a = ap.parse_args()
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
-    accs = variants(split["songs"], a.dst, a.variants, a.seed)
+    if a.bass_lines:
+        basses = bass_lines(a.dst, a.bass_lines, a.seed)
+    else:
+        accs = variants(split["songs"], a.dst, a.variants, a.seed)
     os.makedirs(a.dst, exist_ok=True)
     if os.path.exists(os.path.join(a.src, "kits.json")):
         shutil.copy(os.path.join(a.src, "kits.json"), os.path.join(a.dst, "kits.json"))
@@ -144,7 +218,11 @@ def main():
         os.makedirs(os.path.join(a.dst, kit), exist_ok=True)
         for tsv in sorted(glob.glob(os.path.join(a.src, kit, "*.tsv"))):
             name = os.path.basename(tsv)[:-4]
-            acc, start = pick_stretch(accs, split["songs"], name, a.variants, rng)
+            if a.bass_lines:
+                bass = basses[int(rng.integers(len(basses)))]
+                start = int(rng.integers(0, max(1, len(bass) // 2)))
+            else:
+                acc, start = pick_stretch(accs, split["songs"], name, a.variants, rng)
             out_mix = os.path.join(a.dst, kit, name + ".mix.flac")
             if os.path.exists(out_mix):
                 continue
@@ -152,9 +230,14 @@ def main():
             mix, _ = sf.read(os.path.join(a.src, kit, name + ".mix.flac"), dtype="float32", always_2d=True)
             n = min(len(drums), len(mix))
             link(tsv, os.path.join(a.dst, kit, name + ".tsv"))
-            link(os.path.join(a.src, kit, name + ".drums.flac"), os.path.join(a.dst, kit, name + ".drums.flac"))
-            level = float(rng.uniform(*a.buried_db)) if rng.random() < a.buried_share else None
-            sf.write(out_mix + ".part.flac", remix(drums[:n], mix[:n], acc, start, level), sr, subtype="PCM_16")
+            if not a.bass_lines:  # a bass line's corpus is only its mixes: SRC has the drums already
+                link(os.path.join(a.src, kit, name + ".drums.flac"), os.path.join(a.dst, kit, name + ".drums.flac"))
+            if a.bass_lines:
+                level = float(rng.uniform(*a.bass_db))
+            else:
+                level = float(rng.uniform(*a.buried_db)) if rng.random() < a.buried_share else None
+            out = with_bass(drums[:n], mix[:n], bass, start, level) if a.bass_lines else remix(drums[:n], mix[:n], acc, start, level)
+            sf.write(out_mix + ".part.flac", out, sr, subtype="PCM_16")
             os.replace(out_mix + ".part.flac", out_mix)
         print(kit, "remixed", flush=True)
 

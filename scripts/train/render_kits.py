@@ -11,7 +11,7 @@ the development songs' drum parts, alone and over the songs' accompaniment.
 Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.json
 with each kit's recipe (source kit per piece, and the one development kit it never uses).
 
-usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide [--hybrids]]
+usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide [--hybrids] [--wide-metals]]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
 --normalise-levels brings every piece of every source kit to one peak level first.
@@ -20,6 +20,8 @@ usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fil
   synthesised ones, re-pitched by up to 6 semitones.
 --hybrids (with --wide) crosses most dev snares with another dev kit's: one's body under the
   other's wires, split at 500 Hz to 3 kHz (hybrid).
+--wide-metals (with --wide) draws the hi-hats, crashes and rides as --wide draws snares and toms
+  (synthesised, layered or a dev piece), the synthesised ones over wider ranges (wide_metal_params).
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -159,7 +161,7 @@ def synth_piece(role, note, rng, p):
         tau = {42: p["tc"], 44: p["tc"] * 0.7, 46: p["to"]}[note]
         t = np.arange(int(min(2.5, 6 * tau + 0.05) * SR)) / SR
         metal = sum(np.sign(np.sin(2 * np.pi * f * t)) for f in p["partials"])
-        x = _band(metal + 3 * _noise(rng, len(t)), p["lo"], 16000) * _env(t, tau)
+        x = _band(metal + p.get("noise", 3.0) * _noise(rng, len(t)), p["lo"], 16000) * _env(t, tau)
         if note == 44:
             x *= 0.5
     else:  # crash / ride: inharmonic partials and noise
@@ -225,7 +227,25 @@ def wide_synth_params(role, rng):
     if role == "toms":
         return {"f": logu(60, 200), "step": u(2, 7), "modes": int(rng.integers(2, 6)), "amps": list(u(0.2, 1.0, 6)),
                 "glide": u(0, 0.6), "tg": u(0.01, 0.08), "tt": u(0.15, 0.8), "stick": u(0.05, 0.5)}
+    if role in WIDE_METALS:
+        return wide_metal_params(role, rng)
     return synth_params(role, rng)
+
+
+def wide_metal_params(role, rng):
+    """synth_piece's metals over wider ranges (--wide-metals): darker and brighter, shorter and
+    longer, fewer and more partials than synth_params draws."""
+    u = rng.uniform
+    logu = lambda lo, hi: float(np.exp(u(np.log(lo), np.log(hi))))  # noqa: E731
+    partials = lambda lo, hi, n: [logu(lo, hi) for _ in range(n)]  # noqa: E731
+    if role == "hihat":
+        return {"tc": logu(0.01, 0.12), "to": logu(0.2, 1.5), "lo": logu(2000, 10000),
+                "partials": partials(200, 1500, int(rng.integers(4, 9))), "noise": logu(0.5, 8)}
+    if role == "crash":
+        return {"tp": u(0.5, 3.0), "tn": u(0.4, 3.0), "lo": logu(800, 6000), "pmix": logu(0.1, 3),
+                "partials": partials(300, 12000, int(rng.integers(8, 21)))}
+    return {"tp": u(0.8, 4.0), "tn": u(0.05, 0.8), "lo": logu(1500, 8000), "pmix": logu(0.5, 4),
+            "partials": partials(300, 9000, int(rng.integers(6, 15)))}
 
 
 def synth_params(role, rng):
@@ -327,17 +347,21 @@ def hybrid(body_bank, wire_bank, crossover_hz, wire_db):
 
 # --wide: the pieces whose variety unseen kits showed the dev kits lack, and how they are drawn
 WIDE_ROLES = ("snare", "toms")
+# --wide-metals: the hi-hats and cymbals drawn the same way, from wide_metal_params
+WIDE_METALS = ("hihat", "crash", "ride")
 
 
-def make_kit(rng, src_banks, allowed, wide=False, hybrids=False):
+def make_kit(rng, src_banks, allowed, wide=False, hybrids=False, metals=False):
     """A new kit {note: [(lo, hi, audio)]} and its recipe. With hybrids, most dev snares are
-    two dev kits' snares crossed (hybrid)."""
+    two dev kits' snares crossed (hybrid); with metals, the hi-hats and cymbals are drawn as
+    wide snares and toms are."""
     kit, recipe = {}, {}
+    wide_roles = WIDE_ROLES + (WIDE_METALS if metals else ())
     for role, notes in ROLES.items():
         layer_db = None
         cross = None
         draw = rng.random()
-        if wide and role in WIDE_ROLES:
+        if wide and role in wide_roles:
             if draw < 0.4:
                 bank, src = synth_bank(role, rng, wide=True), "synth"
             else:
@@ -506,8 +530,11 @@ def main():
     with_noise = "--no-noise" not in sys.argv
     wide = "--wide" in sys.argv
     hybrids = "--hybrids" in sys.argv
+    metals = "--wide-metals" in sys.argv
     if hybrids and not wide:
         sys.exit("render_kits.py: --hybrids crosses the snares --wide draws from dev kits: give --wide too")
+    if metals and not wide:
+        sys.exit("render_kits.py: --wide-metals widens what --wide draws: give --wide too")
     split = json.load(open(os.path.join(HERE, "dev-split.json")))
     allowed = [k for k in split["kits"] if k != exclude]
     os.makedirs(out, exist_ok=True)
@@ -524,7 +551,7 @@ def main():
         if done and name in manifest:
             continue
         rng = np.random.default_rng(seed * 1000003 + i)
-        kit, recipe = make_kit(rng, src_banks, allowed, wide, hybrids)
+        kit, recipe = make_kit(rng, src_banks, allowed, wide, hybrids, metals)
         recipe["excludes"] = exclude
         if done:  # rendered by a run whose kits.json another run overwrote: the recipe again
             manifest[name] = recipe
