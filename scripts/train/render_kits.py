@@ -11,8 +11,10 @@ the development songs' drum parts, alone and over the songs' accompaniment.
 Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.json
 with each kit's recipe (source kit per piece, and the one development kit it never uses).
 
-usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--wide [--hybrids] [--wide-metals]]
+usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--rides]
+                      [--wide [--hybrids] [--wide-metals]]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
+--rides keeps time on a ride (51 or 59) in half of the pattern clips' grooves, not one in five.
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
 --normalise-levels brings every piece of every source kit to one peak level first.
 --wide makes kits further from the dev kits: membranes (snares, toms) from a modal synthesiser
@@ -458,6 +460,9 @@ def noise_bursts(n, level, rng):
     return out
 
 
+RIDE_SHARE = 0.5  # --rides: the share of grooves kept on a ride
+
+
 def fill_pattern(rng):
     """[(time_s, note, velocity)], about 25 s of what songs have little of: tom grooves, long
     fills over every tom, crash and ride accents, cymbal chokes against kicks."""
@@ -531,6 +536,7 @@ def main():
     wide = "--wide" in sys.argv
     hybrids = "--hybrids" in sys.argv
     metals = "--wide-metals" in sys.argv
+    rides = "--rides" in sys.argv
     if hybrids and not wide:
         sys.exit("render_kits.py: --hybrids crosses the snares --wide draws from dev kits: give --wide too")
     if metals and not wide:
@@ -559,7 +565,7 @@ def main():
         os.makedirs(d, exist_ok=True)
         si = int(rng.integers(len(split["songs"])))
         ex = song_excerpt(split["songs"][si], rng)
-        clips = [("pat", rp.pattern(rng), None)]
+        clips = [("pat", rp.pattern(rng, RIDE_SHARE if rides else None), None)]
         if ex:
             clips.append(("song", ex[0], (si, ex[1])))
         if with_fills:

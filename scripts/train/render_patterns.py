@@ -25,14 +25,25 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SR = rc.SR
 
 
-def pattern(rng):
-    """[(time_s, note, velocity)] of a random song-like drum part, about 25 s."""
+HAT_MODES = ["closed8", "closed16", "open", "ride", "pedal"]
+
+
+def pattern(rng, ride_share=None):
+    """[(time_s, note, velocity)] of a random song-like drum part, about 25 s. With ride_share,
+    that share of its grooves keep time on a ride (one of the two ride notes, 51 or 59, per
+    part) instead of one in five on 51."""
+    def groove():
+        if ride_share is None:
+            return rng.choice(HAT_MODES)
+        return "ride" if rng.random() < ride_share else rng.choice([m for m in HAT_MODES if m != "ride"])
+
     bpm = rng.uniform(70, 190)
     six = 60.0 / bpm / 4
     bars = int(np.clip(25.0 / (16 * six), 4, 24))
     swing = rng.uniform(0, 0.25) * six if rng.random() < 0.3 else 0.0
     notes = []
-    hat_mode = rng.choice(["closed8", "closed16", "open", "ride", "pedal"])
+    hat_mode = groove()
+    ride_note = 51 if ride_share is None or rng.random() < 0.5 else 59
     kick_p = rng.uniform(0.1, 0.4)
     ghost_p = rng.uniform(0.0, 0.25)
     for bar in range(bars):
@@ -40,7 +51,7 @@ def pattern(rng):
         if bar % 4 == 0 and rng.random() < 0.7:
             notes.append((bar * 16, rng.choice([49, 57, 55, 52], p=[0.6, 0.2, 0.1, 0.1]), rng.integers(90, 128)))
         if bar % 8 == 0 and rng.random() < 0.3:
-            hat_mode = rng.choice(["closed8", "closed16", "open", "ride", "pedal"])
+            hat_mode = groove()
         for s in range(16):
             pos = bar * 16 + s
             if fill and s >= 8:
@@ -65,7 +76,7 @@ def pattern(rng):
             elif hat_mode == "open" and s % 2 == 0:
                 notes.append((pos, 46 if s % 4 == 2 else 42, rng.integers(50, 120)))
             elif hat_mode == "ride" and s % 2 == 0:
-                notes.append((pos, 53 if rng.random() < 0.1 else 51, rng.integers(50, 120)))
+                notes.append((pos, 53 if rng.random() < 0.1 else ride_note, rng.integers(50, 120)))
                 if s % 8 == 4:
                     notes.append((pos, 44, rng.integers(40, 100)))
             elif hat_mode == "pedal" and s % 4 == 2:
