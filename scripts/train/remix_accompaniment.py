@@ -155,19 +155,23 @@ def limited(x):
     return x * (MAX_PEAK / peak) if peak > MAX_PEAK else x
 
 
+def stretch(x, start, frames):
+    """frames of x from frame start, padded with silence where x ends."""
+    a = np.array(x[start:start + frames], dtype=np.float32)
+    return np.pad(a, ((0, frames - len(a)), (0, 0)))
+
+
 def remix(drums, mix, acc, start, over_drums_db=None):
     """The drums over acc from frame start, at the level mix - drums had (or over_drums_db
     above the drums); peak at most MAX_PEAK."""
-    a = np.array(acc[start:start + len(drums)], dtype=np.float32)
-    a = np.pad(a, ((0, len(drums) - len(a)), (0, 0)))
+    a = stretch(acc, start, len(drums))
     target = rms(mix - drums) if over_drums_db is None else rms(drums) * 10 ** (over_drums_db / 20)
     return limited(drums + a * (target / rms(a)))
 
 
 def with_bass(drums, mix, bass, start, over_drums_db):
     """mix with bass from frame start over_drums_db above the drums; peak at most MAX_PEAK."""
-    b = np.array(bass[start:start + len(drums)], dtype=np.float32)
-    b = np.pad(b, ((0, len(drums) - len(b)), (0, 0)))
+    b = stretch(bass, start, len(drums))
     return limited(mix + b * (rms(drums) * 10 ** (over_drums_db / 20) / rms(b)))
 
 
@@ -230,13 +234,12 @@ def main():
             mix, _ = sf.read(os.path.join(a.src, kit, name + ".mix.flac"), dtype="float32", always_2d=True)
             n = min(len(drums), len(mix))
             link(tsv, os.path.join(a.dst, kit, name + ".tsv"))
-            if not a.bass_lines:  # a bass line's corpus is only its mixes: SRC has the drums already
-                link(os.path.join(a.src, kit, name + ".drums.flac"), os.path.join(a.dst, kit, name + ".drums.flac"))
-            if a.bass_lines:
-                level = float(rng.uniform(*a.bass_db))
+            if a.bass_lines:  # a bass line's corpus is only its mixes: SRC has the drums already
+                out = with_bass(drums[:n], mix[:n], bass, start, float(rng.uniform(*a.bass_db)))
             else:
+                link(os.path.join(a.src, kit, name + ".drums.flac"), os.path.join(a.dst, kit, name + ".drums.flac"))
                 level = float(rng.uniform(*a.buried_db)) if rng.random() < a.buried_share else None
-            out = with_bass(drums[:n], mix[:n], bass, start, level) if a.bass_lines else remix(drums[:n], mix[:n], acc, start, level)
+                out = remix(drums[:n], mix[:n], acc, start, level)
             sf.write(out_mix + ".part.flac", out, sr, subtype="PCM_16")
             os.replace(out_mix + ".part.flac", out_mix)
         print(kit, "remixed", flush=True)

@@ -217,9 +217,14 @@ def wide_synth_piece(role, note, rng, p):
     return x / (np.abs(x).max() + 1e-9)
 
 
+def log_uniform(rng, lo, hi):
+    """A draw between lo and hi, uniform in the logarithm (pitches, times, levels)."""
+    return float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
+
+
 def wide_synth_params(role, rng):
     u = rng.uniform
-    logu = lambda lo, hi: float(np.exp(u(np.log(lo), np.log(hi))))  # noqa: E731
+    logu = lambda lo, hi: log_uniform(rng, lo, hi)  # noqa: E731
     if role == "snare":
         modes = int(rng.integers(2, 7))
         return {"f": logu(140, 380), "modes": modes, "amps": list(u(0.2, 1.0, 6)), "glide": u(0, 0.25), "tg": u(0.005, 0.03),
@@ -238,7 +243,7 @@ def wide_metal_params(role, rng):
     """synth_piece's metals over wider ranges (--wide-metals): darker and brighter, shorter and
     longer, fewer and more partials than synth_params draws."""
     u = rng.uniform
-    logu = lambda lo, hi: float(np.exp(u(np.log(lo), np.log(hi))))  # noqa: E731
+    logu = lambda lo, hi: log_uniform(rng, lo, hi)  # noqa: E731
     partials = lambda lo, hi, n: [logu(lo, hi) for _ in range(n)]  # noqa: E731
     if role == "hihat":
         return {"tc": logu(0.01, 0.12), "to": logu(0.2, 1.5), "lo": logu(2000, 10000),
