@@ -35,16 +35,24 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0):
+def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None):
+    set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     neg = np.array([bool(i.get("negative")) for i in items])
     if neg.any():
         lengths_all, lengths = lengths, np.where(neg, 0.0, lengths)
     prob = lengths / lengths.sum()
-    aug = np.array([bool(i.get("augmented")) for i in items])
-    if aug_share is not None and aug.any() and (~aug).any():
-        # Augmented kits get this share of the batches, however many frames they have.
-        prob = np.where(aug, aug_share * prob / prob[aug].sum(), (1 - aug_share) * prob / prob[~aug].sum())
+    own = np.array([i.get("set") in set_shares for i in items])
+    aug = np.array([bool(i.get("augmented")) for i in items]) & ~own
+    base = ~aug & ~own
+    if aug_share is not None and aug.any() and base.any():
+        # Augmented kits get this share of the batches, however many frames they have; a set
+        # of its own share takes it from the dev material's, so the other sets keep theirs.
+        dev_share = 1 - aug_share - sum(set_shares.values())
+        prob = np.where(aug, aug_share * prob / prob[aug].sum(), np.where(base, dev_share * prob / prob[base].sum(), 0.0))
+        for name, share in set_shares.items():
+            mine = np.array([i.get("set") == name for i in items])
+            prob[mine] = share * lengths[mine] / lengths[mine].sum()
     if neg.any():  # render_noise.py's files get noise_share of the crops
         prob = np.where(neg, noise_share * lengths_all / lengths_all[neg].sum(), (1 - noise_share) * prob)
     while True:
@@ -166,6 +174,9 @@ def main():
                     help="leave out augmented kits whose PIECES (kick,toms,...) are synthesised")
     ap.add_argument("--aug-share", type=float, default=None,
                     help="share of the batches drawn from the augmented kits (default: by frames)")
+    ap.add_argument("--aug-at", action="append", default=[], metavar="DIR=SHARE",
+                    help="an augmented corpus drawn at its own share of the batches, taken from the dev "
+                         "material's (needs --aug-share); repeatable")
     ap.add_argument("--rare-boost", type=float, default=0.0,
                     help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--eq-db", type=float, default=0.0,
@@ -188,10 +199,13 @@ def main():
     items = load_corpus.load(a.corpus, kits, a.tool, a.cache)
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
-    for d in a.aug:
+    set_shares = {d: float(share) for d, share in (v.rsplit("=", 1) for v in a.aug_at)}
+    if set_shares and (a.aug_share is None or a.aug_share + sum(set_shares.values()) >= 1):
+        ap.error("--aug-at needs --aug-share, and the shares must leave some to the dev material")
+    for d in a.aug + list(set_shares):
         more = load_corpus.load(d, load_corpus.augmented_kits(d, val_kits, a.aug_no_synth), a.tool, a.cache)
         for it in more:
-            it["augmented"] = True
+            it["augmented"], it["set"] = True, d
         items += more
     if a.noise:
         items += load_corpus.load_negatives(a.noise, a.tool, a.cache)
@@ -215,7 +229,7 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share)
+    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)

@@ -6,8 +6,8 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 60 minutes on 2 cores (36 min rendering, 5 min features, 10 min for the two networks,
-# 2 min to ship; measured on fresh machines 2026-12-18 and 2026-12-20), 16 GB of memory, 25 GB
+# About 80 minutes on 2 cores (36 min rendering, 5 min features, 35 min for the two networks at
+# 9000 steps a run, 3 min to ship; measured 2026-12-18, 2026-12-20 and 2026-12-21), 16 GB of memory, 25 GB
 # of disk, for the live variant; the offline one about 35 min more (the features of each version, then 4 runs, about 12 min,
 # per member). Only the dev-split kits and songs are used.
 set -euo pipefail
@@ -25,11 +25,12 @@ VARIANT=${3:-live}
 # the seed lottery in scripts/train/README.md).
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
+        STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
-           AUG_SETS="vd-aug vd-aug2 vd-aug3" SHIP="" ;;
+           AUG_SETS="vd-aug vd-aug2 vd-aug3" SHIP="" STEPS=3000 ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -60,7 +61,7 @@ for F in $VERSIONS; do
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in '$AUG_SETS'.split()]"
 done
-COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps 3000 --threads 1 --rare-boost 0.5 --eq-db 10"
+COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
