@@ -336,15 +336,16 @@ TEST_CASE("input: NaN and Inf produce no notes and do not poison the state", "[p
   // Nothing during the bad input (allowing the detector's latency)...
   const auto bad_end = uint64_t(bad[0].size()) + uint64_t(r.latency_frames);
   for (const MidiOut& m : r.note_ons()) CHECK(m.frame >= bad_end);
-  // ...and the real hits after it come out as well as without it.
+  // ...and the real hits after it come out exactly as after as much silence: the bad samples
+  // read as silence and leave nothing behind. (Not against a fresh run: 2 s is not a whole
+  // number of hops, so there the hop grid falls elsewhere on the hits.)
+  Lv2TestHost quiet_host(kRate);
+  CHECK(r.midi == quiet_host.run(concat(silence(bad[0].size()), pattern()), fixed_blocks(256)).midi);
   std::vector<NoteEvent> shifted = notes_of(r, kRate);
   for (auto& e : shifted) e.time_s -= double(bad[0].size()) / kRate;
-  Lv2TestHost clean_host(kRate);
-  const auto clean = score_at(notes_of(clean_host.run(pattern(), fixed_blocks(256)), kRate));
   const auto after = score_at(shifted);
   INFO(after.report());
-  CHECK(after.any.recall() >= clean.any.recall() - 0.02);
-  CHECK(after.any.n_est > 0);
+  CHECK(after.any.f() >= 0.85);  // the pattern test's floor
 }
 
 // Five 300 ms bursts of loud white noise in silence.
