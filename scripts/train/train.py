@@ -45,11 +45,11 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
     own = np.array([i.get("set") in set_shares for i in items])
     aug = np.array([bool(i.get("augmented")) for i in items]) & ~own
     base = ~aug & ~own
-    if aug_share is not None and aug.any() and base.any():
+    if aug_share is not None and (aug.any() or own.any()) and base.any():
         # Augmented kits get this share of the batches, however many frames they have; a set
         # of its own share takes it from the dev material's, so the other sets keep theirs.
-        dev_share = 1 - aug_share - sum(set_shares.values())
-        prob = np.where(aug, aug_share * prob / prob[aug].sum(), np.where(base, dev_share * prob / prob[base].sum(), 0.0))
+        dev_share = 1 - (aug_share if aug.any() else 0.0) - sum(set_shares.values())
+        prob = np.where(aug, aug_share * prob / max(prob[aug].sum(), 1e-300), np.where(base, dev_share * prob / prob[base].sum(), 0.0))
         for name, share in set_shares.items():
             mine = np.array([i.get("set") == name for i in items])
             prob[mine] = share * lengths[mine] / lengths[mine].sum()
@@ -200,8 +200,8 @@ def main():
     if a.extra:
         items += load_corpus.load(a.extra, kits, a.tool, a.cache)
     set_shares = {d: float(share) for d, share in (v.rsplit("=", 1) for v in a.aug_at)}
-    if set_shares and (a.aug_share is None or a.aug_share + sum(set_shares.values()) >= 1):
-        ap.error("--aug-at needs --aug-share, and the shares must leave some to the dev material")
+    if set_shares and (a.aug_share is None or a.aug_share + sum(set_shares.values()) >= 1 or set(set_shares) & set(a.aug)):
+        ap.error("--aug-at needs --aug-share, a set not also given to --aug, and shares that leave some to the dev material")
     for d in a.aug + list(set_shares):
         more = load_corpus.load(d, load_corpus.augmented_kits(d, val_kits, a.aug_no_synth), a.tool, a.cache)
         for it in more:
