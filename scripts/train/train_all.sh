@@ -8,8 +8,9 @@
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 80 minutes on 2 cores (36 min rendering, 5 min features, 35 min for the two networks at
 # 9000 steps a run, 3 min to ship; measured 2026-12-18, 2026-12-20 and 2026-12-21), 16 GB of memory, 25 GB
-# of disk, for the live variant; the offline one about 35 min more (the features of each version, then 4 runs, about 12 min,
-# per member). Only the dev-split kits and songs are used.
+# of disk, for the live variant; the offline one about 35 min more (the version-2 features, 12 min
+# on 2 cores and 10 GB more of disk, then its eight runs, two at a time, about 26 min). Only the
+# dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
@@ -30,7 +31,7 @@ case "$VARIANT" in
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
-           AUG_SETS="vd-aug vd-aug2 vd-aug3" SHIP="" STEPS=3000 ;;
+           AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" SHIP="" STEPS=3000 ;;  # vd-aug4 since 2026-12-21: unseen hi-hats
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -83,6 +84,12 @@ nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
 }
 $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
+# The offline model's rise gates, raised where vdrum-transcribe itself names a hit in ship.py's
+# steady noise (none was on 2026-12-21; scripts/train/README.md, "The offline model made quiet").
+if [ "$VARIANT" = offline ]; then
+  cmake --build "$BUILD" --target vdrum-transcribe -j2
+  $PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe"
+fi
 $TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"
