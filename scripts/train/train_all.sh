@@ -35,7 +35,7 @@ case "$VARIANT" in
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
-cmake --build "$BUILD" --target vdrum-dsp-features -j2
+cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
 TOOL=$BUILD/bin/vdrum-dsp-features
 nice $PY "$T/render_corpus.py" "$WORK/vd-corpus" "$T/dev-split.json"
 nice $PY "$T/render_patterns.py" "$WORK/vd-patterns" --per-kit 6
@@ -84,12 +84,9 @@ nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
 }
 $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
-# The offline model's rise gates, raised where vdrum-transcribe itself names a hit in ship.py's
-# steady noise (none was on 2026-12-21; scripts/train/README.md, "The offline model made quiet").
-if [ "$VARIANT" = offline ]; then
-  cmake --build "$BUILD" --target vdrum-transcribe -j2
-  $PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe"
-fi
+# Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
+# ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
+$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe"
 $TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"
