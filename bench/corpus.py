@@ -15,9 +15,11 @@ With --stems (Hydrogen kits only) it also writes <song>.mics.flac: eight channel
 each hearing the other drums at -18 dB and 1.5 ms later (bleed), as a multi-mic recording does.
 
 usage: corpus.py OUT SPLIT.json [--only KIT] [--stems]
-       corpus.py OUT --eval DEV_SPLIT.json [--max-songs N] [--kits K1,K2,...]
---eval renders the held-out material: the openmsx songs NOT in DEV_SPLIT.json (sorted, the
-first N; 0 = all) with kits never used in development (default EVAL_KITS).
+       corpus.py OUT --eval DEV_SPLIT.json [--skip-songs M] [--max-songs N] [--kits K1,K2,...]
+--eval renders the held-out material: the openmsx songs NOT in DEV_SPLIT.json (sorted, past
+the first M, then the first N; 0 = all) with kits never used in development (default
+EVAL_KITS). --skip-songs 8 gives the songs that the bench's own corpus (--max-songs 8) leaves
+out: a second held-out set for a rule made after the first one was seen.
 """
 import json, os, subprocess, sys, tempfile, xml.etree.ElementTree as ET
 import mido, numpy as np, soundfile as sf
@@ -216,8 +218,8 @@ def render_pair(song, kit, out_dir, seed, stems=False):
 EVAL_KITS = ["MuseScore", "The Black Pearl 1.0", "BJA_Pacific", "ForzeeStereo", "Millo-Drums_v.1"]
 
 
-def eval_split(dev, max_songs, kits):
-    songs = sorted(f[:-4] for f in os.listdir(SONGS) if f.endswith(".mid") and f[:-4] not in dev["songs"])
+def eval_split(dev, max_songs, kits, skip_songs=0):
+    songs = sorted(f[:-4] for f in os.listdir(SONGS) if f.endswith(".mid") and f[:-4] not in dev["songs"])[skip_songs:]
     if max_songs: songs = songs[:max_songs]
     kits = kits or EVAL_KITS
     leak = [k for k in kits if k in dev["kits"]]
@@ -233,7 +235,7 @@ def main():
     out = sys.argv[1]
     if "--eval" in sys.argv:
         kits = [k for k in (arg("--kits") or "").split(",") if k]
-        split = eval_split(json.load(open(arg("--eval"))), int(arg("--max-songs", "0")), kits)
+        split = eval_split(json.load(open(arg("--eval"))), int(arg("--max-songs", "0")), kits, int(arg("--skip-songs", "0")))
     else:
         split = json.load(open(sys.argv[2]))
     os.makedirs(out, exist_ok=True)
