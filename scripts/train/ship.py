@@ -12,7 +12,7 @@ averaging each fold's own choice let one odd kit pull a group's threshold far of
 group's rise gate is the best on the pool among those with which the final networks give no
 hit inside steady white noise. --val-kits adds kits that no network trained on (made by
 render_kits.py): the final networks' activations on them join both pools; the timing offset
-stays the folds'.
+stays the folds'. --val-kits-for limits that to some groups (the others keep the folds' pools).
 """
 import argparse
 import json
@@ -82,6 +82,8 @@ def main():
     ap.add_argument("--val-kits", action="append", default=[],
                     help="a render_kits.py corpus no network trained on: the final networks' activations on it join "
                          "the pools that choose thresholds and rise gates (repeatable)")
+    ap.add_argument("--val-kits-for", action="append", choices=evaluate.GROUP_NAMES, default=[],
+                    help="the groups whose pools the --val-kits join (repeatable; default every group)")
     ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
                     help="the detector's picker (OnsetNetwork::Picker): rise spends the peak's frame on look-ahead")
     ap.add_argument("--max-latency", type=int, default=None,
@@ -107,12 +109,21 @@ def main():
     for d in a.val_kits:
         for it in load_corpus.load(d, load_corpus.augmented_kits(d), a.tool, a.cache):
             it["hits"] = dataset.onsets(it["tsv"], it["playable"])
+            it["val_kit"] = True
             val.append(it)
             acts.append(np.mean([train.activations(n, it["x"]) for n in final], axis=0))
+    val_groups = {evaluate.GROUP_NAMES.index(g) for g in a.val_kits_for} or set(range(len(dataset.GROUPS)))
+
+    def pool(g):  # group g's pool: the folds' items, and the val kits' if g takes them
+        return [(it, p) for it, p in zip(val, acts) if g in val_groups or not it.get("val_kit")]
     thr = {}
     for kind in ("drums", "mix"):
         sel = [(i, p) for i, p in zip(val, acts) if i["kind"] == kind]
         thr[kind] = train.choose([s[0] for s in sel], [s[1] for s in sel], offset)
+        if len(val_groups) < len(dataset.GROUPS):
+            folds = [(i, p) for i, p in sel if not i.get("val_kit")]
+            own = train.choose([s[0] for s in folds], [s[1] for s in folds], offset)
+            thr[kind] = [t if g in val_groups else own[g] for g, t in enumerate(thr[kind])]
         r = train.score([s[0] for s in sel], [s[1] for s in sel], thr[kind], offset, 0.05)
         print(kind, "pooled folds:", {k: round(v, 3) for k, v in r["F"].items()}, "F3", round(r["F3"], 3),
               "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
@@ -133,7 +144,7 @@ def main():
             f = 0.0
             for kind in ("drums", "mix"):
                 c3 = np.zeros(3)
-                for it, p in zip(val, acts):
+                for it, p in pool(g):
                     if it["kind"] == kind:
                         est = evaluate.pick(p, thr[kind], offset, only_group=g, x=it["x"], min_rise=trial, vbands=vbands)
                         c3 += evaluate.counts(it["hits"], est)[0][g]
