@@ -12,7 +12,7 @@ F3/F5, the median timing error, the real-time factor, the worst block time again
 budget and the allocations/frees/locks made inside run().
 
 usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
-                          [--songs 8] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
+                          [--songs 8] [--skip-songs 0] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
                           [--model FILE]
 --presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
 --render runs the plugin with its look-ahead set to Render (the offline model, about 3250 frames
@@ -49,6 +49,8 @@ def main():
     ap.add_argument("--corpus", default=os.path.expanduser("~/.cache/vdrum-bench/eval"))
     ap.add_argument("--out", default=None)
     ap.add_argument("--songs", type=int, default=8)
+    ap.add_argument("--skip-songs", type=int, default=0,
+                    help="the held-out songs past the first N (8: held out B, the songs the default corpus leaves out)")
     ap.add_argument("--kits", default="")
     ap.add_argument("--parts", default="drums,mix")
     ap.add_argument("--presets", action="store_true")
@@ -72,7 +74,8 @@ def main():
 
     if not os.path.exists(os.path.join(a.corpus, "split.json")) or a.kits:
         cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
-               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs)]
+               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs),
+               "--skip-songs", str(a.skip_songs)]
         if a.kits: cmd += ["--kits", a.kits]
         print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
         subprocess.run(cmd, check=True)
