@@ -6,11 +6,11 @@
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
-# About 80 minutes on 2 cores (36 min rendering, 5 min features, 35 min for the two networks at
-# 9000 steps a run, 3 min to ship; measured 2026-12-18, 2026-12-20 and 2026-12-21), 16 GB of memory, 25 GB
-# of disk, for the live variant; the offline one about 35 min more (the version-2 features, 12 min
-# on 2 cores and 10 GB more of disk, then its eight runs, two at a time, about 26 min). Only the
-# dev-split kits and songs are used.
+# About 85 minutes on 2 cores (36 min rendering, 5 min features, 36 min for the two networks at
+# 9000 steps a run, 8 min to ship; measured 2026-12-18 to 2026-12-22), 16 GB of memory, 25 GB
+# of disk, for the live variant; the offline one about 40 min more (the version-2 features, 12 min
+# on 2 cores and 10 GB more of disk, then its eight runs, two at a time, about 26 min, and 13 min
+# to ship). Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
@@ -31,7 +31,9 @@ case "$VARIANT" in
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
-           AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" SHIP="" STEPS=3000 ;;  # vd-aug4 since 2026-12-21: unseen hi-hats
+           AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
+           # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
+           SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -49,11 +51,10 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug2" --first 240 --kits 120
 nice $PY "$T/render_kits.py" "$WORK/vd-aug3" --first 400 --kits 200 --exclude ColomboAcousticDrumkit --fills --seed 13
 nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --seed 17 --wide
 # Kits of the fourth set's kind that no network trains on: ship.py chooses the live model's
-# thresholds on them too (scripts/train/README.md, "Thresholds also from kits no network heard").
-if [ "$VARIANT" = live ]; then
-  nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
-  nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
-fi
+# thresholds on them too (scripts/train/README.md, "Thresholds also from kits no network heard"),
+# and the offline model's tom threshold and gate.
+nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
+nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
 AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share 0.25"
 VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
 # Warm the feature cache once per version, so the parallel runs below only read it.
