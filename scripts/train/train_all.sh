@@ -10,7 +10,8 @@
 # 9000 steps a run, 8 min to ship; measured 2026-12-18 to 2026-12-22), 16 GB of memory, 25 GB
 # of disk, for the live variant; the offline one about 40 min more (the version-2 features, 12 min
 # on 2 cores and 10 GB more of disk, then its eight runs, two at a time, about 26 min, and up to
-# 13 min to ship, the val kits' version-2 features included; 2 min once they are cached). Only the dev-split kits and songs are used.
+# 13 min to ship, the val kits' version-2 features included; 2 min once they are cached).
+# Only the dev-split kits and songs are used.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${1:-$ROOT/build}
