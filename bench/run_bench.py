@@ -23,6 +23,8 @@ candidate model's held-out figures (a live model there gives what the plugin wou
 import argparse, json, os, resource, subprocess, sys, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import corpus  # noqa: E402
 ROOT = os.path.dirname(HERE)
 CLASSES = ["KD", "SD", "HH", "TT", "CY"]
 
@@ -80,6 +82,12 @@ def main():
         print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
         subprocess.run(cmd, check=True)
     split = json.load(open(os.path.join(a.corpus, "split.json")))
+    # A corpus rendered before holds its own songs: --songs and --skip-songs must name them.
+    wanted = corpus.eval_split(json.load(open(os.path.join(ROOT, "scripts", "train", "dev-split.json"))),
+                               a.songs, [k for k in a.kits.split(",") if k], a.skip_songs)
+    if split["songs"] != wanted["songs"]:
+        sys.exit(f"run_bench: {a.corpus} holds other songs than --songs {a.songs} --skip-songs {a.skip_songs} name; "
+                 "pass another --corpus")
 
     env = dict(os.environ, LV2_PATH=os.path.join(build, "lv2"))
     parts = a.parts.split(",")
