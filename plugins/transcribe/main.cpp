@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   std::string input, output, model, preset, pairs_file;
   std::vector<std::string> params, score;
   int format = 0;
-  bool tsv = false, quiet = false, json = false, live = false;
+  bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false;
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -161,6 +161,9 @@ int main(int argc, char** argv) {
   app.add_option("--param", params, "NAME=VALUE, e.g. sensitivity=0.6 (repeatable; after --preset)");
   app.add_option("--model", model, "Run this detector model file alone (default: the plugin's, with its look-ahead set to Render)");
   app.add_flag("--live", live, "The plugin's Live look-ahead (its default, under 512 frames): the notes the plugin plays live");
+  app.add_flag("--no-song-pass", no_song_pass,
+               "Decide each hit alone, as the plugin does (by default the offline model's weak peaks become notes where "
+               "the song's sure hits of their drum recur)");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -182,6 +185,7 @@ int main(int argc, char** argv) {
 
     transcribe::TranscribeOptions options;
     options.params = transcribe::default_params();
+    options.song_pass = !no_song_pass;
     // Offline, nothing waits for the notes: the render look-ahead, unless --live.
     options.params[size_t(dsp::Param::Lookahead)] = live ? 0.f : 1.f;
     if (!preset.empty()) apply_preset(preset, options.params);

@@ -5,6 +5,7 @@
 
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
+#include "song_pass.hpp"
 
 namespace vdrum::transcribe {
 
@@ -13,6 +14,15 @@ std::array<float, dsp::kParamCount> default_params() {
   for (int i = 0; i < dsp::kParamCount; ++i) p[size_t(i)] = dsp::param_info(i).def;
   return p;
 }
+
+namespace {
+int group_of(dsp::DrumClass drum) {
+  const int c = int(drum);
+  for (int g = 0; g < dsp::kGroupCount; ++g)
+    if (c >= dsp::kDrumGroups[size_t(g)].first && c < dsp::kDrumGroups[size_t(g)].first + dsp::kDrumGroups[size_t(g)].count) return g;
+  return 0;
+}
+}  // namespace
 
 Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options) {
   constexpr uint32_t kBlockFrames = 4096;
@@ -23,6 +33,12 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_render_model(options.render_model_path);
   detector.init(audio.sample_rate);
   for (int i = 0; i < dsp::kParamCount; ++i) detector.set_param(i, options.params[size_t(i)]);
+  const bool song = options.song_pass && detector.reports_candidates();
+  const double min_interval_s = options.params[size_t(dsp::Param::MinIntervalMs)] / 1000.0;
+  if (song) {  // every peak over the floor comes out; the song pass keeps the interval
+    detector.set_candidate_floor(kCandidateFloor);
+    detector.set_param(int(dsp::Param::MinIntervalMs), dsp::param_info(int(dsp::Param::MinIntervalMs)).min);
+  }
 
   const double rate = audio.sample_rate;
   const uint32_t latency = detector.latency_frames();
@@ -31,6 +47,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
 
   Transcription result;
   result.latency_frames = latency;
+  std::vector<Candidate> candidates;
   std::vector<dsp::DrumHit> hits(kMaxHits);
   const size_t frames = audio.frames();
   const uint32_t n_channels = uint32_t(audio.channels.size());
@@ -61,13 +78,15 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
       e.channel = channel;
       e.note = hits[i].note;
       e.velocity = hits[i].velocity;
-      result.notes.push_back(e);
+      if (song) candidates.push_back({e, group_of(hits[i].drum), int(hits[i].drum), hits[i].strength});
+      else result.notes.push_back(e);
     }
     if (options.progress && pos >= next_report) {
       options.progress(double(pos) / double(total));
       next_report = pos + size_t(rate * 10);
     }
   }
+  if (song) result.notes = song_pass(candidates, min_interval_s);
   std::stable_sort(result.notes.begin(), result.notes.end(),
                    [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
   result.dropped_hits = detector.dropped_hits();

@@ -17,6 +17,9 @@ struct TranscribeOptions {
   std::string model_path;                        // empty: the engine needs none
   std::string render_model_path;                 // the lookahead parameter's Render model (optional)
   std::function<void(double fraction_done)> progress;  // optional, called now and then
+  // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
+  // offline model); off, each hit is decided alone, as the plugin decides it.
+  bool song_pass = true;
 };
 
 struct Transcription {

@@ -409,3 +409,48 @@ TEST_CASE("velocity follows how hard the drum was hit", "[dsp]") {
     CHECK(*std::min_element(loud.begin(), loud.end()) >= 64);
   }
 }
+
+TEST_CASE("a candidate floor reports the peak picker's weaker peaks with their strength, its hits among them", "[dsp]") {
+  const auto ref = test::simple_beat(44100, 120, 4, 3000);
+  const auto audio = test::render(ref, 44100, 44100 * 9);
+  for (const std::string& model : engines()) {
+    CAPTURE(model);
+    auto strengths_at = [&](float floor, std::vector<AbsHit>& hits) {
+      PercussionDetector det;
+      det.load_model(model);
+      det.init(44100);
+      det.set_param(int(Param::MinIntervalMs), param_info(int(Param::MinIntervalMs)).min);
+      det.set_candidate_floor(floor);
+      std::vector<DrumHit> buf(512);
+      std::vector<float> strength;
+      for (size_t pos = 0; pos < audio.size(); pos += 256) {
+        const uint32_t n = uint32_t(std::min<size_t>(256, audio.size() - pos));
+        const float* in[2] = {audio.data() + pos, audio.data() + pos};
+        const uint32_t got = det.process(in, 2, n, buf.data(), uint32_t(buf.size()));
+        for (uint32_t i = 0; i < got; ++i) {
+          hits.push_back({int64_t(pos + buf[i].frame), buf[i].drum, buf[i].note, buf[i].velocity});
+          strength.push_back(buf[i].strength);
+        }
+      }
+      return std::make_pair(det.reports_candidates(), strength);
+    };
+    std::vector<AbsHit> hits, candidates;
+    const auto [reports, hit_strength] = strengths_at(1.f, hits);
+    const auto [reports_too, candidate_strength] = strengths_at(0.5f, candidates);
+    REQUIRE(hits.size() > 20);
+    CHECK(reports == reports_too);
+    for (float s : hit_strength) CHECK(s >= 1.f);
+    if (!reports) {  // the baseline and the rise picker: hits only, whatever the floor
+      CHECK(candidates == hits);
+      continue;
+    }
+    CHECK(candidates.size() > hits.size());
+    size_t weak = 0;
+    for (float s : candidate_strength) {
+      CHECK(s >= 0.5f - 1e-6f);
+      weak += s < 1.f;
+    }
+    CHECK(weak == candidates.size() - hits.size());
+    for (const AbsHit& h : hits) CHECK(std::find(candidates.begin(), candidates.end(), h) != candidates.end());
+  }
+}

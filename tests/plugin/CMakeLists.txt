@@ -39,6 +39,10 @@ vdrum_add_test(plugin_transcribe_cli
   LIBS vdrum_lv2_test_host vdrum_transcribe_lib
   DEFINITIONS ${common_defs} VDRUM_TRANSCRIBE_EXE="$<TARGET_FILE:vdrum-transcribe>"
   LABELS plugin)
+vdrum_add_test(transcribe_song_pass
+  SOURCES test_song_pass.cpp
+  LIBS vdrum_transcribe_lib
+  LABELS plugin)
 # The tests load what the build made: the bundle and the executable must exist first.
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
 add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -155,7 +157,8 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
   for (const bool live : {true, false}) {
     CAPTURE(live);
     const fs::path out = scratch() / "pattern.tsv";
-    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q " + (live ? "--live " : "") +
+    // --no-song-pass: each hit decided alone, as the plugin decides it.
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' -q " + (live ? "--live " : "--no-song-pass ") +
                           "--tsv --preset full_mix --param note_kick=35 -o '" + out.string() + "'");
     REQUIRE(r.exit_code == 0);
     const auto notes = transcribe::read_drum_notes(out.string());
@@ -168,7 +171,7 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
     CHECK(kick35);
 
     // The same engine and model in the plugin, with the same settings, gives the same notes:
-    // vdrum-transcribe's default is the plugin with its look-ahead set to Render.
+    // vdrum-transcribe's default is the plugin with its look-ahead set to Render, and a song pass.
     Lv2TestHost host(44100.0);
     host.apply_preset("Full mix");
     host.set_control("note_kick", 35.f);
@@ -182,6 +185,33 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
       CHECK(plugin_notes[i].time_s == Approx(notes[i].time_s).margin(1e-5));
     }
   }
+}
+
+TEST_CASE("transcribe: the song pass only adds notes, where the song's hits recur, and --live has none", "[transcribe]") {
+  size_t added = 0;
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    auto notes_of_run = [&](const std::string& flags) {
+      const fs::path out = scratch() / "song_pass.tsv";
+      const Run r = run_cli("'" + material(file) + "' -q --tsv " + flags + " -o '" + out.string() + "'");
+      REQUIRE(r.exit_code == 0);
+      return transcribe::read_drum_notes(out.string());
+    };
+    const auto alone = notes_of_run("--no-song-pass"), with_song = notes_of_run("");
+    REQUIRE(!alone.empty());
+    CHECK(with_song.size() >= alone.size());
+    for (const auto& e : alone) {
+      const bool kept = std::any_of(with_song.begin(), with_song.end(), [&](const NoteEvent& w) {
+        return w.note == e.note && w.velocity == e.velocity && std::abs(w.time_s - e.time_s) < 1e-6;
+      });
+      CHECK(kept);
+    }
+    added += with_song.size() - alone.size();
+    CHECK(notes_of_run("--live --no-song-pass").size() == notes_of_run("--live").size());
+  }
+  // The pattern repeats every bar, and the offline model has weak peaks on it: some become notes
+  // (on these dev kits they cost F5 0.005 to 0.008, measured 2026-12-22; held out they gain).
+  CHECK(added > 0);
 }
 
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {

@@ -76,6 +76,7 @@ struct PercussionDetector::Impl {
   std::array<int64_t, kDrumClassCount> last_onset{};  // absolute frame of the last hit per class
   HitQueue queue;
   uint64_t dropped = 0;
+  float candidate_floor = 1.f;
 
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
@@ -165,7 +166,7 @@ struct PercussionDetector::Impl {
     return best >= p(Param::SilenceGateDb);
   }
 
-  void emit(int cls, uint64_t onset_frame_index, uint8_t velocity) {
+  void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
     if (!enabled(cls)) return;
     // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
     const int64_t onset_sample = int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames());
@@ -173,7 +174,7 @@ struct PercussionDetector::Impl {
     if (onset_sample - last_onset[cls] < min_gap) return;
     last_onset[cls] = onset_sample;
     const uint64_t due = uint64_t(onset_sample) + latency();
-    DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity};
+    DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity, strength};
     if (!queue.push(due, h)) ++dropped;
   }
 
@@ -220,7 +221,7 @@ struct PercussionDetector::Impl {
       }
       auto at = [&](int64_t k) { return joined[k & (kHistory - 1)]; };
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
-      if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr)) continue;
+      if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr * (rise ? 1.f : candidate_floor))) continue;
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
@@ -232,7 +233,7 @@ struct PercussionDetector::Impl {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
         if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
       }
-      emit(best, uint64_t(j), velocity_of(onset_db));
+      emit(best, uint64_t(j), velocity_of(onset_db), at(j) / thr);
     }
   }
 
@@ -333,6 +334,14 @@ void PercussionDetector::set_param(int index, float value) {
   if (!std::isfinite(value)) value = info.def;
   impl_->params[index] = clampf(value, info.min, info.max);
   if (index == static_cast<int>(Param::Lookahead)) impl_->select_slot();
+}
+
+void PercussionDetector::set_candidate_floor(float floor) {
+  impl_->candidate_floor = std::isfinite(floor) ? clampf(floor, 0.2f, 1.f) : 1.f;
+}
+
+bool PercussionDetector::reports_candidates() const {
+  return impl_->net().loaded() && impl_->net().picker() == OnsetNetwork::Picker::Peak;
 }
 
 float PercussionDetector::param(int index) const {

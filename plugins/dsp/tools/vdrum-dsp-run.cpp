@@ -1,4 +1,4 @@
-// vdrum-dsp-run IN OUT.tsv [--model FILE] [--block N] [--set SYMBOL VALUE]... [--raw]
+// vdrum-dsp-run IN OUT.tsv [--model FILE] [--block N] [--set SYMBOL VALUE]... [--raw] [--floor F]
 // Runs PercussionDetector over a sound file and writes time_s<TAB>note<TAB>velocity, the
 // times with the reported latency subtracted (--raw keeps them as the plugin emits them).
 // Prints the real-time factor. A development driver; users have vdrum-transcribe.
@@ -31,7 +31,7 @@ static int param_index(const std::string& symbol) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: vdrum-dsp-run IN OUT.tsv [--model FILE] [--block N] [--set SYMBOL VALUE]... [--raw]\n");
+    std::fprintf(stderr, "usage: vdrum-dsp-run IN OUT.tsv [--model FILE] [--block N] [--set SYMBOL VALUE]... [--raw] [--floor F]\n");
     return 2;
   }
   try {
@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       if (a == "--model" && i + 1 < argc) det.load_model(argv[++i]);
       else if (a == "--block" && i + 1 < argc) block = uint32_t(std::max(1, std::atoi(argv[++i])));
       else if (a == "--raw") raw = true;
+      else if (a == "--floor" && i + 1 < argc) det.set_candidate_floor(float(std::atof(argv[++i])));
       else if (a == "--set" && i + 2 < argc) {
         const int idx = param_index(argv[i + 1]);
         if (idx < 0) throw std::runtime_error(std::string("unknown parameter ") + argv[i + 1]);
@@ -66,8 +67,8 @@ int main(int argc, char** argv) {
       const float* in[2] = {audio.channels[0].data() + pos, audio.channels[ch - 1].data() + pos};
       const uint32_t got = det.process(in, ch, n, hits.data(), uint32_t(hits.size()));
       for (uint32_t h = 0; h < got; ++h)
-        std::fprintf(out, "%.6f\t%d\t%d\n", (double(pos + hits[h].frame) - latency) / audio.sample_rate, hits[h].note,
-                     hits[h].velocity);
+        std::fprintf(out, "%.6f\t%d\t%d\t%.4f\n", (double(pos + hits[h].frame) - latency) / audio.sample_rate,
+                     hits[h].note, hits[h].velocity, double(hits[h].strength));
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu_secs = double(std::clock() - cpu0) / CLOCKS_PER_SEC;

@@ -18,6 +18,7 @@ struct DrumHit {
   DrumClass drum;
   uint8_t note;       // from the note_<class> parameter
   uint8_t velocity;   // 1..127
+  float strength = 1.f;  // the group's peak activation over its threshold (at least 1 unless a candidate floor is set)
 };
 
 class PercussionDetector {
@@ -41,6 +42,13 @@ class PercussionDetector {
 
   void set_param(int index, float value);  // index into the table of parameters.hpp; clamped
   float param(int index) const;
+
+  // Offline only: also report hits whose group's activation peaks at floor x its threshold or
+  // more (0.2..1; 1, the default, reports hits only), each with its strength, for a whole-song
+  // pass to decide. The peak picker's candidates at a floor include its hits at any higher one;
+  // a model with the rise picker (which would name a hit earlier) reports hits only.
+  void set_candidate_floor(float floor);
+  bool reports_candidates() const;  // whether the active model honours the candidate floor
 
   // The fixed delay from a hit in the audio to its note, in frames at the init rate.
   uint32_t latency_frames() const;

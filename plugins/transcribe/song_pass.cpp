@@ -1,0 +1,83 @@
+#include "song_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vdrum::transcribe {
+
+double repetition_period_s(const std::vector<double>& sure_s) {
+  constexpr size_t kMinCount = 8;
+  if (sure_s.size() < kMinCount) return 0.0;
+  const auto bins = size_t(std::lround((kMaxPeriodS - kMinPeriodS) / kPeriodBinS)) + 1;
+  std::vector<int> count(bins, 0);
+  size_t gaps = 0;
+  for (size_t i = 0; i < sure_s.size(); ++i) {
+    for (size_t j = i + 1; j < sure_s.size(); ++j) {
+      const double gap = sure_s[j] - sure_s[i];
+      if (gap > kMaxPeriodS) break;
+      if (gap < kMinPeriodS) continue;
+      ++count[std::min(bins - 1, size_t((gap - kMinPeriodS) / kPeriodBinS))];
+      ++gaps;
+    }
+  }
+  if (gaps < kMinCount) return 0.0;
+  size_t best = 0;
+  int best_count = -1;
+  for (size_t k = 0; k + 1 < bins; ++k) {
+    if (count[k] + count[k + 1] > best_count) {
+      best_count = count[k] + count[k + 1];
+      best = k;
+    }
+  }
+  return kMinPeriodS + double(best + 1) * kPeriodBinS;  // the edge the window's two bins share
+}
+
+int repetition_support(const std::vector<double>& sure_s, double period_s, double t) {
+  if (period_s <= 0.0) return 0;
+  int support = 0;
+  for (const int k : {-2, -1, 1, 2}) {
+    const double at = t + k * period_s;
+    const auto it = std::lower_bound(sure_s.begin(), sure_s.end(), at - kSupportToleranceS);
+    if (it != sure_s.end() && *it <= at + kSupportToleranceS) ++support;
+  }
+  return support;
+}
+
+std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s) {
+  std::vector<const Candidate*> by_time;
+  for (const Candidate& c : candidates) by_time.push_back(&c);
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [](const Candidate* a, const Candidate* b) { return a->note.time_s < b->note.time_s; });
+
+  // The hits, thinned per class the way the detector thins them.
+  std::vector<std::vector<double>> kept_s(dsp::kDrumClassCount), sure_s(dsp::kGroupCount);
+  std::vector<NoteEvent> notes;
+  for (const Candidate* c : by_time) {
+    if (c->strength < 1.f) continue;
+    auto& mine = kept_s[size_t(c->drum_class)];
+    if (!mine.empty() && c->note.time_s - mine.back() < min_interval_s) continue;
+    mine.push_back(c->note.time_s);
+    sure_s[size_t(c->group)].push_back(c->note.time_s);
+    notes.push_back(c->note);
+  }
+  for (auto& s : sure_s) std::sort(s.begin(), s.end());
+  std::array<double, dsp::kGroupCount> period_s{};
+  for (int g = 0; g < dsp::kGroupCount; ++g) period_s[size_t(g)] = repetition_period_s(sure_s[size_t(g)]);
+
+  for (const Candidate* c : by_time) {
+    const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
+    if (c->strength >= 1.f || c->strength < rule.min_strength) continue;
+    const auto& sure = sure_s[size_t(c->group)];
+    if (repetition_support(sure, period_s[size_t(c->group)], c->note.time_s) < rule.min_support) continue;
+    auto& mine = kept_s[size_t(c->drum_class)];
+    const auto next = std::lower_bound(mine.begin(), mine.end(), c->note.time_s);
+    if (next != mine.end() && *next - c->note.time_s < min_interval_s) continue;
+    if (next != mine.begin() && c->note.time_s - *(next - 1) < min_interval_s) continue;
+    mine.insert(next, c->note.time_s);
+    notes.push_back(c->note);
+  }
+  std::stable_sort(notes.begin(), notes.end(), [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
+  return notes;
+}
+
+}  // namespace vdrum::transcribe

@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""The figures behind vdrum-transcribe's whole-song pass (plugins/transcribe/song_pass.hpp).
+
+usage: tune_song_pass.py VAL_KITS_DIR [--model MODEL.txt] [--tool build/bin/vdrum-dsp-run]
+                         [--cache DIR] [--jobs 2]
+VAL_KITS_DIR: a render_kits.py corpus of kits no network heard (vd-val). Runs the offline model
+over every clip with a candidate floor of 0.3 (vdrum-dsp-run --floor 0.3, the minimum interval at
+5 ms); each clip (a dev song's 30 s excerpt, a pattern, a fill) is a song. Prints, per part (drums alone, mix) and group:
+  - of the weak peaks (0.5..1 of the threshold), how many are hits, by their support (how many
+    of -2P, -P, +P, +2P hold a sure hit; P the commonest gap of 1..5 s between sure hits);
+  - F at 50 ms with the weak peaks taken at MIN_STRENGTH/MIN_SUPPORT, for a grid of both, and
+    with none taken (each hit alone).
+The period and support are those of song_pass.cpp; the minimum interval (30 ms) is applied to
+the notes of a group. Matching is greedy, nearest first (the C++ scorer's counts may differ a little).
+"""
+import argparse
+import collections
+import concurrent.futures
+import glob
+import itertools
+import os
+import subprocess
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+GROUPS = ["KD", "SD", "HH", "TT", "CY"]
+NOTE_GROUP = {35: 0, 36: 0, 37: 1, 38: 1, 40: 1, 42: 2, 44: 2, 46: 2, 41: 3, 43: 3, 45: 3, 47: 3, 48: 3, 50: 3,
+              49: 4, 51: 4, 52: 4, 53: 4, 55: 4, 57: 4, 59: 4}
+WINDOW_S, MIN_INTERVAL_S = 0.05, 0.030
+MIN_PERIOD_S, MAX_PERIOD_S, BIN_S, TOLERANCE_S = 1.0, 5.0, 0.01, 0.03
+
+
+def period_s(sure):
+    """song_pass.cpp repetition_period_s()."""
+    if len(sure) < 8:
+        return 0.0
+    d = (sure[None, :] - sure[:, None]).ravel()
+    d = d[(d >= MIN_PERIOD_S) & (d <= MAX_PERIOD_S)]
+    if len(d) < 8:
+        return 0.0
+    bins = int(round((MAX_PERIOD_S - MIN_PERIOD_S) / BIN_S)) + 1
+    count = np.bincount(np.minimum(bins - 1, ((d - MIN_PERIOD_S) / BIN_S).astype(int)), minlength=bins)
+    return MIN_PERIOD_S + (int(np.argmax(count[:-1] + count[1:])) + 1) * BIN_S
+
+
+def support(sure, p, t):
+    if p <= 0 or not len(sure):
+        return 0
+    return sum(bool(np.min(np.abs(sure - (t + k * p))) <= TOLERANCE_S) for k in (-2, -1, 1, 2))
+
+
+def read_notes(path, cols):
+    rows = [line.rstrip("\n").split("\t") for line in open(path) if line.strip()]
+    return [(float(r[0]), NOTE_GROUP[int(r[1])]) + tuple(float(r[c]) for c in cols) for r in rows if int(r[1]) in NOTE_GROUP]
+
+
+def thinned(times):
+    keep, last = [], -1e9
+    for t in sorted(times):
+        if t - last >= MIN_INTERVAL_S:
+            keep.append(t)
+            last = t
+    return keep
+
+
+def counts(ref, est):
+    """(matched, n_ref, n_est), greedy, each estimate to the nearest free reference within the window."""
+    used, tp = set(), 0
+    for t in est:
+        near = [(abs(r - t), j) for j, r in enumerate(ref) if abs(r - t) <= WINDOW_S and j not in used]
+        if near:
+            used.add(min(near)[1])
+            tp += 1
+    return np.array([tp, len(ref), len(est)], float)
+
+
+def f(c):
+    return 2 * c[0] / max(1.0, c[1] + c[2])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("val_kits")
+    ap.add_argument("--model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_offline.txt"))
+    ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-run"))
+    ap.add_argument("--cache", default=None, help="where the candidates go (default VAL_KITS_DIR/song_pass)")
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    cache = a.cache or os.path.join(a.val_kits, "song_pass")
+    os.makedirs(cache, exist_ok=True)
+    jobs = []
+    for ref in sorted(glob.glob(os.path.join(a.val_kits, "*", "*.tsv"))):
+        kit, clip = ref.split(os.sep)[-2], os.path.basename(ref)[:-4]
+        for part in ("drums", "mix"):
+            audio = os.path.join(a.val_kits, kit, f"{clip}.{part}.flac")
+            if os.path.exists(audio):
+                jobs.append((kit, part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}.tsv")))
+
+    def run(job):
+        out = job[4]
+        if not os.path.exists(out):
+            subprocess.run([a.tool, job[3], out + ".tmp", "--model", a.model, "--block", "4096", "--floor", "0.3",
+                            "--set", "min_interval", "5"], check=True, capture_output=True)
+            os.rename(out + ".tmp", out)
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+        list(ex.map(run, jobs))
+
+    songs = collections.defaultdict(list)  # (kit, part) -> clips of [ref per group, candidates]
+    for kit, part, ref, _, out in jobs:
+        refs = [[t for t, g in read_notes(ref, ()) if g == gi] for gi in range(5)]
+        cand = np.array(read_notes(out, (3,))).reshape(-1, 3)  # time, group, strength
+        songs[(kit, part)].append((refs, cand))
+    for clips in songs.values():  # each candidate's support, from its own clip's sure hits
+        for i, (refs, cand) in enumerate(clips):
+            sup = np.zeros(len(cand))
+            for gi in range(5):
+                mine = cand[:, 1] == gi
+                sure = np.sort(cand[mine & (cand[:, 2] >= 1), 0])
+                p = period_s(sure)
+                sup[mine] = [support(sure, p, t) for t in cand[mine, 0]]
+            clips[i] = (refs, np.column_stack([cand, sup]))
+
+    grid = list(itertools.product([0.3, 0.4, 0.5, 0.6], [1, 2, 3, 4]))
+    for part in ("drums", "mix"):
+        for gi, name in enumerate(GROUPS):
+            by_support = np.zeros((5, 2))
+            none = np.zeros(3)
+            rules = {r: np.zeros(3) for r in grid}
+            for (kit, p), clips in songs.items():
+                if p != part:
+                    continue
+                for refs, cand in clips:
+                    c = cand[cand[:, 1] == gi]
+                    ref = refs[gi]
+                    for t, _, s, k in c[(c[:, 2] >= 0.5) & (c[:, 2] < 1)]:
+                        by_support[int(k)] += [any(abs(r - t) <= WINDOW_S for r in ref), 1]
+                    none += counts(ref, thinned(c[c[:, 2] >= 1, 0]))
+                    for lo, need in grid:
+                        rules[(lo, need)] += counts(ref, thinned(c[(c[:, 2] >= 1) | ((c[:, 2] >= lo) & (c[:, 3] >= need)), 0]))
+            rates = " ".join(f"{k}: {h / max(1, n):.2f} of {int(n)}" for k, (h, n) in enumerate(by_support))
+            print(f"{part:5s} {name} weak peaks that are hits, by support: {rates}")
+            print(f"{part:5s} {name} F each hit alone {f(none):.3f}; " +
+                  " ".join(f"{lo}/{need} {f(c):.3f}" for (lo, need), c in rules.items()))
+
+
+if __name__ == "__main__":
+    main()
