@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
   app.add_flag("--live", live, "The plugin's Live look-ahead (its default, under 512 frames): the notes the plugin plays live");
   app.add_flag("--no-song-pass", no_song_pass,
                "Decide each hit alone, as the plugin does (by default the offline model's weak peaks become notes where "
-               "the song's sure hits of their drum recur)");
+               "the song's sure hits of their drum recur, or where the live model hears them too)");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");

@@ -43,7 +43,15 @@ int repetition_support(const std::vector<double>& sure_s, double period_s, doubl
   return support;
 }
 
-std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s) {
+std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
+                                 std::vector<std::vector<double>> confirming_s) {
+  confirming_s.resize(dsp::kGroupCount);
+  for (auto& s : confirming_s) std::sort(s.begin(), s.end());
+  auto confirmed = [&](int group, double t) {
+    const auto& s = confirming_s[size_t(group)];
+    const auto it = std::lower_bound(s.begin(), s.end(), t - kConfirmToleranceS);
+    return it != s.end() && *it <= t + kConfirmToleranceS;
+  };
   std::vector<const Candidate*> by_time;
   for (const Candidate& c : candidates) by_time.push_back(&c);
   std::stable_sort(by_time.begin(), by_time.end(),
@@ -68,7 +76,8 @@ std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, doubl
     const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
     if (c->strength >= 1.f || c->strength < rule.min_strength) continue;
     const auto& sure = sure_s[size_t(c->group)];
-    if (repetition_support(sure, period_s[size_t(c->group)], c->note.time_s) < rule.min_support) continue;
+    const bool supported = repetition_support(sure, period_s[size_t(c->group)], c->note.time_s) >= rule.min_support;
+    if (!supported && !(c->strength >= rule.min_confirmed_strength && confirmed(c->group, c->note.time_s))) continue;
     auto& mine = kept_s[size_t(c->drum_class)];
     const auto next = std::lower_bound(mine.begin(), mine.end(), c->note.time_s);
     if (next != mine.end() && *next - c->note.time_s < min_interval_s) continue;

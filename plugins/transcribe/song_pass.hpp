@@ -1,8 +1,9 @@
 #pragma once
 // Offline the whole song is heard before a note is written, and a drum part repeats: a weak
 // peak of a group's activation becomes a note where the song's sure hits of that group recur a
-// bar or two away. The rule and its table were chosen on kits no network heard
-// (scripts/train/README.md, "The whole song's repetition decides the offline model's weak hits").
+// bar or two away, or where a second model (the plugin's live one) hears a hit of the group too.
+// The rules and the table were chosen on kits no network heard (scripts/train/README.md, "The
+// whole song's repetition decides the offline model's weak hits", "A second opinion").
 #include <array>
 #include <vector>
 
@@ -19,18 +20,21 @@ struct Candidate {
 };
 
 struct RepetitionRule {
-  float min_strength;  // weak peaks below this never become notes
-  int min_support;     // how many of t-2P, t-P, t+P, t+2P must hold a sure hit (1..4)
+  float min_strength;            // weak peaks below this never become notes
+  int min_support;               // how many of t-2P, t-P, t+P, t+2P must hold a sure hit (1..4)
+  float min_confirmed_strength;  // a weak peak at this or more that the second model hears is a note
 };
 // The weakest peak the detector is asked for (its candidate floor).
 inline constexpr float kCandidateFloor = 0.5f;
 // Kick, snare, hi-hat, toms, cymbals.
-inline constexpr std::array<RepetitionRule, dsp::kGroupCount> kRepetitionRules{{{0.5f, 4}, {0.5f, 4}, {0.5f, 4}, {0.5f, 4}, {0.5f, 4}}};
+inline constexpr std::array<RepetitionRule, dsp::kGroupCount> kRepetitionRules{
+    {{0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}}};
 static_assert(kCandidateFloor <= 0.5f, "the floor must reach every rule's min_strength");
 
 inline constexpr double kMinPeriodS = 1.0, kMaxPeriodS = 5.0;  // a bar or so
 inline constexpr double kPeriodBinS = 0.01;                     // gaps are counted in 20 ms windows
 inline constexpr double kSupportToleranceS = 0.03;
+inline constexpr double kConfirmToleranceS = 0.03;  // the second model's hit within this of the peak
 
 // The commonest gap of kMinPeriodS..kMaxPeriodS between two of the sorted sure-hit times (a gap
 // window of two bins), or 0 where fewer than 8 hits or 8 such gaps make one out.
@@ -39,8 +43,10 @@ double repetition_period_s(const std::vector<double>& sure_s);
 int repetition_support(const std::vector<double>& sure_s, double period_s, double t);
 
 // The song's notes, in time order: the hits (strength 1 or more, kept min_interval_s apart per
-// class, as the detector keeps them), and the weak peaks the song's repetition supports, each
-// at least min_interval_s from every note of its class. Only ever adds to the hits.
-std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s);
+// class, as the detector keeps them), and the weak peaks the song's repetition supports or the
+// second model confirms, each at least min_interval_s from every note of its class. Only ever
+// adds to the hits. confirming_s: per group, the second model's hit times (empty: none).
+std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
+                                 std::vector<std::vector<double>> confirming_s = {});
 
 }  // namespace vdrum::transcribe

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "song_pass.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
-#include "song_pass.hpp"
 
 namespace vdrum::transcribe {
 
@@ -16,42 +16,27 @@ std::array<float, dsp::kParamCount> default_params() {
 }
 
 namespace {
+
 int group_of(dsp::DrumClass drum) {
   const int c = int(drum);
   for (int g = 0; g < dsp::kGroupCount; ++g)
     if (c >= dsp::kDrumGroups[size_t(g)].first && c < dsp::kDrumGroups[size_t(g)].first + dsp::kDrumGroups[size_t(g)].count) return g;
   return 0;
 }
-}  // namespace
 
-Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options) {
+// Feeds the whole file, then the detector's latency in silence, through `detector`; calls
+// on_hit(hit, onset_s) for every hit, its onset compensated by the latency. Progress runs from
+// `from` to `to` of the whole job.
+template <typename OnHit>
+void run_detector(dsp::PercussionDetector& detector, const dsp::tools::AudioFile& audio, const TranscribeOptions& options,
+                  double from, double to, OnHit on_hit) {
   constexpr uint32_t kBlockFrames = 4096;
   constexpr uint32_t kMaxHits = 1024;
-
-  dsp::PercussionDetector detector;
-  detector.load_model(options.model_path);
-  detector.load_render_model(options.render_model_path);
-  detector.init(audio.sample_rate);
-  for (int i = 0; i < dsp::kParamCount; ++i) detector.set_param(i, options.params[size_t(i)]);
-  const bool song = options.song_pass && detector.reports_candidates();
-  const double min_interval_s = options.params[size_t(dsp::Param::MinIntervalMs)] / 1000.0;
-  if (song) {  // every peak over the floor comes out; the song pass keeps the interval
-    detector.set_candidate_floor(kCandidateFloor);
-    detector.set_param(int(dsp::Param::MinIntervalMs), dsp::param_info(int(dsp::Param::MinIntervalMs)).min);
-  }
-
   const double rate = audio.sample_rate;
   const uint32_t latency = detector.latency_frames();
-  const auto channel = uint8_t(std::lround(options.params[size_t(dsp::Param::Channel)]) - 1);
-  const double duration_s = options.params[size_t(dsp::Param::NoteLengthMs)] / 1000.0;
-
-  Transcription result;
-  result.latency_frames = latency;
-  std::vector<Candidate> candidates;
   std::vector<dsp::DrumHit> hits(kMaxHits);
   const size_t frames = audio.frames();
   const uint32_t n_channels = uint32_t(audio.channels.size());
-  // The detector's delay is flushed out with silence after the end of the file.
   std::vector<float> silence(kBlockFrames, 0.f);
   const size_t total = frames + latency;
   size_t next_report = 0;
@@ -70,26 +55,71 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
       }
     }
     const uint32_t count = detector.process(in, n_channels, n, hits.data(), kMaxHits);
-    for (uint32_t i = 0; i < count; ++i) {
-      const double onset_frame = double(pos + hits[i].frame) - double(latency);
-      NoteEvent e;
-      e.time_s = std::max(0.0, onset_frame / rate);
-      e.duration_s = duration_s;
-      e.channel = channel;
-      e.note = hits[i].note;
-      e.velocity = hits[i].velocity;
-      if (song) candidates.push_back({e, group_of(hits[i].drum), int(hits[i].drum), hits[i].strength});
-      else result.notes.push_back(e);
-    }
+    for (uint32_t i = 0; i < count; ++i)
+      on_hit(hits[i], std::max(0.0, (double(pos + hits[i].frame) - double(latency)) / rate));
     if (options.progress && pos >= next_report) {
-      options.progress(double(pos) / double(total));
+      options.progress(from + (to - from) * double(pos) / double(total));
       next_report = pos + size_t(rate * 10);
     }
   }
-  if (song) result.notes = song_pass(candidates, min_interval_s);
+}
+
+void configure(dsp::PercussionDetector& detector, double sample_rate, const TranscribeOptions& options) {
+  detector.init(sample_rate);
+  for (int i = 0; i < dsp::kParamCount; ++i) detector.set_param(i, options.params[size_t(i)]);
+}
+
+}  // namespace
+
+Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options) {
+  dsp::PercussionDetector detector;
+  detector.load_model(options.model_path);
+  detector.load_render_model(options.render_model_path);
+  configure(detector, audio.sample_rate, options);
+  const bool song = options.song_pass && detector.reports_candidates();
+  // With the render model running, the live model gives the song pass a second opinion.
+  const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&
+                              options.params[size_t(dsp::Param::Lookahead)] >= 0.5f;
+  const double min_interval_s = options.params[size_t(dsp::Param::MinIntervalMs)] / 1000.0;
+  if (song) {  // every peak over the floor comes out; the song pass keeps the interval
+    detector.set_candidate_floor(kCandidateFloor);
+    detector.set_param(int(dsp::Param::MinIntervalMs), dsp::param_info(int(dsp::Param::MinIntervalMs)).min);
+  }
+
+  Transcription result;
+  result.latency_frames = detector.latency_frames();
+  const auto channel = uint8_t(std::lround(options.params[size_t(dsp::Param::Channel)]) - 1);
+  const double duration_s = options.params[size_t(dsp::Param::NoteLengthMs)] / 1000.0;
+  std::vector<Candidate> candidates;
+  run_detector(detector, audio, options, 0.0, second_opinion ? 0.6 : 1.0, [&](const dsp::DrumHit& hit, double onset_s) {
+    NoteEvent e;
+    e.time_s = onset_s;
+    e.duration_s = duration_s;
+    e.channel = channel;
+    e.note = hit.note;
+    e.velocity = hit.velocity;
+    if (song) candidates.push_back({e, group_of(hit.drum), int(hit.drum), hit.strength});
+    else result.notes.push_back(e);
+  });
+  result.dropped_hits = detector.dropped_hits();
+
+  if (song) {
+    std::vector<std::vector<double>> confirming_s;
+    if (second_opinion) {
+      dsp::PercussionDetector live;
+      live.load_model(options.model_path);
+      configure(live, audio.sample_rate, options);
+      live.set_param(int(dsp::Param::Lookahead), 0.f);
+      confirming_s.resize(dsp::kGroupCount);
+      run_detector(live, audio, options, 0.6, 1.0, [&](const dsp::DrumHit& hit, double onset_s) {
+        confirming_s[size_t(group_of(hit.drum))].push_back(onset_s);
+      });
+      result.dropped_hits += live.dropped_hits();
+    }
+    result.notes = song_pass(candidates, min_interval_s, confirming_s);
+  }
   std::stable_sort(result.notes.begin(), result.notes.end(),
                    [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
-  result.dropped_hits = detector.dropped_hits();
   return result;
 }
 

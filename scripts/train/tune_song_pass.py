@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """The figures behind vdrum-transcribe's whole-song pass (plugins/transcribe/song_pass.hpp).
 
-usage: tune_song_pass.py VAL_KITS_DIR [--model MODEL.txt] [--tool build/bin/vdrum-dsp-run]
-                         [--cache DIR] [--jobs 2]
+usage: tune_song_pass.py VAL_KITS_DIR [--model MODEL.txt] [--live-model MODEL.txt]
+                         [--tool build/bin/vdrum-dsp-run] [--cache DIR] [--jobs 2]
 VAL_KITS_DIR: a render_kits.py corpus of kits no network heard (vd-val). Runs the offline model
 over every clip with a candidate floor of 0.3 (vdrum-dsp-run --floor 0.3, the minimum interval at
 5 ms); each clip (a dev song's 30 s excerpt, a pattern, a fill) is a song. Prints, per part (drums alone, mix) and group:
   - of the weak peaks (0.5..1 of the threshold), how many are hits, by their support (how many
     of -2P, -P, +P, +2P hold a sure hit; P the commonest gap of 1..5 s between sure hits);
   - F at 50 ms with the weak peaks taken at MIN_STRENGTH/MIN_SUPPORT, for a grid of both, and
-    with none taken (each hit alone).
+    with none taken (each hit alone);
+  - of the weak peaks, how many are hits where the live model (the second opinion) has a hit of
+    the group within 30 ms and where it has none, and F with support 4 or a confirmation at
+    MIN_CONFIRMED_STRENGTH (a grid), the rule vdrum-transcribe runs.
 The period and support are those of song_pass.cpp; the minimum interval (30 ms) is applied to
 the notes of a group. Matching is greedy, nearest first (the C++ scorer's counts may differ a little).
 """
@@ -28,7 +31,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 GROUPS = ["KD", "SD", "HH", "TT", "CY"]
 NOTE_GROUP = {35: 0, 36: 0, 37: 1, 38: 1, 40: 1, 42: 2, 44: 2, 46: 2, 41: 3, 43: 3, 45: 3, 47: 3, 48: 3, 50: 3,
               49: 4, 51: 4, 52: 4, 53: 4, 55: 4, 57: 4, 59: 4}
-WINDOW_S, MIN_INTERVAL_S = 0.05, 0.030
+WINDOW_S, MIN_INTERVAL_S, CONFIRM_S = 0.05, 0.030, 0.03
 MIN_PERIOD_S, MAX_PERIOD_S, BIN_S, TOLERANCE_S = 1.0, 5.0, 0.01, 0.03
 
 
@@ -84,6 +87,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("val_kits")
     ap.add_argument("--model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_offline.txt"))
+    ap.add_argument("--live-model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net.txt"))
     ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-run"))
     ap.add_argument("--cache", default=None, help="where the candidates go (default VAL_KITS_DIR/song_pass)")
     ap.add_argument("--jobs", type=int, default=2)
@@ -99,11 +103,11 @@ def main():
                 jobs.append((kit, part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}.tsv")))
 
     def run(job):
-        out = job[4]
-        if not os.path.exists(out):
-            subprocess.run([a.tool, job[3], out + ".tmp", "--model", a.model, "--block", "4096", "--floor", "0.3",
-                            "--set", "min_interval", "5"], check=True, capture_output=True)
-            os.rename(out + ".tmp", out)
+        for model, out, floor in ((a.model, job[4], "0.3"), (a.live_model, job[4][:-4] + ".live.tsv", "1")):
+            if not os.path.exists(out):
+                subprocess.run([a.tool, job[3], out + ".tmp", "--model", model, "--block", "4096", "--floor", floor,
+                                "--set", "min_interval", "5" if floor != "1" else "30"], check=True, capture_output=True)
+                os.rename(out + ".tmp", out)
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
         list(ex.map(run, jobs))
 
@@ -111,7 +115,9 @@ def main():
     for kit, part, ref, _, out in jobs:
         refs = [[t for t, g in read_notes(ref, ()) if g == gi] for gi in range(5)]
         cand = np.array(read_notes(out, (3,))).reshape(-1, 3)  # time, group, strength
-        songs[(kit, part)].append((refs, cand))
+        live = np.array(read_notes(out[:-4] + ".live.tsv", ())).reshape(-1, 2)
+        confirmed = np.array([bool(np.any((live[:, 1] == g) & (np.abs(live[:, 0] - t) <= CONFIRM_S))) for t, g, _ in cand])
+        songs[(kit, part)].append((refs, np.column_stack([cand, confirmed]) if len(cand) else np.zeros((0, 4))))
     for clips in songs.values():  # each candidate's support, from its own clip's sure hits
         for i, (refs, cand) in enumerate(clips):
             sup = np.zeros(len(cand))
@@ -120,29 +126,41 @@ def main():
                 sure = np.sort(cand[mine & (cand[:, 2] >= 1), 0])
                 p = period_s(sure)
                 sup[mine] = [support(sure, p, t) for t in cand[mine, 0]]
-            clips[i] = (refs, np.column_stack([cand, sup]))
+            clips[i] = (refs, np.column_stack([cand, sup]))  # time, group, strength, confirmed, support
 
     grid = list(itertools.product([0.3, 0.4, 0.5, 0.6], [1, 2, 3, 4]))
+    confirm_grid = [0.5, 0.6, 0.7, 0.8, 0.9]
     for part in ("drums", "mix"):
         for gi, name in enumerate(GROUPS):
             by_support = np.zeros((5, 2))
             none = np.zeros(3)
             rules = {r: np.zeros(3) for r in grid}
+            by_confirmation = np.zeros((2, 2))
+            confirm_rules = {lo: np.zeros(3) for lo in confirm_grid}
             for (kit, p), clips in songs.items():
                 if p != part:
                     continue
                 for refs, cand in clips:
                     c = cand[cand[:, 1] == gi]
                     ref = refs[gi]
-                    for t, _, s, k in c[(c[:, 2] >= 0.5) & (c[:, 2] < 1)]:
-                        by_support[int(k)] += [any(abs(r - t) <= WINDOW_S for r in ref), 1]
+                    for t, _, s, conf, k in c[(c[:, 2] >= 0.5) & (c[:, 2] < 1)]:
+                        hit = any(abs(r - t) <= WINDOW_S for r in ref)
+                        by_support[int(k)] += [hit, 1]
+                        by_confirmation[int(conf)] += [hit, 1]
                     none += counts(ref, thinned(c[c[:, 2] >= 1, 0]))
                     for lo, need in grid:
-                        rules[(lo, need)] += counts(ref, thinned(c[(c[:, 2] >= 1) | ((c[:, 2] >= lo) & (c[:, 3] >= need)), 0]))
+                        rules[(lo, need)] += counts(ref, thinned(c[(c[:, 2] >= 1) | ((c[:, 2] >= lo) & (c[:, 4] >= need)), 0]))
+                    for lo in confirm_grid:
+                        taken = (c[:, 2] >= 1) | ((c[:, 2] >= 0.5) & (c[:, 4] >= 4)) | ((c[:, 2] >= lo) & (c[:, 3] > 0))
+                        confirm_rules[lo] += counts(ref, thinned(c[taken, 0]))
             rates = " ".join(f"{k}: {h / max(1, n):.2f} of {int(n)}" for k, (h, n) in enumerate(by_support))
             print(f"{part:5s} {name} weak peaks that are hits, by support: {rates}")
             print(f"{part:5s} {name} F each hit alone {f(none):.3f}; " +
                   " ".join(f"{lo}/{need} {f(c):.3f}" for (lo, need), c in rules.items()))
+            (h0, n0), (h1, n1) = by_confirmation
+            print(f"{part:5s} {name} weak peaks that are hits: confirmed {h1 / max(1, n1):.2f} of {int(n1)}, "
+                  f"not {h0 / max(1, n0):.2f} of {int(n0)}; F support 4 or confirmed at " +
+                  " ".join(f"{lo} {f(c):.3f}" for lo, c in confirm_rules.items()))
 
 
 if __name__ == "__main__":

@@ -85,3 +85,28 @@ TEST_CASE("song pass: the hits stay, and only weak peaks the song's bars support
     if (c.strength >= 1.f) hits_only.push_back(c);
   CHECK(song_pass(hits_only, 0.03).size() == hits_only.size() - 1);
 }
+
+TEST_CASE("song pass: a weak peak the second model hears too becomes a note, a fainter one does not", "[transcribe]") {
+  std::vector<Candidate> in;
+  for (double t : bars_of_hits()) in.push_back(candidate(t, 2, 2, 1.5f));  // a hi-hat part
+  in.push_back(candidate(9.7, 2, 2, 0.75f));   // no bar plays there; the second model hears it
+  in.push_back(candidate(9.1, 2, 2, 0.65f));   // heard too, but under min_confirmed_strength
+  in.push_back(candidate(7.7, 2, 2, 0.75f));   // the second model's hit 40 ms away
+  in.push_back(candidate(5.7, 2, 2, 0.75f));   // the second model heard a kick there, not a hi-hat
+  in.push_back(candidate(3.6, 0, 0, 0.9f));    // a weak kick it hears: no kick part, still a note
+  std::vector<std::vector<double>> second(dsp::kGroupCount);
+  second[2] = {9.7 + 0.02, 9.1, 7.7 + 0.04};
+  second[0] = {5.7, 3.6 - 0.01};
+  static_assert(kRepetitionRules[2].min_confirmed_strength > 0.65f && kRepetitionRules[2].min_confirmed_strength <= 0.75f);
+  static_assert(kRepetitionRules[0].min_confirmed_strength <= 0.9f);
+
+  const auto notes = song_pass(in, 0.03, second);
+  CHECK(has_note_at(notes, 9.7, 38));
+  CHECK_FALSE(has_note_at(notes, 9.1, 38));
+  CHECK_FALSE(has_note_at(notes, 7.7, 38));
+  CHECK_FALSE(has_note_at(notes, 5.7, 38));
+  CHECK(has_note_at(notes, 3.6, 36));
+  CHECK(notes.size() == bars_of_hits().size() + 2);
+  // Without the second model, none of them.
+  CHECK(song_pass(in, 0.03).size() == bars_of_hits().size());
+}

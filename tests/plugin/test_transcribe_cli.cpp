@@ -209,8 +209,9 @@ TEST_CASE("transcribe: the song pass only adds notes, where the song's hits recu
     added += with_song.size() - alone.size();
     CHECK(notes_of_run("--live --no-song-pass").size() == notes_of_run("--live").size());
   }
-  // The pattern repeats every bar, and the offline model has weak peaks on it: some become notes
-  // (on these dev kits they cost F5 0.005 to 0.008, measured 2026-12-22; held out they gain).
+  // The offline model has weak peaks on the pattern, which repeats and which the live model hears
+  // too: some become notes (on these dev kits they cost F3 0.01 to 0.04, measured 2026-12-22;
+  // on the held-out songs and kits they gain, scripts/train/README.md).
   CHECK(added > 0);
 }
 
