@@ -6,7 +6,7 @@ development), runs every file through
   - the LV2 plugin, hosted offline through lilv (build/bench/vdrum-lv2-bench), in fixed
     256-frame blocks and in random blocks of 1..8192 frames (the notes must be identical),
   - vdrum-transcribe (its default: the offline model, 70 ms of look-ahead where the plugin's
-    latency allows 512 frames),
+    latency allows 512 frames, and the whole-song pass over its weak peaks),
 scores both with vdrum-transcribe --score-pairs at 50 ms and 20 ms, and prints per-class F,
 F3/F5, the median timing error, the real-time factor, the worst block time against its
 budget and the allocations/frees/locks made inside run().

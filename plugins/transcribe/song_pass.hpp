@@ -29,7 +29,11 @@ inline constexpr float kCandidateFloor = 0.5f;
 // Kick, snare, hi-hat, toms, cymbals.
 inline constexpr std::array<RepetitionRule, dsp::kGroupCount> kRepetitionRules{
     {{0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}, {0.5f, 4, 0.7f}}};
-static_assert(kCandidateFloor <= 0.5f, "the floor must reach every rule's min_strength");
+static_assert([] {
+  for (const RepetitionRule& r : kRepetitionRules)
+    if (r.min_strength < kCandidateFloor || r.min_confirmed_strength < kCandidateFloor) return false;
+  return true;
+}(), "the detector's candidate floor must reach every rule's weakest peak");
 
 inline constexpr double kMinPeriodS = 1.0, kMaxPeriodS = 5.0;  // a bar or so
 inline constexpr double kPeriodBinS = 0.01;                     // gaps are counted in 20 ms windows
