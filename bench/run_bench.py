@@ -74,24 +74,30 @@ def main():
     run(["cmake", "--build", host_build, "-j2"])
     host = os.path.join(host_build, "vdrum-lv2-bench")
 
-    if not os.path.exists(os.path.join(a.corpus, "split.json")) or a.kits:
-        cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
-               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs),
-               "--skip-songs", str(a.skip_songs)]
-        if a.kits: cmd += ["--kits", a.kits]
-        print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
-        subprocess.run(cmd, check=True)
-    split = json.load(open(os.path.join(a.corpus, "split.json")))
-    # A corpus rendered before holds its own songs: --songs and --skip-songs must name them.
+    # The kits and songs to score; a corpus rendered before holds its own songs (--songs and
+    # --skip-songs must name them) and whatever kits were rendered into it.
     wanted = corpus.eval_split(json.load(open(os.path.join(ROOT, "scripts", "train", "dev-split.json"))),
                                a.songs, [k for k in a.kits.split(",") if k], a.skip_songs)
-    if split["songs"] != wanted["songs"]:
+    split_path = os.path.join(a.corpus, "split.json")
+    have = json.load(open(split_path)) if os.path.exists(split_path) else None
+    if have and have["songs"] != wanted["songs"]:
         sys.exit(f"run_bench: {a.corpus} holds other songs than --songs {a.songs} --skip-songs {a.skip_songs} name; "
                  "pass another --corpus")
+    missing = [k for k in wanted["kits"] if not have or k not in have["kits"]]
+    if missing:
+        # corpus.py writes the kits it renders into split.json: name those the corpus has too.
+        kits = (have["kits"] if have else []) + missing
+        cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
+               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs),
+               "--skip-songs", str(a.skip_songs), "--kits", ",".join(kits)]
+        print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
+        subprocess.run(cmd, check=True)
+    split = wanted
 
     env = dict(os.environ, LV2_PATH=os.path.join(build, "lv2"))
     parts = a.parts.split(",")
     pairs = {(tool, part): [] for tool in ("plugin", "transcribe") for part in parts}
+    worst = None
     stats = {"audio_s": 0.0, "plugin_cpu_s": 0.0, "worst_block_us": 0.0, "worst_block_budget_us": 0.0,
              "p999_block_us": 0.0, "worst_unpreempted_block_us": 0.0, "preempted_blocks": 0, "blocks": 0, "allocs": 0, "frees": 0, "locks": 0, "latency_frames": None, "random_block_mismatches": 0,
              "files": 0, "transcribe_cpu_s": 0.0, "sequence_ok": True}
@@ -119,7 +125,9 @@ def main():
                 if s["worst_block_us"] > stats["worst_block_us"]:
                     stats["worst_block_us"] = s["worst_block_us"]; stats["worst_block_budget_us"] = s["worst_block_budget_us"]
                 stats["p999_block_us"] = max(stats["p999_block_us"], s["p999_block_us"])
-                stats["worst_unpreempted_block_us"] = max(stats["worst_unpreempted_block_us"], s["worst_unpreempted_block_us"])
+                if s["worst_unpreempted_block_us"] > stats["worst_unpreempted_block_us"]:
+                    stats["worst_unpreempted_block_us"] = s["worst_unpreempted_block_us"]
+                    worst = (audio, preset, s["worst_block_index"])
                 stats["preempted_blocks"] += s["preempted_blocks"]; stats["blocks"] += s["blocks"]
                 stats["latency_frames"] = s["latency_frames"]
                 cli_preset = (["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else [])
@@ -157,6 +165,11 @@ def main():
     print(f"  block CPU time: 99.9th percentile {stats['p999_block_us']:.1f} us (worst file); worst block "
           f"{stats['worst_unpreempted_block_us']:.1f} us among blocks not preempted, {stats['worst_block_us']:.1f} us "
           f"over all ({stats['preempted_blocks']} of {stats['blocks']} blocks were preempted by other load)")
+    if worst:  # a block that is slow again on a second run is the plugin's; one that is not, the machine's
+        again = json.loads(run([host, worst[0], "-o", os.devnull, "-b", "256"] + worst[1], env=env))
+        stats["worst_block_file"], stats["worst_block_again_us"] = worst[0], again["worst_unpreempted_block_us"]
+        print(f"  the worst block: block {worst[2]} of {os.path.relpath(worst[0], a.corpus)}; that file run again: worst block "
+              f"{again['worst_unpreempted_block_us']:.1f} us (block {again['worst_block_index']})")
     print(f"inside run(): {stats['allocs']} allocations, {stats['frees']} frees, {stats['locks']} locks; "
           f"atom output well-formed: {stats['sequence_ok']}; "
           f"random 1..8192 blocks differ from 256 in {stats['random_block_mismatches']} of {stats['files']} files")
