@@ -140,6 +140,10 @@ def main():
                 pairs[("transcribe", part)].append(f"{ref}\t{est_cli}")
             print(f"  {kit} {song}", file=sys.stderr, flush=True)
 
+    if worst:  # a block that is slow again on a second run is the plugin's; one that is not, the machine's
+        again = json.loads(run([host, worst[0], "-o", os.devnull, "-b", "256"] + worst[1], env=env))
+        stats.update(worst_block_file=worst[0], worst_block_index=worst[2], worst_block_again_us=again["worst_unpreempted_block_us"],
+                     worst_block_again_index=again["worst_block_index"])
     results = {"split": split, "presets": a.presets, "stats": stats, "scores": {}}
     for (tool, part), rows in pairs.items():
         if not rows: continue
@@ -165,11 +169,9 @@ def main():
     print(f"  block CPU time: 99.9th percentile {stats['p999_block_us']:.1f} us (worst file); worst block "
           f"{stats['worst_unpreempted_block_us']:.1f} us among blocks not preempted, {stats['worst_block_us']:.1f} us "
           f"over all ({stats['preempted_blocks']} of {stats['blocks']} blocks were preempted by other load)")
-    if worst:  # a block that is slow again on a second run is the plugin's; one that is not, the machine's
-        again = json.loads(run([host, worst[0], "-o", os.devnull, "-b", "256"] + worst[1], env=env))
-        stats["worst_block_file"], stats["worst_block_again_us"] = worst[0], again["worst_unpreempted_block_us"]
+    if worst:
         print(f"  the worst block: block {worst[2]} of {os.path.relpath(worst[0], a.corpus)}; that file run again: worst block "
-              f"{again['worst_unpreempted_block_us']:.1f} us (block {again['worst_block_index']})")
+              f"{stats['worst_block_again_us']:.1f} us (block {stats['worst_block_again_index']})")
     print(f"inside run(): {stats['allocs']} allocations, {stats['frees']} frees, {stats['locks']} locks; "
           f"atom output well-formed: {stats['sequence_ok']}; "
           f"random 1..8192 blocks differ from 256 in {stats['random_block_mismatches']} of {stats['files']} files")

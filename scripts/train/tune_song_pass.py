@@ -14,7 +14,7 @@ over every clip with a candidate floor of 0.3 (vdrum-dsp-run --floor 0.3, the mi
     the group within 30 ms and where it has none, and F with support 4 or a confirmation at
     MIN_CONFIRMED_STRENGTH (a grid), the rule vdrum-transcribe runs.
 The period and support are those of song_pass.cpp; the minimum interval (30 ms) is applied to
-the notes of a group. Matching is greedy, nearest first (the C++ scorer's counts may differ a little).
+the notes of a group; notes are matched as in training (evaluate.py: mir_eval at 50 ms).
 """
 import argparse
 import collections
@@ -23,14 +23,18 @@ import glob
 import itertools
 import os
 import subprocess
+import sys
 
+import mir_eval
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dataset  # noqa: E402
+from evaluate import GROUP_NAMES as GROUPS  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(HERE))
-GROUPS = ["KD", "SD", "HH", "TT", "CY"]
-NOTE_GROUP = {35: 0, 36: 0, 37: 1, 38: 1, 40: 1, 42: 2, 44: 2, 46: 2, 41: 3, 43: 3, 45: 3, 47: 3, 48: 3, 50: 3,
-              49: 4, 51: 4, 52: 4, 53: 4, 55: 4, 57: 4, 59: 4}
+NOTE_GROUP = {n: next(g for g, members in enumerate(dataset.GROUPS) if c in members) for n, c in dataset.NOTE_CLASS.items()}
 WINDOW_S, MIN_INTERVAL_S, CONFIRM_S = 0.05, 0.030, 0.03
 MIN_PERIOD_S, MAX_PERIOD_S, BIN_S, TOLERANCE_S = 1.0, 5.0, 0.01, 0.03
 
@@ -69,13 +73,9 @@ def thinned(times):
 
 
 def counts(ref, est):
-    """(matched, n_ref, n_est), greedy, each estimate to the nearest free reference within the window."""
-    used, tp = set(), 0
-    for t in est:
-        near = [(abs(r - t), j) for j, r in enumerate(ref) if abs(r - t) <= WINDOW_S and j not in used]
-        if near:
-            used.add(min(near)[1])
-            tp += 1
+    """(matched, n_ref, n_est) at WINDOW_S, mir_eval's matching as in evaluate.counts()."""
+    ref, est = np.sort(np.asarray(ref, float)), np.sort(np.asarray(est, float))
+    tp = len(mir_eval.util.match_events(ref, est, WINDOW_S)) if len(ref) and len(est) else 0
     return np.array([tp, len(ref), len(est)], float)
 
 
