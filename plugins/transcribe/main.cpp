@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   std::string input, output, model, preset, pairs_file;
   std::vector<std::string> params, score;
   int format = 0;
-  bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false;
+  bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false;
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-song-pass", no_song_pass,
                "Decide each hit alone, as the plugin does (by default the offline model's weak peaks become notes where "
                "the song's sure hits of their drum recur, or where the live model hears them too)");
+  app.add_flag("--no-kick-template", no_kick_template,
+               "With the song pass, keep the kicks the model is unsure of even where their low end is unlike the song's "
+               "sure kicks' (by default they are dropped: a bass or piano note on a mix)");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -186,6 +189,7 @@ int main(int argc, char** argv) {
     transcribe::TranscribeOptions options;
     options.params = transcribe::default_params();
     options.song_pass = !no_song_pass;
+    options.kick_template = !no_kick_template;
     // Offline, nothing waits for the notes: the render look-ahead, unless --live.
     options.params[size_t(dsp::Param::Lookahead)] = live ? 0.f : 1.f;
     if (!preset.empty()) apply_preset(preset, options.params);
@@ -216,6 +220,9 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::fprintf(stderr, "vdrum-transcribe: %zu notes in %.1f s of audio (latency %u frames compensated)\n",
                    result.notes.size(), seconds, result.latency_frames);
+    if (!quiet && result.unlike_kicks)
+      std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the song's dropped (--no-kick-template keeps them)\n",
+                   result.unlike_kicks);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vdrum-transcribe: %s\n", e.what());

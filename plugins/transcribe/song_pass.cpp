@@ -43,7 +43,7 @@ int repetition_support(const std::vector<double>& sure_s, double period_s, doubl
   return support;
 }
 
-std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
+std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
                                  std::vector<std::vector<double>> confirming_s) {
   confirming_s.resize(dsp::kGroupCount);
   for (auto& s : confirming_s) std::sort(s.begin(), s.end());
@@ -59,14 +59,14 @@ std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, doubl
 
   // The hits, thinned per class the way the detector thins them.
   std::vector<std::vector<double>> kept_s(dsp::kDrumClassCount), sure_s(dsp::kGroupCount);
-  std::vector<NoteEvent> notes;
+  std::vector<Candidate> notes;
   for (const Candidate* c : by_time) {
     if (c->strength < 1.f) continue;
     auto& mine = kept_s[size_t(c->drum_class)];
     if (!mine.empty() && c->note.time_s - mine.back() < min_interval_s) continue;
     mine.push_back(c->note.time_s);
     sure_s[size_t(c->group)].push_back(c->note.time_s);
-    notes.push_back(c->note);
+    notes.push_back(*c);
   }
   for (auto& s : sure_s) std::sort(s.begin(), s.end());
   std::array<double, dsp::kGroupCount> period_s{};
@@ -83,9 +83,9 @@ std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, doubl
     if (next != mine.end() && *next - c->note.time_s < min_interval_s) continue;
     if (next != mine.begin() && c->note.time_s - *(next - 1) < min_interval_s) continue;
     mine.insert(next, c->note.time_s);
-    notes.push_back(c->note);
+    notes.push_back(*c);
   }
-  std::stable_sort(notes.begin(), notes.end(), [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });
+  std::stable_sort(notes.begin(), notes.end(), [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; });
   return notes;
 }
 

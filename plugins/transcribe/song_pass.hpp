@@ -46,11 +46,11 @@ double repetition_period_s(const std::vector<double>& sure_s);
 // How many of t-2P, t-P, t+P, t+2P lie within kSupportToleranceS of a sure hit (sorted times).
 int repetition_support(const std::vector<double>& sure_s, double period_s, double t);
 
-// The song's notes, in time order: the hits (strength 1 or more, kept min_interval_s apart per
+// The song's notes, in time order, as the candidates they came from: the hits (strength 1 or more, kept min_interval_s apart per
 // class, as the detector keeps them), and the weak peaks the song's repetition supports or the
 // second model confirms, each at least min_interval_s from every note of its class. Only ever
 // adds to the hits. confirming_s: per group, the second model's hit times (empty: none).
-std::vector<NoteEvent> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
+std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
                                  std::vector<std::vector<double>> confirming_s = {});
 
 }  // namespace vdrum::transcribe

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kick_template.hpp"
 #include "song_pass.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
@@ -64,6 +65,13 @@ void run_detector(dsp::PercussionDetector& detector, const dsp::tools::AudioFile
   }
 }
 
+std::vector<float> mono_mix(const dsp::tools::AudioFile& audio) {
+  std::vector<float> mono(audio.frames(), 0.f);
+  for (const auto& ch : audio.channels)
+    for (size_t i = 0; i < mono.size(); ++i) mono[i] += ch[i] / float(audio.channels.size());
+  return mono;
+}
+
 void configure(dsp::PercussionDetector& detector, double sample_rate, const TranscribeOptions& options) {
   detector.init(sample_rate);
   for (int i = 0; i < dsp::kParamCount; ++i) detector.set_param(i, options.params[size_t(i)]);
@@ -116,7 +124,9 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
       });
       result.dropped_hits += live.dropped_hits();
     }
-    result.notes = song_pass(candidates, min_interval_s, confirming_s);
+    std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);
+    if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono_mix(audio), audio.sample_rate);
+    for (const Candidate& c : notes) result.notes.push_back(c.note);
   }
   std::stable_sort(result.notes.begin(), result.notes.end(),
                    [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; });

@@ -20,12 +20,16 @@ struct TranscribeOptions {
   // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
   // offline model); off, each hit is decided alone, as the plugin decides it.
   bool song_pass = true;
+  // With the song pass: kicks the model is not sure of, unlike the song's own, are dropped
+  // (kick_template.hpp).
+  bool kick_template = true;
 };
 
 struct Transcription {
   std::vector<NoteEvent> notes;  // onsets compensated by the detector's latency
   uint32_t latency_frames = 0;
   uint64_t dropped_hits = 0;
+  size_t unlike_kicks = 0;  // kicks the kick template dropped
 };
 
 Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options);

@@ -43,6 +43,10 @@ vdrum_add_test(transcribe_song_pass
   SOURCES test_song_pass.cpp
   LIBS vdrum_transcribe_lib
   LABELS plugin)
+vdrum_add_test(transcribe_kick_template
+  SOURCES test_kick_template.cpp
+  LIBS vdrum_transcribe_lib
+  LABELS plugin)
 # The tests load what the build made: the bundle and the executable must exist first.
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
 add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)

@@ -28,8 +28,8 @@ Candidate candidate(double t, int group, int drum_class, float strength) {
   c.strength = strength;
   return c;
 }
-bool has_note_at(const std::vector<NoteEvent>& notes, double t, uint8_t note) {
-  return std::any_of(notes.begin(), notes.end(), [&](const NoteEvent& e) { return e.note == note && std::abs(e.time_s - t) < 1e-9; });
+bool has_note_at(const std::vector<Candidate>& notes, double t, uint8_t note) {
+  return std::any_of(notes.begin(), notes.end(), [&](const Candidate& c) { return c.note.note == note && std::abs(c.note.time_s - t) < 1e-9; });
 }
 }  // namespace
 
@@ -67,7 +67,7 @@ TEST_CASE("song pass: the hits stay, and only weak peaks the song's bars support
   std::reverse(in.begin(), in.end());                 // any order in
 
   const auto notes = song_pass(in, 0.03);
-  REQUIRE(std::is_sorted(notes.begin(), notes.end(), [](const NoteEvent& a, const NoteEvent& b) { return a.time_s < b.time_s; }));
+  REQUIRE(std::is_sorted(notes.begin(), notes.end(), [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; }));
   for (double t : bars_of_hits())
     if (std::abs(t - 10.3) > 1e-9) CHECK(has_note_at(notes, t, 38));
   CHECK(has_note_at(notes, 10.305, 38));

@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 
 #include "test_material.hpp"
+#include "vdrum/gm_drums.hpp"
 #include "vdrum/smf.hpp"
 
 #ifndef VDRUM_TRANSCRIBE_EXE
@@ -55,6 +57,27 @@ Run run_cli(const std::string& args) {
 }
 
 size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+// The notes vdrum-transcribe writes for a file of the material with these flags.
+std::vector<NoteEvent> notes_of_cli(const std::string& file, const std::string& flags) {
+  const fs::path out = scratch() / ("notes." + std::to_string(getpid()) + ".tsv");
+  const Run r = run_cli("'" + material(file) + "' -q --tsv " + flags + " -o '" + out.string() + "'");
+  REQUIRE(r.exit_code == 0);
+  auto notes = transcribe::read_drum_notes(out.string());
+  fs::remove(out);
+  return notes;
+}
+
+bool has_note(const std::vector<NoteEvent>& notes, const NoteEvent& e) {
+  return std::any_of(notes.begin(), notes.end(), [&](const NoteEvent& w) {
+    return w.note == e.note && w.velocity == e.velocity && std::abs(w.time_s - e.time_s) < 1e-6;
+  });
+}
+
+std::optional<ScoreClass> score_class_of(uint8_t note) {
+  const GmPercussionSound* sound = gm_percussion_sound(note);
+  return sound ? sound->score_class : std::nullopt;
+}
 
 void write_wav(const fs::path& path, int channels, int frames) {
   SF_INFO info{};
@@ -187,32 +210,40 @@ TEST_CASE("transcribe: TSV output, parameters and the plugin agree, live and ren
   }
 }
 
-TEST_CASE("transcribe: the song pass only adds notes, where the song's hits recur, and --live has none", "[transcribe]") {
+TEST_CASE("transcribe: the song pass's repetition and second opinion only add notes, and --live has none", "[transcribe]") {
   size_t added = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    auto notes_of_run = [&](const std::string& flags) {
-      const fs::path out = scratch() / "song_pass.tsv";
-      const Run r = run_cli("'" + material(file) + "' -q --tsv " + flags + " -o '" + out.string() + "'");
-      REQUIRE(r.exit_code == 0);
-      return transcribe::read_drum_notes(out.string());
-    };
-    const auto alone = notes_of_run("--no-song-pass"), with_song = notes_of_run("");
+    const auto alone = notes_of_cli(file, "--no-song-pass"), with_song = notes_of_cli(file, "--no-kick-template");
     REQUIRE(!alone.empty());
     CHECK(with_song.size() >= alone.size());
-    for (const auto& e : alone) {
-      const bool kept = std::any_of(with_song.begin(), with_song.end(), [&](const NoteEvent& w) {
-        return w.note == e.note && w.velocity == e.velocity && std::abs(w.time_s - e.time_s) < 1e-6;
-      });
-      CHECK(kept);
-    }
+    for (const auto& e : alone) CHECK(has_note(with_song, e));
     added += with_song.size() - alone.size();
-    CHECK(notes_of_run("--live --no-song-pass").size() == notes_of_run("--live").size());
+    CHECK(notes_of_cli(file, "--live --no-song-pass").size() == notes_of_cli(file, "--live").size());
   }
   // The offline model has weak peaks on the pattern, which repeats and which the live model hears
   // too: some become notes (on these dev kits they cost F3 0.01 to 0.04, measured 2026-12-22;
   // on the held-out songs and kits they gain, scripts/train/README.md).
   CHECK(added > 0);
+}
+
+TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's on a mix", "[transcribe]") {
+  size_t dropped = 0;
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    const auto all = notes_of_cli(file, "--no-kick-template"), kept = notes_of_cli(file, "");
+    for (const auto& e : kept) CHECK(has_note(all, e));
+    for (const auto& e : all)
+      if (!has_note(kept, e)) CHECK(score_class_of(e.note) == ScoreClass::KD);
+    dropped += all.size() - kept.size();
+    // What it drops is not a kick of the pattern: kick recall stays, precision does not fall.
+    const ClassScore before = score_at(all).per_class[size_t(ScoreClass::KD)], after = score_at(kept).per_class[size_t(ScoreClass::KD)];
+    CHECK(after.recall() == before.recall());
+    CHECK(after.precision() >= before.precision());
+  }
+  // FluidR3's mix: the accompaniment's low notes are heard as kicks (6 dropped, kick precision
+  // 0.63 -> 0.74, measured 2026-12-22).
+  CHECK(dropped > 0);
 }
 
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {
