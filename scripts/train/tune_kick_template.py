@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""The figures behind vdrum-transcribe's kick template (plugins/transcribe/kick_template.hpp).
+
+usage: tune_kick_template.py VAL_KITS_DIR [--transcribe build/bin/vdrum-transcribe]
+                             [--model MODEL.txt] [--tool build/bin/vdrum-dsp-run] [--cache DIR] [--jobs 2]
+VAL_KITS_DIR: a render_kits.py corpus of kits no network heard (vd-val, vd-valr). Each clip is a
+song: vdrum-transcribe writes its notes with the song pass and without the template
+(--no-kick-template), and the offline model's candidates (vdrum-dsp-run --floor 0.3, as
+tune_song_pass.py makes them, in the same cache) give each kick its strength. For each profile
+(the window, which bands) and each rule (drop a kick below STRENGTH whose cosine to the song's
+template is below COSINE), prints kick F at 50 ms on drums alone and on mixes, against none
+dropped. The template: the median of the profiles of the song's kicks of strength 1.5 or more
+(all its kicks where fewer than 4 are); songs of fewer than 8 kicks keep all.
+"""
+import argparse
+import concurrent.futures
+import glob
+import os
+import subprocess
+import sys
+
+import numpy as np
+import soundfile as sf
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from tune_song_pass import ROOT, counts, f, read_notes  # noqa: E402
+
+KICK = 0  # the kick's group
+SURE, MIN_KICKS, MIN_SURE = 1.5, 8, 4
+# name -> (window in samples at 44.1 kHz, band edges in Hz, how many bands from the bottom)
+PROFILES = {
+    "46 ms, 16 of 40 log bands": (2048, np.geomspace(30, 12000, 41), 16),
+    "93 ms, 12 of 40 log bands": (4096, np.geomspace(30, 12000, 41), 12),
+    "93 ms, 16 of 40 log bands (shipped)": (4096, np.geomspace(30, 12000, 41), 16),
+    "93 ms, 20 of 40 log bands": (4096, np.geomspace(30, 12000, 41), 20),
+    "93 ms, 40 linear bands 20..400 Hz": (4096, np.linspace(20, 400, 41), 40),
+    "186 ms, 16 of 40 log bands": (8192, np.geomspace(30, 12000, 41), 16),
+}
+COSINES = [0.3, 0.4, 0.5, 0.6]
+STRENGTHS = [1.0, 1.25, 1.5, 2.0, np.inf]
+
+
+def profiles(x, rate, onsets_s, window, edges, used):
+    """kick_template.cpp's KickProfiler: the rise of log10 band power, window after vs before."""
+    freqs = np.fft.rfftfreq(window, 1 / rate)
+    band = np.digitize(freqs, edges)  # band b + 1 holds edges[b] <= hz < edges[b + 1]
+    hann = np.hanning(window)
+
+    def log_power(start):
+        start = max(0, start)
+        seg = x[start:start + window]
+        seg = np.pad(seg, (0, window - len(seg)))
+        p = np.abs(np.fft.rfft(seg * hann)) ** 2
+        return np.log10(1e-10 + np.bincount(band, p, minlength=len(edges) + 1)[1:len(edges)])[:used]
+
+    out = []
+    for t in onsets_s:
+        at = int(t * rate)
+        d = np.maximum(log_power(at) - log_power(at - window), 0)
+        out.append(d / (np.linalg.norm(d) + 1e-9))
+    return np.array(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("val_kits")
+    ap.add_argument("--transcribe", default=os.path.join(ROOT, "build/bin/vdrum-transcribe"))
+    ap.add_argument("--model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_offline.txt"))
+    ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-run"))
+    ap.add_argument("--cache", default=None, help="where notes and candidates go (default VAL_KITS_DIR/song_pass)")
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    cache = a.cache or os.path.join(a.val_kits, "song_pass")
+    os.makedirs(cache, exist_ok=True)
+    jobs = []
+    for ref in sorted(glob.glob(os.path.join(a.val_kits, "*", "*.tsv"))):
+        kit, clip = ref.split(os.sep)[-2], os.path.basename(ref)[:-4]
+        for part in ("drums", "mix"):
+            audio = os.path.join(a.val_kits, kit, f"{clip}.{part}.flac")
+            if os.path.exists(audio):
+                jobs.append((part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}")))
+
+    def run(job):
+        _, _, audio, base = job
+        for out, cmd in ((base + ".tsv", [a.tool, audio, "--model", a.model, "--block", "4096", "--floor", "0.3",
+                                          "--set", "min_interval", "5"]),
+                         (base + ".notes.tsv", [a.transcribe, audio, "--tsv", "-q", "--no-kick-template"])):
+            if not os.path.exists(out):
+                subprocess.run(cmd[:2] + ([out + ".tmp"] if cmd[0] == a.tool else ["-o", out + ".tmp"]) + cmd[2:],
+                               check=True, capture_output=True)
+                os.rename(out + ".tmp", out)
+
+        ref = np.sort([t for t, g in read_notes(job[1], ()) if g == KICK])
+        kicks = np.sort([t for t, g in read_notes(base + ".notes.tsv", ()) if g == KICK])
+        cand = np.array([(t, s) for t, g, s in read_notes(base + ".tsv", (3,)) if g == KICK]).reshape(-1, 2)
+        strength = np.array([cand[np.argmin(np.abs(cand[:, 0] - t)), 1] if len(cand) and np.min(np.abs(cand[:, 0] - t)) < 0.006
+                             else 1.0 for t in kicks])
+        x, rate = sf.read(audio, dtype="float32", always_2d=True)
+        x = x.mean(axis=1)
+        cosine = {}
+        for name, (window, edges, used) in PROFILES.items():
+            if len(kicks) < MIN_KICKS:
+                cosine[name] = np.ones(len(kicks))
+                continue
+            p = profiles(x, rate, kicks, int(round(window * rate / 44100)), edges, used)
+            base_p = p[strength >= SURE] if np.sum(strength >= SURE) >= MIN_SURE else p
+            template = np.median(base_p, axis=0)
+            cosine[name] = p @ (template / (np.linalg.norm(template) + 1e-9))
+        return job[0], ref, kicks, strength, cosine
+
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+        songs = list(ex.map(run, jobs))
+
+    for part in ("drums", "mix"):
+        mine = [s for s in songs if s[0] == part]
+        none = sum(counts(ref, kicks) for _, ref, kicks, _, _ in mine)
+        print(f"{part}: kick F with none dropped {f(none):.4f} ({len(mine)} clips)")
+        for name in PROFILES:
+            cells = []
+            for q in COSINES:
+                for top in STRENGTHS:
+                    c = sum(counts(ref, kicks[~((cos[name] < q) & (s < top))]) for _, ref, kicks, s, cos in mine)
+                    cells.append(f"{q}/{'any' if np.isinf(top) else top} {f(c) - f(none):+.4f}")
+            print(f"  {name}: cosine/strength below which a kick goes, the F it gains:")
+            for i in range(0, len(cells), len(STRENGTHS)):
+                print("    " + "  ".join(cells[i:i + len(STRENGTHS)]))
+
+
+if __name__ == "__main__":
+    main()
