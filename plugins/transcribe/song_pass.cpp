@@ -45,13 +45,12 @@ int repetition_support(const std::vector<double>& sure_s, double period_s, doubl
 
 std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
                                  std::vector<std::vector<double>> confirming_s) {
+  auto near = [](const std::vector<double>& sorted_s, double t, double tolerance_s) {
+    const auto it = std::lower_bound(sorted_s.begin(), sorted_s.end(), t - tolerance_s);
+    return it != sorted_s.end() && *it <= t + tolerance_s;
+  };
   confirming_s.resize(dsp::kGroupCount);
   for (auto& s : confirming_s) std::sort(s.begin(), s.end());
-  auto confirmed = [&](int group, double t) {
-    const auto& s = confirming_s[size_t(group)];
-    const auto it = std::lower_bound(s.begin(), s.end(), t - kConfirmToleranceS);
-    return it != s.end() && *it <= t + kConfirmToleranceS;
-  };
   std::vector<const Candidate*> by_time;
   for (const Candidate& c : candidates) by_time.push_back(&c);
   std::stable_sort(by_time.begin(), by_time.end(),
@@ -72,18 +71,36 @@ std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, doubl
   std::array<double, dsp::kGroupCount> period_s{};
   for (int g = 0; g < dsp::kGroupCount; ++g) period_s[size_t(g)] = repetition_period_s(sure_s[size_t(g)]);
 
-  for (const Candidate* c : by_time) {
-    const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
-    if (c->strength >= 1.f || c->strength < rule.min_strength) continue;
-    const auto& sure = sure_s[size_t(c->group)];
-    const bool supported = repetition_support(sure, period_s[size_t(c->group)], c->note.time_s) >= rule.min_support;
-    if (!supported && !(c->strength >= rule.min_confirmed_strength && confirmed(c->group, c->note.time_s))) continue;
+  // Keeps a weak peak where no note of its class lies within min_interval_s.
+  auto keep_if_apart = [&](const Candidate* c) {
     auto& mine = kept_s[size_t(c->drum_class)];
     const auto next = std::lower_bound(mine.begin(), mine.end(), c->note.time_s);
-    if (next != mine.end() && *next - c->note.time_s < min_interval_s) continue;
-    if (next != mine.begin() && c->note.time_s - *(next - 1) < min_interval_s) continue;
+    if (next != mine.end() && *next - c->note.time_s < min_interval_s) return false;
+    if (next != mine.begin() && c->note.time_s - *(next - 1) < min_interval_s) return false;
     mine.insert(next, c->note.time_s);
     notes.push_back(*c);
+    return true;
+  };
+  std::vector<const Candidate*> not_taken;
+  for (const Candidate* c : by_time) {
+    const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
+    if (c->strength >= 1.f) continue;
+    const double t = c->note.time_s;
+    const bool supported = repetition_support(sure_s[size_t(c->group)], period_s[size_t(c->group)], t) >= rule.min_support;
+    const bool confirmed = c->strength >= rule.min_confirmed_strength && near(confirming_s[size_t(c->group)], t, kConfirmToleranceS);
+    if (!(c->strength >= rule.min_strength && (supported || confirmed) && keep_if_apart(c))) not_taken.push_back(c);
+  }
+
+  // Then the weak peaks on a note of their coincident group, against the notes decided so far.
+  std::vector<std::vector<double>> note_s(dsp::kGroupCount);
+  for (const Candidate& n : notes) note_s[size_t(n.group)].push_back(n.note.time_s);
+  for (auto& s : note_s) std::sort(s.begin(), s.end());
+  for (const Candidate* c : not_taken) {
+    const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
+    if (rule.coincident_group < 0 || c->strength < rule.min_coincident_strength) continue;
+    if (!near(note_s[size_t(rule.coincident_group)], c->note.time_s, kCoincidenceToleranceS)) continue;
+    if (near(note_s[size_t(c->group)], c->note.time_s, kCoincidenceToleranceS)) continue;
+    keep_if_apart(c);
   }
   std::stable_sort(notes.begin(), notes.end(), [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; });
   return notes;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "song_pass.hpp"
+#include "vdrum/dsp/parameters.hpp"
 
 using namespace vdrum;
 using namespace vdrum::transcribe;
@@ -109,4 +110,31 @@ TEST_CASE("song pass: a weak peak the second model hears too becomes a note, a f
   CHECK(notes.size() == bars_of_hits().size() + 2);
   // Without the second model, none of them.
   CHECK(song_pass(in, 0.03).size() == bars_of_hits().size());
+}
+
+TEST_CASE("song pass: a weak cymbal on a hi-hat note becomes a note, elsewhere it does not", "[transcribe]") {
+  constexpr int kCymbals = 4, kCrash = int(dsp::DrumClass::Crash);  // the cymbals' group; kCrash + 1 is the ride
+  static_assert(kRepetitionRules[kCymbals].coincident_group == kHiHatGroup);
+  static_assert(kRepetitionRules[kCymbals].min_coincident_strength > 0.65f && kRepetitionRules[kCymbals].min_coincident_strength <= 0.75f);
+  std::vector<Candidate> in;
+  for (double t : bars_of_hits()) in.push_back(candidate(t, kHiHatGroup, 2, 1.5f));  // a hi-hat part
+  in.push_back(candidate(4.3 + 0.01, kCymbals, kCrash, 0.75f));  // on a hi-hat note
+  in.push_back(candidate(6.9 - 0.02, kCymbals, kCrash, 0.65f));  // on one, but too weak
+  in.push_back(candidate(7.7, kCymbals, kCrash, 0.75f));         // no hi-hat there
+  in.push_back(candidate(8.9 + 0.04, kCymbals, kCrash, 0.75f));  // 40 ms from one
+  in.push_back(candidate(12.3, kCymbals, kCrash + 1, 1.2f));      // a sure cymbal on a hi-hat note...
+  in.push_back(candidate(12.3 + 0.01, kCymbals, kCrash, 0.8f));   // ...so a weak one beside it is not
+  in.push_back(candidate(14.0, 0, 0, 0.9f));                       // a kick on one: kicks have no such rule
+  static_assert(kRepetitionRules[0].coincident_group < 0);
+
+  const auto notes = song_pass(in, 0.03);
+  const auto crash_note = uint8_t(36 + kCrash);
+  CHECK(has_note_at(notes, 4.31, crash_note));
+  CHECK_FALSE(has_note_at(notes, 6.88, crash_note));
+  CHECK_FALSE(has_note_at(notes, 7.7, crash_note));
+  CHECK_FALSE(has_note_at(notes, 8.94, crash_note));
+  CHECK(has_note_at(notes, 12.3, uint8_t(36 + kCrash + 1)));
+  CHECK_FALSE(has_note_at(notes, 12.31, crash_note));
+  CHECK_FALSE(has_note_at(notes, 14.0, 36));
+  CHECK(notes.size() == bars_of_hits().size() + 2);
 }
