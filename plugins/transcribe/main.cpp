@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
   app.add_flag("--live", live, "The plugin's Live look-ahead (its default, under 512 frames): the notes the plugin plays live");
   app.add_flag("--no-song-pass", no_song_pass,
                "Decide each hit alone, as the plugin does (by default the offline model's weak peaks become notes where "
-               "the song's sure hits of their drum recur, or where the live model hears them too)");
+               "the song's sure hits of their drum recur, or where the live model hears them too, and a weak cymbal on a "
+               "hi-hat note)");
   app.add_flag("--no-kick-template", no_kick_template,
                "With the song pass, keep the kicks the model is unsure of even where their low end is unlike the song's "
                "sure kicks' (by default they are dropped: a bass or piano note on a mix)");
