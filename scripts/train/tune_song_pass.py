@@ -12,7 +12,10 @@ over every clip with a candidate floor of 0.3 (vdrum-dsp-run --floor 0.3, the mi
     with none taken (each hit alone);
   - of the weak peaks, how many are hits where the live model (the second opinion) has a hit of
     the group within 30 ms and where it has none, and F with support 4 or a confirmation at
-    MIN_CONFIRMED_STRENGTH (a grid), the rule vdrum-transcribe runs.
+    MIN_CONFIRMED_STRENGTH (a grid), the rule vdrum-transcribe runs;
+  - for the cymbals, of the weak peaks those rules leave, how many are hits on a hi-hat note
+    (one those rules keep, within 30 ms) and elsewhere, and F with those on a hi-hat note taken
+    at MIN_COINCIDENT_STRENGTH (a grid).
 The period and support are those of song_pass.cpp; the minimum interval (30 ms) is applied to
 the notes of a group; notes are matched as in training (evaluate.py: mir_eval at 50 ms).
 """
@@ -83,6 +86,40 @@ def f(c):
     return 2 * c[0] / max(1.0, c[1] + c[2])
 
 
+def taken_by_song_pass(cand):
+    """The candidates song_pass() keeps before its coincidence rule: sure, support 4, or confirmed at 0.7."""
+    return (cand[:, 2] >= 1) | ((cand[:, 2] >= 0.5) & (cand[:, 4] >= 4)) | ((cand[:, 2] >= 0.7) & (cand[:, 3] > 0))
+
+
+def cymbals_on_hi_hats(songs, hi_hat=GROUPS.index("HH"), cymbals=GROUPS.index("CY")):
+    """The figures of kRepetitionRules' coincidence rule: weak cymbals on a hi-hat note."""
+    for part in ("drums", "mix"):
+        rates = np.zeros((2, 2))
+        base, grid = np.zeros(3), {lo: np.zeros(3) for lo in (0.5, 0.6, 0.7, 0.8)}
+        for (kit, p), clips in songs.items():
+            if p != part:
+                continue
+            for refs, cand in clips:
+                taken = taken_by_song_pass(cand)
+                hats = np.sort(cand[taken & (cand[:, 1] == hi_hat), 0])
+                mine = cand[cand[:, 1] == cymbals]
+                kept = taken[cand[:, 1] == cymbals]
+                notes = np.sort(mine[kept, 0])
+                weak = mine[~kept & (mine[:, 2] >= 0.5)]
+                on_hat = np.array([len(hats) > 0 and np.min(np.abs(hats - t)) <= CONFIRM_S and
+                                   not (len(notes) and np.min(np.abs(notes - t)) <= CONFIRM_S) for t in weak[:, 0]], bool)
+                ref = refs[cymbals]
+                for t, on in zip(weak[:, 0], on_hat):
+                    rates[int(on)] += [any(abs(r - t) <= WINDOW_S for r in ref), 1]
+                base += counts(ref, thinned(notes))
+                for lo in grid:
+                    grid[lo] += counts(ref, thinned(np.concatenate([notes, weak[on_hat & (weak[:, 2] >= lo), 0]])))
+        (h0, n0), (h1, n1) = rates
+        print(f"{part:5s} CY weak peaks left that are hits: on a hi-hat note {h1 / max(1, n1):.2f} of {int(n1)}, "
+              f"elsewhere {h0 / max(1, n0):.2f} of {int(n0)}; F {f(base):.3f}, with those on a hi-hat note at " +
+              " ".join(f"{lo} {f(c) - f(base):+.4f}" for lo, c in grid.items()))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("val_kits")
@@ -128,6 +165,7 @@ def main():
                 sup[mine] = [support(sure, p, t) for t in cand[mine, 0]]
             clips[i] = (refs, np.column_stack([cand, sup]))  # time, group, strength, confirmed, support
 
+    cymbals_on_hi_hats(songs)
     grid = list(itertools.product([0.3, 0.4, 0.5, 0.6], [1, 2, 3, 4]))
     confirm_grid = [0.5, 0.6, 0.7, 0.8, 0.9]
     for part in ("drums", "mix"):
