@@ -84,7 +84,7 @@ KickProfile kick_template(const std::vector<KickProfile>& profiles) {
 size_t drop_unlike_kicks(std::vector<Candidate>& notes, const std::vector<float>& mono, double sample_rate) {
   std::vector<size_t> kicks;
   for (size_t i = 0; i < notes.size(); ++i)
-    if (notes[i].group == 0) kicks.push_back(i);
+    if (notes[i].group == kKickGroup) kicks.push_back(i);
   if (kicks.size() < kKickMinCount) return 0;
   KickProfiler profiler(sample_rate);
   std::vector<KickProfile> profiles, sure;

@@ -11,6 +11,7 @@
 
 namespace vdrum::transcribe {
 
+inline constexpr int kKickGroup = 0;  // the kicks' group in dsp::kDrumGroups
 inline constexpr double kKickWindowS = 4096.0 / 44100.0;  // before and after the onset
 // 40 log-spaced bands from 30 Hz to 12 kHz; the profile is the first 16 (30 to 330 Hz).
 inline constexpr double kKickBandsLowHz = 30.0, kKickBandsTopHz = 12000.0;
@@ -48,7 +49,7 @@ class KickProfiler {
 // The element-wise median of the profiles, of unit length.
 KickProfile kick_template(const std::vector<KickProfile>& profiles);
 
-// Drops from `notes` the kicks (group 0) below kKickSureStrength whose profile's cosine to the
+// Drops from `notes` the kicks (kKickGroup) below kKickSureStrength whose profile's cosine to the
 // song's template is below kKickMinSimilarity; the template is the median of the sure kicks'
 // profiles. Keeps the order of the rest; returns how many it dropped.
 size_t drop_unlike_kicks(std::vector<Candidate>& notes, const std::vector<float>& mono, double sample_rate);

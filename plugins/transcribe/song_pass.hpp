@@ -1,9 +1,10 @@
 #pragma once
 // Offline the whole song is heard before a note is written, and a drum part repeats: a weak
 // peak of a group's activation becomes a note where the song's sure hits of that group recur a
-// bar or two away, or where a second model (the plugin's live one) hears a hit of the group too.
-// The rules and the table were chosen on kits no network heard (scripts/train/README.md, "The
-// whole song's repetition decides the offline model's weak hits", "A second opinion").
+// bar or two away, or where a second model (the plugin's live one) hears a hit of the group too,
+// or (cymbals) where a note of another group sounds. The rules and the table were chosen on kits
+// no network heard (scripts/train/README.md, "The whole song's repetition decides the offline
+// model's weak hits", "A second opinion", "A weak cymbal on a hi-hat note").
 #include <array>
 #include <vector>
 
@@ -30,7 +31,7 @@ struct RepetitionRule {
 inline constexpr float kCandidateFloor = 0.5f;
 // Kick, snare, hi-hat, toms, cymbals. A weak cymbal on a hi-hat note: unseen rides kept as time
 // are heard as hi-hats ("A weak cymbal on a hi-hat note").
-inline constexpr int kHiHatGroup = 2;
+inline constexpr int kHiHatGroup = 2;  // in dsp::kDrumGroups
 inline constexpr std::array<RepetitionRule, dsp::kGroupCount> kRepetitionRules{{{0.5f, 4, 0.7f, -1, 0.f},
                                                                                 {0.5f, 4, 0.7f, -1, 0.f},
                                                                                 {0.5f, 4, 0.7f, -1, 0.f},
