@@ -12,9 +12,7 @@ template is below COSINE), prints kick F at 50 ms on drums alone and on mixes, a
 dropped. The template: the median of the profiles of the song's kicks of strength 1.5 or more
 (all its kicks where fewer than 4 are); songs of fewer than 8 kicks keep all.
 """
-import argparse
 import concurrent.futures
-import glob
 import os
 import subprocess
 import sys
@@ -24,7 +22,7 @@ import soundfile as sf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from tune_song_pass import ROOT, counts, f, read_notes  # noqa: E402
+from tune_song_pass import ROOT, counts, f, read_notes, val_clips, val_kits_args  # noqa: E402
 
 KICK = 0  # the kick's group
 SURE, MIN_KICKS, MIN_SURE = 1.5, 8, 4
@@ -63,23 +61,9 @@ def profiles(x, rate, onsets_s, window, edges, used):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("val_kits")
-    ap.add_argument("--transcribe", default=os.path.join(ROOT, "build/bin/vdrum-transcribe"))
-    ap.add_argument("--model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_offline.txt"))
-    ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-run"))
-    ap.add_argument("--cache", default=None, help="where notes and candidates go (default VAL_KITS_DIR/song_pass)")
-    ap.add_argument("--jobs", type=int, default=2)
-    a = ap.parse_args()
-    cache = a.cache or os.path.join(a.val_kits, "song_pass")
-    os.makedirs(cache, exist_ok=True)
-    jobs = []
-    for ref in sorted(glob.glob(os.path.join(a.val_kits, "*", "*.tsv"))):
-        kit, clip = ref.split(os.sep)[-2], os.path.basename(ref)[:-4]
-        for part in ("drums", "mix"):
-            audio = os.path.join(a.val_kits, kit, f"{clip}.{part}.flac")
-            if os.path.exists(audio):
-                jobs.append((part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}")))
+    a, cache = val_kits_args(__doc__, lambda ap: ap.add_argument(
+        "--transcribe", default=os.path.join(ROOT, "build/bin/vdrum-transcribe")))
+    jobs = [(part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}")) for kit, clip, part, ref, audio in val_clips(a.val_kits)]
 
     def run(job):
         _, _, audio, base = job

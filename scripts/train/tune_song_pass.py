@@ -61,6 +61,16 @@ def support(sure, p, t):
     return sum(bool(np.min(np.abs(sure - (t + k * p))) <= TOLERANCE_S) for k in (-2, -1, 1, 2))
 
 
+def val_clips(val_kits):
+    """(kit, clip, part, reference.tsv, audio) of every clip of a render_kits.py corpus, drums and mix."""
+    for ref in sorted(glob.glob(os.path.join(val_kits, "*", "*.tsv"))):
+        kit, clip = ref.split(os.sep)[-2], os.path.basename(ref)[:-4]
+        for part in ("drums", "mix"):
+            audio = os.path.join(val_kits, kit, f"{clip}.{part}.flac")
+            if os.path.exists(audio):
+                yield kit, clip, part, ref, audio
+
+
 def read_notes(path, cols):
     rows = [line.rstrip("\n").split("\t") for line in open(path) if line.strip()]
     return [(float(r[0]), NOTE_GROUP[int(r[1])]) + tuple(float(r[c]) for c in cols) for r in rows if int(r[1]) in NOTE_GROUP]
@@ -120,24 +130,27 @@ def cymbals_on_hi_hats(songs, hi_hat=GROUPS.index("HH"), cymbals=GROUPS.index("C
               " ".join(f"{lo} {f(c) - f(base):+.4f}" for lo, c in grid.items()))
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def val_kits_args(doc, extra):
+    """The command line both tune scripts take: VAL_KITS_DIR, the models and tools, the cache;
+    extra(ap) adds a script's own. Returns the arguments and the cache folder, made."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("val_kits")
     ap.add_argument("--model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_offline.txt"))
-    ap.add_argument("--live-model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net.txt"))
     ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-run"))
-    ap.add_argument("--cache", default=None, help="where the candidates go (default VAL_KITS_DIR/song_pass)")
+    ap.add_argument("--cache", default=None, help="where candidates and notes go (default VAL_KITS_DIR/song_pass)")
     ap.add_argument("--jobs", type=int, default=2)
+    extra(ap)
     a = ap.parse_args()
     cache = a.cache or os.path.join(a.val_kits, "song_pass")
     os.makedirs(cache, exist_ok=True)
-    jobs = []
-    for ref in sorted(glob.glob(os.path.join(a.val_kits, "*", "*.tsv"))):
-        kit, clip = ref.split(os.sep)[-2], os.path.basename(ref)[:-4]
-        for part in ("drums", "mix"):
-            audio = os.path.join(a.val_kits, kit, f"{clip}.{part}.flac")
-            if os.path.exists(audio):
-                jobs.append((kit, part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}.tsv")))
+    return a, cache
+
+
+def main():
+    a, cache = val_kits_args(__doc__, lambda ap: ap.add_argument(
+        "--live-model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net.txt")))
+    jobs = [(kit, part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}.tsv"))
+            for kit, clip, part, ref, audio in val_clips(a.val_kits)]
 
     def run(job):
         for model, out, floor in ((a.model, job[4], "0.3"), (a.live_model, job[4][:-4] + ".live.tsv", "1")):
