@@ -5,6 +5,14 @@
 
 namespace vdrum::transcribe {
 
+namespace {
+// Whether a time of sorted_s lies within tolerance_s of t.
+bool has_time_near(const std::vector<double>& sorted_s, double t, double tolerance_s) {
+  const auto it = std::lower_bound(sorted_s.begin(), sorted_s.end(), t - tolerance_s);
+  return it != sorted_s.end() && *it <= t + tolerance_s;
+}
+}  // namespace
+
 double repetition_period_s(const std::vector<double>& sure_s) {
   constexpr size_t kMinCount = 8;
   if (sure_s.size() < kMinCount) return 0.0;
@@ -35,20 +43,13 @@ double repetition_period_s(const std::vector<double>& sure_s) {
 int repetition_support(const std::vector<double>& sure_s, double period_s, double t) {
   if (period_s <= 0.0) return 0;
   int support = 0;
-  for (const int k : {-2, -1, 1, 2}) {
-    const double at = t + k * period_s;
-    const auto it = std::lower_bound(sure_s.begin(), sure_s.end(), at - kSupportToleranceS);
-    if (it != sure_s.end() && *it <= at + kSupportToleranceS) ++support;
-  }
+  for (const int k : {-2, -1, 1, 2})
+    if (has_time_near(sure_s, t + k * period_s, kSupportToleranceS)) ++support;
   return support;
 }
 
 std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, double min_interval_s,
                                  std::vector<std::vector<double>> confirming_s) {
-  auto near = [](const std::vector<double>& sorted_s, double t, double tolerance_s) {
-    const auto it = std::lower_bound(sorted_s.begin(), sorted_s.end(), t - tolerance_s);
-    return it != sorted_s.end() && *it <= t + tolerance_s;
-  };
   confirming_s.resize(dsp::kGroupCount);
   for (auto& s : confirming_s) std::sort(s.begin(), s.end());
   std::vector<const Candidate*> by_time;
@@ -87,7 +88,7 @@ std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, doubl
     if (c->strength >= 1.f) continue;
     const double t = c->note.time_s;
     const bool supported = repetition_support(sure_s[size_t(c->group)], period_s[size_t(c->group)], t) >= rule.min_support;
-    const bool confirmed = c->strength >= rule.min_confirmed_strength && near(confirming_s[size_t(c->group)], t, kConfirmToleranceS);
+    const bool confirmed = c->strength >= rule.min_confirmed_strength && has_time_near(confirming_s[size_t(c->group)], t, kConfirmToleranceS);
     if (!(c->strength >= rule.min_strength && (supported || confirmed) && keep_if_apart(c))) not_taken.push_back(c);
   }
 
@@ -98,8 +99,8 @@ std::vector<Candidate> song_pass(const std::vector<Candidate>& candidates, doubl
   for (const Candidate* c : not_taken) {
     const RepetitionRule& rule = kRepetitionRules[size_t(c->group)];
     if (rule.coincident_group < 0 || c->strength < rule.min_coincident_strength) continue;
-    if (!near(note_s[size_t(rule.coincident_group)], c->note.time_s, kCoincidenceToleranceS)) continue;
-    if (near(note_s[size_t(c->group)], c->note.time_s, kCoincidenceToleranceS)) continue;
+    if (!has_time_near(note_s[size_t(rule.coincident_group)], c->note.time_s, kCoincidenceToleranceS)) continue;
+    if (has_time_near(note_s[size_t(c->group)], c->note.time_s, kCoincidenceToleranceS)) continue;
     keep_if_apart(c);
   }
   std::stable_sort(notes.begin(), notes.end(), [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; });
