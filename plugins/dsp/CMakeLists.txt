@@ -4,6 +4,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 
 add_library(vdrum_dsp STATIC
   src/band_frontend.cpp
+  src/kick_profile.cpp
   src/onset_network.cpp
   src/percussion_detector.cpp
 )

@@ -1,11 +1,9 @@
 # vdrum-transcribe: the plugin's detector, offline, sound file in, MIDI or TSV out; and a scorer.
 find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 
 add_library(vdrum_transcribe_lib STATIC kick_template.cpp note_tsv.cpp song_pass.cpp transcriber.cpp)
 target_include_directories(vdrum_transcribe_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vdrum_transcribe_lib PUBLIC vdrum::dsp vdrum_dsp_audio_file vdrum::core PRIVATE PkgConfig::FFTW3F)
+target_link_libraries(vdrum_transcribe_lib PUBLIC vdrum::dsp vdrum_dsp_audio_file vdrum::core)
 vdrum_warnings(vdrum_transcribe_lib)
 
 add_executable(vdrum-transcribe main.cpp)

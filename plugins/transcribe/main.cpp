@@ -166,8 +166,9 @@ int main(int argc, char** argv) {
                "the song's sure hits of their drum recur, or where the live model hears them too, and a weak cymbal on a "
                "hi-hat note)");
   app.add_flag("--no-kick-template", no_kick_template,
-               "With the song pass, keep the kicks the model is unsure of even where their low end is unlike the song's "
-               "sure kicks' (by default they are dropped: a bass or piano note on a mix)");
+               "Keep the kicks the model is unsure of even where their low end is unlike the song's sure kicks' (by "
+               "default they are dropped: a bass or piano note on a mix; without the song pass, as the plugin's Render "
+               "does, unlike the sure kicks heard before them)");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");

@@ -88,6 +88,8 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   // With the render model running, the live model gives the song pass a second opinion.
   const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&
                               options.params[size_t(dsp::Param::Lookahead)] >= 0.5f;
+  // With the song pass the whole song's sure kicks judge the unsure ones, after it.
+  detector.set_kick_template(options.kick_template && !song);
   const double min_interval_s = options.params[size_t(dsp::Param::MinIntervalMs)] / 1000.0;
   if (song) {  // every peak over the floor comes out; the song pass keeps the interval
     detector.set_candidate_floor(kCandidateFloor);
@@ -110,6 +112,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
     else result.notes.push_back(e);
   });
   result.dropped_hits = detector.dropped_hits();
+  result.unlike_kicks = detector.unlike_kicks();
 
   if (song) {
     std::vector<std::vector<double>> confirming_s;

@@ -20,8 +20,8 @@ struct TranscribeOptions {
   // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
   // offline model); off, each hit is decided alone, as the plugin decides it.
   bool song_pass = true;
-  // With the song pass: kicks the model is not sure of, unlike the song's own, are dropped
-  // (kick_template.hpp).
+  // Kicks the model is not sure of, unlike the song's own, are dropped (kick_template.hpp; without
+  // the song pass, the detector's own template of the sure kicks so far).
   bool kick_template = true;
 };
 

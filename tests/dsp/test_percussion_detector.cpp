@@ -15,6 +15,7 @@
 
 #include "synth_drums.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
+#include "vdrum/dsp/kick_profile.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
 
@@ -171,9 +172,12 @@ TEST_CASE("the offline model's look-ahead is in its latency: onset hop + look-ah
   CHECK(det.latency_frames() > 512);
   det.init(96000);
   CHECK(det.latency_frames() == expected_latency(hops, net.onset_offset_hops(), 279));
-  for (double rate : {22050.0, 44100.0, 48000.0, 96000.0, 192000.0}) {  // the latency port's maximum holds
+  for (double rate : {22050.0, 44100.0, 48000.0, 88200.0, 96000.0, 176400.0, 192000.0}) {
+    CAPTURE(rate);
     det.init(rate);
-    CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));
+    CHECK(det.latency_frames() <= PercussionDetector::max_latency_frames(rate));  // the latency port's maximum holds
+    // Its kick template's window after a kick has been heard when the note is decided.
+    CHECK(det.latency_frames() >= uint32_t(std::lround(kRenderKickWindowS * rate)));
   }
 }
 

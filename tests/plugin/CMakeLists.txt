@@ -47,6 +47,7 @@ vdrum_add_test(transcribe_kick_template
   SOURCES test_kick_template.cpp
   LIBS vdrum_transcribe_lib
   LABELS plugin)
+target_include_directories(transcribe_kick_template PRIVATE ${CMAKE_SOURCE_DIR}/tests/dsp)  # synth_kick.hpp
 # The tests load what the build made: the bundle and the executable must exist first.
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
 add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)

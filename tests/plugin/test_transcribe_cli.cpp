@@ -214,7 +214,7 @@ TEST_CASE("transcribe: the song pass's repetition and second opinion only add no
   size_t added = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto alone = notes_of_cli(file, "--no-song-pass"), with_song = notes_of_cli(file, "--no-kick-template");
+    const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template"), with_song = notes_of_cli(file, "--no-kick-template");
     REQUIRE(!alone.empty());
     CHECK(with_song.size() >= alone.size());
     for (const auto& e : alone) CHECK(has_note(with_song, e));
@@ -228,10 +228,14 @@ TEST_CASE("transcribe: the song pass's repetition and second opinion only add no
 }
 
 TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's on a mix", "[transcribe]") {
+  // With the song pass, the whole song's sure kicks judge; without it (the plugin's Render), the
+  // sure kicks heard so far.
+  const std::string mode = GENERATE(std::string(""), std::string("--no-song-pass"));
+  CAPTURE(mode);
   size_t dropped = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto all = notes_of_cli(file, "--no-kick-template"), kept = notes_of_cli(file, "");
+    const auto all = notes_of_cli(file, mode + " --no-kick-template"), kept = notes_of_cli(file, mode);
     for (const auto& e : kept) CHECK(has_note(all, e));
     for (const auto& e : all)
       if (!has_note(kept, e)) CHECK(score_class_of(e.note) == ScoreClass::KD);
@@ -241,8 +245,8 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
     CHECK(after.recall() == before.recall());
     CHECK(after.precision() >= before.precision());
   }
-  // FluidR3's mix: the accompaniment's low notes are heard as kicks (6 dropped, kick precision
-  // 0.63 -> 0.74, measured 2026-12-22).
+  // FluidR3's mix: the accompaniment's low notes and toms are heard as kicks (measured 2026-12-22:
+  // the song pass drops 6, kick precision 0.63 -> 0.74; without it 8 go, 0.67 -> 0.84).
   CHECK(dropped > 0);
 }
 

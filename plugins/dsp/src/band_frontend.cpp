@@ -7,13 +7,15 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "fftw_planner.hpp"
+
 namespace vdrum::dsp {
-namespace {
-// FFTW's planner is not thread-safe; hosts may init several instances at once.
-std::mutex& planner_mutex() {
+std::mutex& fftw_planner_mutex() {
   static std::mutex m;
   return m;
 }
+
+namespace {
 double hz_to_mel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 double mel_to_hz(double mel) { return 700.0 * (std::pow(10.0, mel / 2595.0) - 1.0); }
 uint32_t next_pow2(uint32_t v) {
@@ -66,7 +68,7 @@ BandFrontend::BandFrontend() = default;
 BandFrontend::~BandFrontend() { free_windows(); }
 
 void BandFrontend::free_windows() {
-  std::lock_guard<std::mutex> lock(planner_mutex());
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   for (Window& w : windows_) {
     if (w.plan) fftwf_destroy_plan(static_cast<fftwf_plan>(w.plan));
     fftwf_free(w.fft_in);
@@ -109,7 +111,7 @@ void BandFrontend::init(double sample_rate, int feature_version) {
     }
     // A full-scale sine gives a peak bin power of about 1 at every rate and window.
     w.power_norm = float(4.0 / (window_sum * window_sum));
-    std::lock_guard<std::mutex> lock(planner_mutex());
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     w.fft_in = fftwf_alloc_real(w.fft_size);
     w.fft_out = fftwf_alloc_complex(w.fft_size / 2 + 1);
     if (!w.fft_in || !w.fft_out) throw std::runtime_error("BandFrontend: out of memory");

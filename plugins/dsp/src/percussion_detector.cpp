@@ -9,6 +9,7 @@
 #include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/denormal_guard.hpp"
 #include "vdrum/dsp/hit_queue.hpp"
+#include "vdrum/dsp/kick_profile.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 
 namespace vdrum::dsp {
@@ -78,6 +79,15 @@ struct PercussionDetector::Impl {
   uint64_t dropped = 0;
   float candidate_floor = 1.f;
 
+  // The input, mono, for the kick template: long enough to hold the window before an onset that
+  // is decided the longest latency after it.
+  std::vector<float> mono;
+  uint64_t mono_mask = 0;
+  KickProfiler kick_profiler;
+  KickTemplate kick_template;
+  bool kick_template_on = true;
+  uint64_t unlike_kicks = 0;
+
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
   BandFrontend& frontend() { return frontends[size_t(active)]; }
@@ -133,6 +143,8 @@ struct PercussionDetector::Impl {
     for (auto& a : activation) a.fill(0.f);
     last_onset.fill(INT64_MIN / 2);
     queue.clear();
+    std::fill(mono.begin(), mono.end(), 0.f);
+    kick_template.reset();
   }
 
   // Energy (dB) of bands first..last, the loudest of frames from..to (inclusive, all in history).
@@ -164,6 +176,23 @@ struct PercussionDetector::Impl {
     float best = BandFrontend::kFloorDb;
     for (uint64_t f = onset_frame; f < step && f <= onset_frame + span; ++f) best = std::max(best, level_db[f & (kHistory - 1)]);
     return best >= p(Param::SilenceGateDb);
+  }
+
+  // Whether a kick decided now is the kit's, by its low end against the sure kicks heard so far
+  // (which it joins if it is one). Only where the window after the onset has been heard: Render.
+  bool kick_is_the_kits(uint64_t onset_frame_index, float strength) {
+    if (!kick_template_on) return true;
+    const int64_t onset = int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames());
+    if (onset + int64_t(kick_profiler.window_frames()) > int64_t(abs_frame)) return true;
+    const auto sample = [this](int64_t i) { return i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; };
+    const KickProfile profile = kick_profiler.profile(sample, onset);
+    if (strength >= kKickSureStrength) {
+      kick_template.add_sure(profile);
+      return true;
+    }
+    if (!kick_template.ready() || kick_template.similarity(profile) >= kRenderKickMinSimilarity) return true;
+    ++unlike_kicks;
+    return false;
   }
 
   void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
@@ -233,7 +262,9 @@ struct PercussionDetector::Impl {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
         if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
       }
-      emit(best, uint64_t(j), velocity_of(onset_db), at(j) / thr);
+      const float strength = at(j) / thr;
+      if (best == int(DrumClass::Kick) && !kick_is_the_kits(uint64_t(j), strength)) continue;
+      emit(best, uint64_t(j), velocity_of(onset_db), strength);
     }
   }
 
@@ -318,6 +349,11 @@ void PercussionDetector::init(double sample_rate) {
     d.group_bands[g] = {std::max(0, first), std::max(0, last)};
   }
   d.queue.init(256);
+  d.kick_profiler.init(sample_rate, kRenderKickWindowS);
+  size_t ring = 1;
+  while (ring < max_latency_frames(sample_rate) + 2 * d.kick_profiler.window_frames() + 4 * d.hop) ring <<= 1;
+  d.mono.assign(ring, 0.f);
+  d.mono_mask = ring - 1;
   d.initialised = true;
   d.clear_state();
 }
@@ -374,6 +410,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
       const float v = in[c] ? in[c][i] : 0.f;
       x += std::isfinite(v) ? clampf(v, -kMaxAbsSample, kMaxAbsSample) : 0.f;
     }
+    d.mono[d.abs_frame & d.mono_mask] = x * mix;
     ++d.abs_frame;
     if (frontend.push(x * mix)) d.on_frame();
   }
@@ -394,5 +431,9 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
 }
 
 uint64_t PercussionDetector::dropped_hits() const { return impl_->dropped; }
+
+void PercussionDetector::set_kick_template(bool on) { impl_->kick_template_on = on; }
+
+uint64_t PercussionDetector::unlike_kicks() const { return impl_->unlike_kicks; }
 
 }  // namespace vdrum::dsp

@@ -62,6 +62,13 @@ class PercussionDetector {
   uint32_t process(const float* const* in, uint32_t channels, uint32_t n, DrumHit* hits, uint32_t max_hits);
   uint64_t dropped_hits() const;
 
+  // Where the latency holds the window after an onset (Render), a kick the model is unsure of
+  // whose low end rises unlike the sure kicks heard so far is dropped: a bass or piano note on a
+  // mix (vdrum/dsp/kick_profile.hpp). On by default; vdrum-transcribe's song pass, which compares
+  // with the whole song, turns it off. unlike_kicks() counts the kicks dropped.
+  void set_kick_template(bool on);
+  uint64_t unlike_kicks() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
