@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "vdrum-transcribe: %zu notes in %.1f s of audio (latency %u frames compensated)\n",
                    result.notes.size(), seconds, result.latency_frames);
     if (!quiet && result.unlike_kicks)
-      std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the song's dropped (--no-kick-template keeps them)\n",
+      std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the sure ones dropped (--no-kick-template keeps them)\n",
                    result.unlike_kicks);
     return 0;
   } catch (const std::exception& e) {
