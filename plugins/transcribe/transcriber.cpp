@@ -88,8 +88,10 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   // With the render model running, the live model gives the song pass a second opinion.
   const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&
                               options.params[size_t(dsp::Param::Lookahead)] >= 0.5f;
-  // With the song pass the whole song's sure kicks judge the unsure ones, after it.
+  // With the song pass the whole song's sure kicks judge the unsure ones, after it, and the live
+  // model's second opinion runs over the whole file.
   detector.set_kick_template(options.kick_template && !song);
+  detector.set_second_opinion(!song);
   const double min_interval_s = options.params[size_t(dsp::Param::MinIntervalMs)] / 1000.0;
   if (song) {  // every peak over the floor comes out; the song pass keeps the interval
     detector.set_candidate_floor(kCandidateFloor);

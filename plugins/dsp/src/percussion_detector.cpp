@@ -29,6 +29,14 @@ constexpr uint64_t kOnsetSpanHops = 2;
 // for a live model on feature version 3. The latency is that less the onset's place in its hop.
 constexpr uint32_t kBaselineLatencyHops = 4;
 constexpr float kMaxAbsSample = 16.f;  // anything louder is a broken input, not a drum
+// Render's second opinion: a weak peak at this much of its threshold or more is a hit where the
+// live model, run beside it, has a hit of its group this close (vdrum-transcribe's song pass
+// confirms the same way). The live model decides within 39 ms of a Render onset what lies 30 ms
+// after it, long before Render's 73 ms are up, so no block size changes what it confirms.
+constexpr float kConfirmFloor = 0.7f;
+constexpr double kConfirmToleranceS = 0.03;
+constexpr size_t kConfirmingOnsets = 16;  // per group: the live model's last onsets
+constexpr uint32_t kConfirmerMaxHits = 256;  // per block
 
 // Baseline band groups (Hz): low thump, snare body and wires, cymbal sizzle.
 enum BaselineGroup { kLow, kMid, kHigh, kBaselineGroupCount };
@@ -39,6 +47,12 @@ constexpr double kBaselineOnsetOffsetHops = 0.5;
 constexpr std::array<DrumClass, kBaselineGroupCount> kGroupClass{DrumClass::Kick, DrumClass::Snare, DrumClass::HiHatClosed};
 
 float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
+
+int group_of(DrumClass drum) {
+  for (int g = 0; g < kGroupCount; ++g)
+    if (int(drum) >= kDrumGroups[g].first && int(drum) < kDrumGroups[g].first + kDrumGroups[g].count) return g;
+  return 0;
+}
 
 // Whether a group's joined activation fires at frame j (here), given frames j-2, j-1 and, for
 // the peak picker only, j+1. scripts/train/evaluate.py pick() is the same rule.
@@ -88,6 +102,15 @@ struct PercussionDetector::Impl {
   bool kick_template_on = true;
   uint64_t unlike_kicks = 0;
 
+  // Render's second opinion: a detector of the live model alone, fed the same input (made in
+  // init when both models are loaded), and the onsets of its last hits per group.
+  std::string live_model_path;
+  std::unique_ptr<PercussionDetector> confirmer;
+  bool second_opinion_on = true;
+  std::array<DrumHit, kConfirmerMaxHits> confirmer_hits{};
+  std::array<std::array<int64_t, kConfirmingOnsets>, kGroupCount> confirming_onsets{};
+  std::array<size_t, kGroupCount> confirming_next{};
+
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
   BandFrontend& frontend() { return frontends[size_t(active)]; }
@@ -103,8 +126,42 @@ struct PercussionDetector::Impl {
   void load_slot(int slot, const std::string& path) {
     if (path.empty()) return;
     networks[size_t(slot)].load(path);
-    if (initialised) init_frontend(slot);
+    if (slot == 0) live_model_path = path;
+    if (initialised) {
+      init_frontend(slot);
+      make_confirmer();
+    }
     activate(wanted_slot());
+  }
+  // Not in the audio thread: allocates and reads the live model's file.
+  void make_confirmer() {
+    confirmer.reset();
+    if (!networks[0].loaded() || !networks[1].loaded()) return;
+    confirmer = std::make_unique<PercussionDetector>();
+    confirmer->load_model(live_model_path);
+    confirmer->init(sample_rate);
+    for (int i = 0; i < kParamCount; ++i) forward_param(i);
+  }
+  // The confirmer hears what this detector hears, with every drum enabled, always Live.
+  void forward_param(int index) {
+    if (!confirmer || index == int(Param::Lookahead) || (index >= kGlobalParamCount && index < kGlobalParamCount + kDrumClassCount)) return;
+    confirmer->set_param(index, params[size_t(index)]);
+  }
+  bool confirming() const { return second_opinion_on && confirmer && active == 1; }
+  void hear_second_opinion(const float* const* in, uint32_t channels, uint32_t n) {
+    const uint32_t got = confirmer->process(in, channels, n, confirmer_hits.data(), kConfirmerMaxHits);
+    const int64_t latency_of_live = confirmer->latency_frames();
+    for (uint32_t i = 0; i < got; ++i) {
+      const int g = group_of(confirmer_hits[i].drum);
+      confirming_onsets[size_t(g)][confirming_next[size_t(g)]] = int64_t(abs_frame) + confirmer_hits[i].frame - latency_of_live;
+      confirming_next[size_t(g)] = (confirming_next[size_t(g)] + 1) % kConfirmingOnsets;
+    }
+  }
+  bool confirmed(int group, int64_t onset) const {
+    const auto tolerance = int64_t(kConfirmToleranceS * sample_rate);
+    for (const int64_t t : confirming_onsets[size_t(group)])
+      if (std::abs(t - onset) <= tolerance) return true;
+    return false;
   }
   void activate(int slot) {
     active = slot;
@@ -145,6 +202,8 @@ struct PercussionDetector::Impl {
     queue.clear();
     std::fill(mono.begin(), mono.end(), 0.f);
     kick_template.reset();
+    if (confirmer) confirmer->reset();
+    for (auto& onsets : confirming_onsets) onsets.fill(INT64_MIN / 2);
   }
 
   // Energy (dB) of bands first..last, the loudest of frames from..to (inclusive, all in history).
@@ -180,9 +239,12 @@ struct PercussionDetector::Impl {
 
   // Whether a kick decided now is the kit's, by its low end against the sure kicks heard so far
   // (which it joins if it is one). Only where the window after the onset has been heard: Render.
+  // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
+  int64_t onset_sample_of(uint64_t onset_frame_index) const { return int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames()); }
+
   bool kick_is_the_kits(uint64_t onset_frame_index, float strength) {
     if (!kick_template_on) return true;
-    const int64_t onset = int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames());
+    const int64_t onset = onset_sample_of(onset_frame_index);
     if (onset + int64_t(kick_profiler.window_frames()) > int64_t(abs_frame)) return true;
     const auto sample = [this](int64_t i) { return i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; };
     const KickProfile profile = kick_profiler.profile(sample, onset);
@@ -197,8 +259,7 @@ struct PercussionDetector::Impl {
 
   void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
     if (!enabled(cls)) return;
-    // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
-    const int64_t onset_sample = int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames());
+    const int64_t onset_sample = onset_sample_of(onset_frame_index);
     const int64_t min_gap = int64_t(p(Param::MinIntervalMs) * 1e-3 * sample_rate);
     if (onset_sample - last_onset[cls] < min_gap) return;
     last_onset[cls] = onset_sample;
@@ -239,6 +300,8 @@ struct PercussionDetector::Impl {
     // the peak picker would: its level is read one frame further, to the same last frame.
     const uint64_t span = kOnsetSpanHops + (rise ? 1 : 0);
     if (!gate_open(uint64_t(j), span)) return;
+    // Peaks under the candidate floor are heard too where the second opinion may confirm them.
+    const float floor = std::min(candidate_floor, confirming() ? kConfirmFloor : 1.f);
     std::array<float, kHistory> joined{};
     for (int g = 0; g < kGroupCount; ++g) {
       const DrumGroup grp = kDrumGroups[g];
@@ -250,7 +313,7 @@ struct PercussionDetector::Impl {
       }
       auto at = [&](int64_t k) { return joined[k & (kHistory - 1)]; };
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
-      if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr * (rise ? 1.f : candidate_floor))) continue;
+      if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr * (rise ? 1.f : floor))) continue;
       int best = grp.first;
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
         if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
@@ -263,6 +326,7 @@ struct PercussionDetector::Impl {
         if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
       }
       const float strength = at(j) / thr;
+      if (strength < candidate_floor && !confirmed(g, onset_sample_of(uint64_t(j)))) continue;
       if (best == int(DrumClass::Kick) && !kick_is_the_kits(uint64_t(j), strength)) continue;
       emit(best, uint64_t(j), velocity_of(onset_db), strength);
     }
@@ -354,6 +418,7 @@ void PercussionDetector::init(double sample_rate) {
   while (ring < max_latency_frames(sample_rate) + 2 * d.kick_profiler.window_frames() + 4 * d.hop) ring <<= 1;
   d.mono.assign(ring, 0.f);
   d.mono_mask = ring - 1;
+  d.make_confirmer();
   d.initialised = true;
   d.clear_state();
 }
@@ -369,6 +434,7 @@ void PercussionDetector::set_param(int index, float value) {
                                                                   : note_param(index - kGlobalParamCount - kDrumClassCount);
   if (!std::isfinite(value)) value = info.def;
   impl_->params[index] = clampf(value, info.min, info.max);
+  impl_->forward_param(index);
   if (index == static_cast<int>(Param::Lookahead)) impl_->select_slot();
 }
 
@@ -403,6 +469,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
   const float gain = std::pow(10.f, d.p(Param::InputGainDb) / 20.f);
   const uint32_t ch = in ? std::min<uint32_t>(channels, 2) : 0;
   const float mix = ch ? gain / float(ch) : 0.f;
+  if (d.confirming()) d.hear_second_opinion(in, channels, n);
   BandFrontend& frontend = d.frontend();
   for (uint32_t i = 0; i < n; ++i) {
     float x = 0.f;
@@ -435,5 +502,7 @@ uint64_t PercussionDetector::dropped_hits() const { return impl_->dropped; }
 void PercussionDetector::set_kick_template(bool on) { impl_->kick_template_on = on; }
 
 uint64_t PercussionDetector::unlike_kicks() const { return impl_->unlike_kicks; }
+
+void PercussionDetector::set_second_opinion(bool on) { impl_->second_opinion_on = on; }
 
 }  // namespace vdrum::dsp
