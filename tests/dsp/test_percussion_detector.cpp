@@ -13,6 +13,7 @@
 #include <tuple>
 #include <vector>
 
+#include "audio_file.hpp"
 #include "synth_drums.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/kick_profile.hpp"
@@ -457,4 +458,51 @@ TEST_CASE("a candidate floor reports the peak picker's weaker peaks with their s
     CHECK(weak == candidates.size() - hits.size());
     for (const AbsHit& h : hits) CHECK(std::find(candidates.begin(), candidates.end(), h) != candidates.end());
   }
+}
+
+TEST_CASE("Render's second opinion: the live model beside it only adds weak peaks that it hears too", "[dsp]") {
+  const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (live.empty() || offline.empty()) return;
+  const auto file = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
+  std::vector<float> audio(file.frames(), 0.f);
+  for (const auto& ch : file.channels)
+    for (size_t i = 0; i < audio.size(); ++i) audio[i] += ch[i] / float(file.channels.size());
+  const double rate = file.sample_rate;
+  uint32_t render_latency = 0;
+  auto render_hits = [&](bool second_opinion, uint32_t block) {
+    PercussionDetector det;
+    det.load_model(live);
+    det.load_render_model(offline);
+    det.init(rate);
+    det.set_param(int(Param::Lookahead), 1.f);
+    det.set_second_opinion(second_opinion);
+    render_latency = det.latency_frames();
+    return run_fixed(det, audio, block);
+  };
+  PercussionDetector live_alone;
+  live_alone.load_model(live);
+  live_alone.init(rate);
+  const std::vector<AbsHit> heard_live = run_fixed(live_alone, audio, 256);
+  const std::vector<AbsHit> alone = render_hits(false, 256), confirmed = render_hits(true, 256);
+  REQUIRE(alone.size() > 20);
+  auto group_of = [](DrumClass d) {
+    int g = 0;
+    while (g + 1 < kGroupCount && int(d) >= kDrumGroups[size_t(g + 1)].first) ++g;
+    return g;
+  };
+  // Every hit of the render model alone is there; what is added lies near a live hit of its group.
+  for (const AbsHit& h : alone) CHECK(std::find(confirmed.begin(), confirmed.end(), h) != confirmed.end());
+  size_t added = 0;
+  for (const AbsHit& h : confirmed) {
+    if (std::find(alone.begin(), alone.end(), h) != alone.end()) continue;
+    ++added;
+    const int64_t onset = h.frame - int64_t(render_latency);
+    CHECK(std::any_of(heard_live.begin(), heard_live.end(), [&](const AbsHit& l) {
+      const int64_t live_onset = l.frame - int64_t(live_alone.latency_frames());
+      return group_of(l.drum) == group_of(h.drum) && std::llabs(live_onset - onset) <= int64_t(0.03 * rate) + 1;
+    }));
+  }
+  CHECK(added > 0);  // the pattern's weak peaks: some are confirmed
+  // Any block size: the live model has decided the 30 ms after a peak before Render decides it.
+  for (const uint32_t block : {1u, 1000u, 8192u}) CHECK(render_hits(true, block) == confirmed);
 }
