@@ -18,13 +18,6 @@ std::array<float, dsp::kParamCount> default_params() {
 
 namespace {
 
-int group_of(dsp::DrumClass drum) {
-  const int c = int(drum);
-  for (int g = 0; g < dsp::kGroupCount; ++g)
-    if (c >= dsp::kDrumGroups[size_t(g)].first && c < dsp::kDrumGroups[size_t(g)].first + dsp::kDrumGroups[size_t(g)].count) return g;
-  return 0;
-}
-
 // Feeds the whole file, then the detector's latency in silence, through `detector`; calls
 // on_hit(hit, onset_s) for every hit, its onset compensated by the latency. Progress runs from
 // `from` to `to` of the whole job.
@@ -110,7 +103,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
     e.channel = channel;
     e.note = hit.note;
     e.velocity = hit.velocity;
-    if (song) candidates.push_back({e, group_of(hit.drum), int(hit.drum), hit.strength});
+    if (song) candidates.push_back({e, dsp::group_of(hit.drum), int(hit.drum), hit.strength});
     else result.notes.push_back(e);
   });
   result.dropped_hits = detector.dropped_hits();
@@ -125,7 +118,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
       live.set_param(int(dsp::Param::Lookahead), 0.f);
       confirming_s.resize(dsp::kGroupCount);
       run_detector(live, audio, options, 0.6, 1.0, [&](const dsp::DrumHit& hit, double onset_s) {
-        confirming_s[size_t(group_of(hit.drum))].push_back(onset_s);
+        confirming_s[size_t(dsp::group_of(hit.drum))].push_back(onset_s);
       });
       result.dropped_hits += live.dropped_hits();
     }

@@ -29,10 +29,10 @@ case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
-        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" ;;
+        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4 ;;  # 0.4 since 2026-12-22 (0.25 before)
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
-           AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
+           AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.25 STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
@@ -56,7 +56,7 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --se
 # and the offline model's tom threshold and gate.
 nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
 nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
-AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share 0.25"
+AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share $AUG_SHARE"
 VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
 # Warm the feature cache once per version, so the parallel runs below only read it.
 for F in $VERSIONS; do

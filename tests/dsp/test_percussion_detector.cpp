@@ -485,11 +485,6 @@ TEST_CASE("Render's second opinion: the live model beside it only adds weak peak
   const std::vector<AbsHit> heard_live = run_fixed(live_alone, audio, 256);
   const std::vector<AbsHit> alone = render_hits(false, 256), confirmed = render_hits(true, 256);
   REQUIRE(alone.size() > 20);
-  auto group_of = [](DrumClass d) {
-    int g = 0;
-    while (g + 1 < kGroupCount && int(d) >= kDrumGroups[size_t(g + 1)].first) ++g;
-    return g;
-  };
   // Every hit of the render model alone is there; what is added lies near a live hit of its group.
   for (const AbsHit& h : alone) CHECK(std::find(confirmed.begin(), confirmed.end(), h) != confirmed.end());
   size_t added = 0;

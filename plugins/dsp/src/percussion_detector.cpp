@@ -48,12 +48,6 @@ constexpr std::array<DrumClass, kBaselineGroupCount> kGroupClass{DrumClass::Kick
 
 float clampf(float v, float lo, float hi) { return std::min(hi, std::max(lo, v)); }
 
-int group_of(DrumClass drum) {
-  for (int g = 0; g < kGroupCount; ++g)
-    if (int(drum) >= kDrumGroups[g].first && int(drum) < kDrumGroups[g].first + kDrumGroups[g].count) return g;
-  return 0;
-}
-
 // Whether a group's joined activation fires at frame j (here), given frames j-2, j-1 and, for
 // the peak picker only, j+1. scripts/train/evaluate.py pick() is the same rule.
 bool fires(OnsetNetwork::Picker picker, float before, float prev, float here, float next, float thr) {
@@ -237,11 +231,11 @@ struct PercussionDetector::Impl {
     return best >= p(Param::SilenceGateDb);
   }
 
-  // Whether a kick decided now is the kit's, by its low end against the sure kicks heard so far
-  // (which it joins if it is one). Only where the window after the onset has been heard: Render.
   // The onset's sample: somewhere in hop onset_frame_index, [idx*hop, (idx+1)*hop).
   int64_t onset_sample_of(uint64_t onset_frame_index) const { return int64_t(onset_frame_index) * hop + int64_t(onset_offset_frames()); }
 
+  // Whether a kick decided now is the kit's, by its low end against the sure kicks heard so far
+  // (which it joins if it is one). Only where the window after the onset has been heard: Render.
   bool kick_is_the_kits(uint64_t onset_frame_index, float strength) {
     if (!kick_template_on) return true;
     const int64_t onset = onset_sample_of(onset_frame_index);

@@ -22,6 +22,11 @@ struct DrumGroup {
   int first, count;  // a run of DrumClass values
 };
 inline constexpr std::array<DrumGroup, kGroupCount> kDrumGroups{{{0, 1}, {1, 1}, {2, 3}, {5, 3}, {8, 2}}};
+constexpr int group_of(DrumClass drum) {
+  for (int g = 0; g < kGroupCount; ++g)
+    if (int(drum) >= kDrumGroups[size_t(g)].first && int(drum) < kDrumGroups[size_t(g)].first + kDrumGroups[size_t(g)].count) return g;
+  return 0;
+}
 
 class OnsetNetwork {
  public:
