@@ -99,7 +99,7 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
     const TranscriptionScore sl = score_at(notes_of(l, kRate)), sr = score_at(notes_of(r, kRate));
     INFO(kit << "\nlive:\n" << sl.report() << "render:\n" << sr.report());
     CHECK(std::abs(sr.median_offset_s()) <= 0.005);  // latency compensated: on the hits
-    // Measured (2026-12-20), F3 render / live on the mixes: FluidR3 0.836 / 0.690, TimGM6mb 0.952 / 0.795.
+    // Measured (2026-12-22), F3 render / live on the mixes: FluidR3 0.855 / 0.793, TimGM6mb 0.919 / 0.820.
     CHECK(sr.f3() >= sl.f3() + 0.05);
     Lv2TestHost odd(kRate);
     odd.set_control("lookahead", 1.f);
