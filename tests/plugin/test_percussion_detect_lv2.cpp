@@ -299,6 +299,14 @@ TEST_CASE("realtime: run() makes no allocation, free or lock", "[plugin]") {
   CHECK(changed.in_run.allocs == 0);
   CHECK(changed.in_run.frees == 0);
   CHECK(changed.in_run.locks == 0);
+  // Render on a mix, every drum on: its kick template's FFTs and the live model beside it.
+  Lv2TestHost render(kRate);
+  render.set_control("lookahead", 1.f);
+  const RunResult rendered = render.run(pattern("FluidR3", "mix"), random_blocks(4096, 5));
+  REQUIRE(!rendered.note_ons().empty());
+  CHECK(rendered.in_run.allocs == 0);
+  CHECK(rendered.in_run.frees == 0);
+  CHECK(rendered.in_run.locks == 0);
 }
 
 TEST_CASE("realtime: the hook counts allocations when there are some", "[plugin]") {
