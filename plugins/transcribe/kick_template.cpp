@@ -1,7 +1,5 @@
 #include "kick_template.hpp"
 
-#include <cmath>
-
 namespace vdrum::transcribe {
 
 size_t drop_unlike_kicks(std::vector<Candidate>& notes, const std::vector<float>& mono, double sample_rate) {

@@ -27,27 +27,21 @@ void KickProfiler::release() {
   if (plan_) fftwf_destroy_plan(static_cast<fftwf_plan>(plan_));
   fftwf_free(in_);
   fftwf_free(out_);
-  delete[] hann_;
-  delete[] band_of_bin_;
   plan_ = nullptr;
   in_ = nullptr;
   out_ = nullptr;
-  hann_ = nullptr;
-  band_of_bin_ = nullptr;
-  window_ = bins_ = 0;
+  window_ = 0;
 }
 
 void KickProfiler::init(double sample_rate, double window_s) {
   release();
   window_ = size_t(std::lround(window_s * sample_rate));
   if (window_ < 2) throw std::runtime_error("KickProfiler: window too short");
-  hann_ = new float[window_];
+  hann_.resize(window_);
   for (size_t n = 0; n < window_; ++n) hann_[n] = float(0.5 - 0.5 * std::cos(2.0 * kPi * double(n) / double(window_ - 1)));
-  bins_ = window_ / 2 + 1;
-  band_of_bin_ = new int[bins_];
+  band_of_bin_.assign(window_ / 2 + 1, -1);
   const double ratio = kKickBandsTopHz / kKickBandsLowHz;
-  for (size_t k = 0; k < bins_; ++k) {
-    band_of_bin_[k] = -1;
+  for (size_t k = 0; k < band_of_bin_.size(); ++k) {
     const double hz = double(k) * sample_rate / double(window_);
     if (hz < kKickBandsLowHz) continue;
     // Band b holds low * ratio^(b/40) <= hz < low * ratio^((b+1)/40).
@@ -56,7 +50,7 @@ void KickProfiler::init(double sample_rate, double window_s) {
   }
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   in_ = fftwf_alloc_real(window_);
-  out_ = fftwf_alloc_complex(bins_);
+  out_ = fftwf_alloc_complex(band_of_bin_.size());
   if (!in_ || !out_) throw std::runtime_error("KickProfiler: out of memory");
   plan_ = fftwf_plan_dft_r2c_1d(int(window_), in_, static_cast<fftwf_complex*>(out_), FFTW_ESTIMATE);
   if (!plan_) throw std::runtime_error("KickProfiler: FFTW plan failed");
@@ -66,7 +60,7 @@ void KickProfiler::band_log_power(std::array<float, kKickProfileBands>& out) {
   fftwf_execute(static_cast<fftwf_plan>(plan_));
   const auto* spectrum = static_cast<const fftwf_complex*>(out_);
   double power[kKickProfileBands] = {};
-  for (size_t k = 0; k < bins_; ++k)
+  for (size_t k = 0; k < band_of_bin_.size(); ++k)
     if (band_of_bin_[k] >= 0) power[band_of_bin_[k]] += double(spectrum[k][0]) * spectrum[k][0] + double(spectrum[k][1]) * spectrum[k][1];
   for (int b = 0; b < kKickProfileBands; ++b) out[size_t(b)] = float(std::log10(1e-10 + power[b]));
 }

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace vdrum::dsp {
 
@@ -60,9 +61,8 @@ class KickProfiler {
   void release();
 
   size_t window_ = 0;
-  float* hann_ = nullptr;
-  int* band_of_bin_ = nullptr;  // -1: outside the profile's bands
-  size_t bins_ = 0;
+  std::vector<float> hann_;
+  std::vector<int> band_of_bin_;  // -1: outside the profile's bands
   float* in_ = nullptr;
   void* out_ = nullptr;
   void* plan_ = nullptr;
