@@ -25,6 +25,7 @@ import argparse, json, os, resource, subprocess, sys, time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import corpus  # noqa: E402
+import velocity_score  # noqa: E402
 ROOT = os.path.dirname(HERE)
 CLASSES = ["KD", "SD", "HH", "TT", "CY"]
 
@@ -149,7 +150,8 @@ def main():
         if not rows: continue
         pf = os.path.join(out, f"pairs.{tool}.{part}.tsv")
         with open(pf, "w") as f: f.write("\n".join(rows) + "\n")
-        results["scores"][f"{tool}.{part}"] = {"50ms": score(transcribe, pf, 0.05), "20ms": score(transcribe, pf, 0.02)}
+        results["scores"][f"{tool}.{part}"] = {"50ms": score(transcribe, pf, 0.05), "20ms": score(transcribe, pf, 0.02),
+                                               "velocity": velocity_score.median_correlations([pf])}
     with open(os.path.join(out, "results.json"), "w") as f: json.dump(results, f, indent=1)
 
     print(f"\nEvaluation: {len(split['songs'])} songs x {len(split['kits'])} kits ({', '.join(split['kits'])}), "
@@ -162,6 +164,9 @@ def main():
             s = sc[window]
             print(f"{key:<18}" + "".join(f"{s[c]['f']:>7.3f}" for c in CLASSES) +
                   f"{s['f3']:>7.3f}{s['f5']:>7.3f}{s['any_f']:>7.3f}{s['median_offset_ms']:>8.2f}{s['median_abs_offset_ms']:>9.2f}")
+    print("\nvelocity: rank correlation with the reference's, median over the files whose reference velocities vary (files)")
+    for key, sc in results["scores"].items():
+        print(f"{key:<18}" + "".join(f"{c:>5} {v['median']:.2f} ({v['files']})" if v["files"] else f"{c:>5} -" for c, v in sc["velocity"].items()))
     rt = stats["audio_s"] / stats["plugin_cpu_s"] if stats["plugin_cpu_s"] else 0
     rt_cli = stats["audio_s"] / stats["transcribe_cpu_s"] if stats["transcribe_cpu_s"] else 0
     print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; latency {stats['latency_frames']} frames; "

@@ -64,19 +64,24 @@ def file_correlations(ref_path, est_path):
     return out
 
 
-def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
+def median_correlations(pairs_files):
+    """Per group: the median correlation over the files that count, and how many count."""
     per_group = [[] for _ in GROUPS]
-    for pairs in sys.argv[1:]:
+    for pairs in pairs_files:
         for line in open(pairs):
             if line.strip():
                 ref_path, est_path = line.rstrip("\n").split("\t")[:2]
                 for g, r in enumerate(file_correlations(ref_path, est_path)):
                     if r is not None:
                         per_group[g].append(r)
+    return {name: {"median": float(np.median(c)) if c else None, "files": len(c)} for name, c in zip(GROUPS, per_group)}
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
     print("velocity rank correlation, median over files (files): " +
-          "  ".join(f"{name} {np.median(c):.2f} ({len(c)})" if c else f"{name} - (0)" for name, c in zip(GROUPS, per_group)))
+          "  ".join(f"{name} {v['median']:.2f} ({v['files']})" if v["files"] else f"{name} - (0)" for name, v in median_correlations(sys.argv[1:]).items()))
 
 
 if __name__ == "__main__":

@@ -151,6 +151,42 @@ TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on
   }
 }
 
+// The median velocity of the notes of class `cls` matched (within 30 ms, the nearest) to the
+// pattern's hits of that class struck at `velocity`.
+int median_velocity_of_hits(const std::vector<NoteEvent>& notes, ScoreClass cls, uint8_t velocity) {
+  std::vector<NoteEvent> hits;
+  for (const NoteEvent& r : pattern_truth())
+    if (score_class_of(r.note) == cls) hits.push_back(r);
+  std::vector<int> matched;
+  for (const NoteEvent& e : notes) {
+    if (score_class_of(e.note) != cls || hits.empty()) continue;
+    const auto nearest = std::min_element(hits.begin(), hits.end(), [&](const NoteEvent& a, const NoteEvent& b) {
+      return std::abs(a.time_s - e.time_s) < std::abs(b.time_s - e.time_s);
+    });
+    if (std::abs(nearest->time_s - e.time_s) <= 0.03 && nearest->velocity == velocity) matched.push_back(e.velocity);
+  }
+  REQUIRE(matched.size() >= 5);
+  std::nth_element(matched.begin(), matched.begin() + long(matched.size() / 2), matched.end());
+  return matched[matched.size() / 2];
+}
+
+// The pattern strikes its first kick of a bar at 120 and the others at 100, and its hi-hats on
+// the beat at 95 and between at 75. Render reads a kick's level once its low end has sounded
+// (until 2026-12-24 it read the first 9 ms, and the kicks at 120 came out softer than those at
+// 100 on five of these six files).
+TEST_CASE("transcribe: a note's velocity follows how hard its drum was hit", "[transcribe][accuracy]") {
+  for (const char* file : {"FluidR3_drums_44100.wav", "TimGM6mb_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav",
+                           "FluidR3_drums_48000.wav", "TimGM6mb_mix_48000.wav"}) {
+    CAPTURE(file);
+    for (const char* flags : {"", "--no-song-pass"}) {
+      CAPTURE(flags);
+      const auto notes = notes_of_cli(file, flags);
+      CHECK(median_velocity_of_hits(notes, ScoreClass::KD, 120) > median_velocity_of_hits(notes, ScoreClass::KD, 100));
+      CHECK(median_velocity_of_hits(notes, ScoreClass::HH, 95) > median_velocity_of_hits(notes, ScoreClass::HH, 75));
+    }
+  }
+}
+
 TEST_CASE("transcribe: a long file shows progress on stderr, and -q silences it", "[transcribe]") {
   const fs::path long_wav = scratch() / "long.wav", out = scratch() / "long.mid";
   const auto audio = pattern_audio().channels;  // about 27 s, three times over

@@ -22,8 +22,13 @@ static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "histor
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
-// An onset's level (velocity, silence gate, rise gate) is the loudest of its frame and these after it.
+// An onset's level (silence gate, rise gate) is the loudest of its frame and these after it.
 constexpr uint64_t kOnsetSpanHops = 2;
+// A note's velocity is its level over this many hops after the onset, per group (kick, snare,
+// hi-hat, toms, cymbals), as far as the latency has heard them: a kick's low end takes 20 to
+// 35 ms to sound. Render hears them all; Live has heard 3 when it decides. Chosen on kits no
+// network heard: scripts/train/README.md, "Velocities read where the hit has sounded".
+constexpr std::array<uint64_t, kGroupCount> kVelocitySpanHops{12, 8, 8, 8, 12};
 // Onset hop + the network's look-ahead + the peak picker's frame (none with the rise picker):
 // 4 hops (512 frames at 44.1 kHz) for the band-flux baseline and the live model; 5 of 120 frames
 // for a live model on feature version 3. The latency is that less the onset's place in its hop.
@@ -322,7 +327,8 @@ struct PercussionDetector::Impl {
       const float strength = at(j) / thr;
       if (strength < candidate_floor && !confirmed(g, onset_sample_of(uint64_t(j)))) continue;
       if (best == int(DrumClass::Kick) && !kick_is_the_kits(uint64_t(j), strength)) continue;
-      emit(best, uint64_t(j), velocity_of(onset_db), strength);
+      const float velocity_db = onset_level_db(uint64_t(j), lo, hi, std::max(span, kVelocitySpanHops[size_t(g)]));
+      emit(best, uint64_t(j), velocity_of(velocity_db), strength);
     }
   }
 
