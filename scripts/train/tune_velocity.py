@@ -3,7 +3,7 @@
 read after its onset (percussion_detector.cpp: the loudest frame of the class's velocity bands
 from the onset's frame to SPAN hops after it, where the latency has heard them).
 
-usage: tune_velocity.py VAL_KITS_DIR [--model live|render] [--spans 2,3,4,...] [--cache DIR] [--jobs 2]
+usage: tune_velocity.py VAL_KITS_DIR [--model live|render] [--spans 2,3,4,...] [--peaks] [--cache DIR] [--jobs 2]
 VAL_KITS_DIR: a render_kits.py corpus of kits no network heard (vd-val). Runs vdrum-transcribe over
 every clip (--live, or --no-song-pass: the plugin's Render notes) and vdrum-dsp-features, matches
 each note to the reference hit of its group within 30 ms, and prints per part and group the median
@@ -11,6 +11,9 @@ over clips of the rank correlation (Spearman) between the reference velocity and
 over each span; "notes" is the detector's own velocity, as shipped. A clip counts for a group
 where 10 notes or more match and the reference velocities vary. Ranks within a clip, since a
 kit's loudness is its own.
+--peaks (for Live, which decides 9 ms into a hit, before its bands have their level): the peak
+of the input's absolute value over [onset - 3 ms, onset + 9 ms] instead, through each filter of
+FILTERS (second-order Butterworth sections, as percussion_detector.cpp runs them).
 """
 import argparse
 import collections
@@ -20,6 +23,8 @@ import subprocess
 import sys
 
 import numpy as np
+import soundfile
+from scipy.signal import butter, sosfilt
 from scipy.stats import spearmanr
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -34,6 +39,16 @@ NOTE_CLASS = dataset.NOTE_CLASS
 CLASS_GROUP = {c: g for g, members in enumerate(dataset.GROUPS) for c in members}
 MATCH_S = 0.03
 BANDS = dataset.BANDS  # version 1's bands, the first of every version's
+# --peaks: name -> ((kind, hz), ...), cascaded second-order sections
+FILTERS = {"raw": (), "lp150": (("low", 150),), "lp300": (("low", 300),), "bp200-5k": (("high", 200), ("low", 5000)),
+           "hp2k": (("high", 2000),), "hp5k": (("high", 5000),)}
+PEAK_FROM_S, PEAK_TO_S = -0.003, 0.009
+
+
+def filtered(x, rate, sections):
+    for kind, hz in sections:
+        x = sosfilt(butter(2, hz, kind, fs=rate, output="sos"), x)
+    return x
 
 
 def model_file(which):
@@ -45,6 +60,7 @@ def main():
     ap.add_argument("val_kits")
     ap.add_argument("--model", choices=("live", "render"), default="render")
     ap.add_argument("--spans", default="2,3,4,6,8,10,12,16,20,24")
+    ap.add_argument("--peaks", action="store_true")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vd-velocity"))
     ap.add_argument("--jobs", type=int, default=2)
@@ -79,6 +95,9 @@ def main():
             if int(f[1]) in NOTE_CLASS:
                 ref[CLASS_GROUP[NOTE_CLASS[int(f[1])]]].append((float(f[0]), int(f[2])))
         power = 10.0 ** (np.fromfile(key + ".f32", dtype=np.float32).reshape(-1, BANDS) / 10.0)
+        if a.peaks:
+            x, rate = soundfile.read(audio, always_2d=True)
+            signals = {name: np.abs(filtered(x.mean(1), rate, sections)) for name, sections in FILTERS.items()}
         rows = collections.defaultdict(list)
         for line in open(key + f".{a.model}.tsv"):
             f = line.split("\t")
@@ -95,6 +114,10 @@ def main():
             if abs(rt[i] - t) > MATCH_S or j < 0 or j + max(spans) >= len(power):
                 continue
             lo, hi = bands[c]
+            if a.peaks:
+                s0, s1 = max(0, int(round((t + PEAK_FROM_S) * rate))), int(round((t + PEAK_TO_S) * rate))
+                rows[g].append([ref[g][i][1], int(f[2])] + [float(signals[name][s0:s1].max()) for name in FILTERS])
+                continue
             level = power[j:j + max(spans) + 1, lo:hi + 1].sum(1)
             rows[g].append([ref[g][i][1], int(f[2])] + [float(level[:s + 1].max()) for s in spans])
         for g, r in rows.items():
@@ -104,7 +127,7 @@ def main():
             for m in range(1, r.shape[1]):
                 rho[(part, g, m)].append(spearmanr(r[:, 0], r[:, m]).correlation)
 
-    names = ["notes"] + [f"span {s}" for s in spans]
+    names = ["notes"] + (list(FILTERS) if a.peaks else [f"span {s}" for s in spans])
     print(f"{a.model}: median over clips of Spearman(reference velocity, level); clips counted")
     for part in ("drums", "mix"):
         print(f"{part:6s} " + " ".join(f"{n:>8s}" for n in names))
