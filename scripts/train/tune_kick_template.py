@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The figures behind vdrum-transcribe's kick template (plugins/transcribe/kick_template.hpp).
 
-usage: tune_kick_template.py VAL_KITS_DIR [--transcribe build/bin/vdrum-transcribe]
+usage: tune_kick_template.py VAL_KITS_DIR [--transcribe build/bin/vdrum-transcribe] [--group kick|snare]
                              [--model MODEL.txt] [--tool build/bin/vdrum-dsp-run] [--cache DIR] [--jobs 2]
 VAL_KITS_DIR: a render_kits.py corpus of kits no network heard (vd-val, vd-valr). Each clip is a
 song: vdrum-transcribe writes its notes with the song pass and without the template
@@ -11,6 +11,8 @@ tune_song_pass.py makes them, in the same cache) give each kick its strength. Fo
 template is below COSINE), prints kick F at 50 ms on drums alone and on mixes, against none
 dropped. The template: the median of the profiles of the song's kicks of strength 1.5 or more
 (all its kicks where fewer than 4 are); songs of fewer than 8 kicks keep all.
+--group snare asks the same of the snares (SNARE_PROFILES: their body and wires), over the
+transcriber's notes as it ships (its kick template on).
 """
 import concurrent.futures
 import os
@@ -24,7 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from tune_song_pass import ROOT, counts, f, read_notes, val_clips, val_kits_args  # noqa: E402
 
-KICK = 0  # the kick's group
+GROUPS = {"kick": 0, "snare": 1}
 SURE, MIN_KICKS, MIN_SURE = 1.5, 8, 4
 # name -> (window in samples at 44.1 kHz, band edges in Hz, how many bands from the bottom)
 PROFILES = {
@@ -34,6 +36,12 @@ PROFILES = {
     "93 ms, 20 of 40 log bands": (4096, np.geomspace(30, 12000, 41), 20),
     "93 ms, 40 linear bands 20..400 Hz": (4096, np.linspace(20, 400, 41), 40),
     "186 ms, 16 of 40 log bands": (8192, np.geomspace(30, 12000, 41), 16),
+}
+SNARE_PROFILES = {
+    "46 ms, all 40 log bands": (2048, np.geomspace(30, 12000, 41), 40),
+    "46 ms, 40 log bands of 150 Hz..12 kHz": (2048, np.geomspace(150, 12000, 41), 40),
+    "23 ms, 40 log bands of 150 Hz..12 kHz": (1024, np.geomspace(150, 12000, 41), 40),
+    "93 ms, 40 log bands of 150 Hz..12 kHz": (4096, np.geomspace(150, 12000, 41), 40),
 }
 COSINES = [0.3, 0.4, 0.5, 0.6]
 STRENGTHS = [1.0, 1.25, 1.5, 2.0, np.inf]
@@ -61,29 +69,35 @@ def profiles(x, rate, onsets_s, window, edges, used):
 
 
 def main():
-    a, cache = val_kits_args(__doc__, lambda ap: ap.add_argument(
-        "--transcribe", default=os.path.join(ROOT, "build/bin/vdrum-transcribe")))
+    def extra(ap):
+        ap.add_argument("--transcribe", default=os.path.join(ROOT, "build/bin/vdrum-transcribe"))
+        ap.add_argument("--group", choices=sorted(GROUPS), default="kick")
+    a, cache = val_kits_args(__doc__, extra)
+    group = GROUPS[a.group]
+    profile_set = PROFILES if a.group == "kick" else SNARE_PROFILES
+    # The kicks are tuned without the kick template; anything else with the transcriber as it ships.
+    notes_name, notes_flags = (".notes.tsv", ["--no-kick-template"]) if a.group == "kick" else (".shipped.tsv", [])
     jobs = [(part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}")) for kit, clip, part, ref, audio in val_clips(a.val_kits)]
 
     def run(job):
         _, _, audio, base = job
         for out, cmd in ((base + ".tsv", [a.tool, audio, "--model", a.model, "--block", "4096", "--floor", "0.3",
                                           "--set", "min_interval", "5"]),
-                         (base + ".notes.tsv", [a.transcribe, audio, "--tsv", "-q", "--no-kick-template"])):
+                         (base + notes_name, [a.transcribe, audio, "--tsv", "-q"] + notes_flags)):
             if not os.path.exists(out):
                 subprocess.run(cmd[:2] + ([out + ".tmp"] if cmd[0] == a.tool else ["-o", out + ".tmp"]) + cmd[2:],
                                check=True, capture_output=True)
                 os.rename(out + ".tmp", out)
 
-        ref = np.sort([t for t, g in read_notes(job[1], ()) if g == KICK])
-        kicks = np.sort([t for t, g in read_notes(base + ".notes.tsv", ()) if g == KICK])
-        cand = np.array([(t, s) for t, g, s in read_notes(base + ".tsv", (3,)) if g == KICK]).reshape(-1, 2)
+        ref = np.sort([t for t, g in read_notes(job[1], ()) if g == group])
+        kicks = np.sort([t for t, g in read_notes(base + notes_name, ()) if g == group])
+        cand = np.array([(t, s) for t, g, s in read_notes(base + ".tsv", (3,)) if g == group]).reshape(-1, 2)
         strength = np.array([cand[np.argmin(np.abs(cand[:, 0] - t)), 1] if len(cand) and np.min(np.abs(cand[:, 0] - t)) < 0.006
                              else 1.0 for t in kicks])
         x, rate = sf.read(audio, dtype="float32", always_2d=True)
         x = x.mean(axis=1)
         cosine = {}
-        for name, (window, edges, used) in PROFILES.items():
+        for name, (window, edges, used) in profile_set.items():
             if len(kicks) < MIN_KICKS:
                 cosine[name] = np.ones(len(kicks))
                 continue
@@ -99,14 +113,14 @@ def main():
     for part in ("drums", "mix"):
         mine = [s for s in songs if s[0] == part]
         none = sum(counts(ref, kicks) for _, ref, kicks, _, _ in mine)
-        print(f"{part}: kick F with none dropped {f(none):.4f} ({len(mine)} clips)")
-        for name in PROFILES:
+        print(f"{part}: {a.group} F with none dropped {f(none):.4f} ({len(mine)} clips)")
+        for name in profile_set:
             cells = []
             for q in COSINES:
                 for top in STRENGTHS:
                     c = sum(counts(ref, kicks[~((cos[name] < q) & (s < top))]) for _, ref, kicks, s, cos in mine)
                     cells.append(f"{q}/{'any' if np.isinf(top) else top} {f(c) - f(none):+.4f}")
-            print(f"  {name}: cosine/strength below which a kick goes, the F it gains:")
+            print(f"  {name}: cosine/strength below which a {a.group} goes, the F it gains:")
             for i in range(0, len(cells), len(STRENGTHS)):
                 print("    " + "  ".join(cells[i:i + len(STRENGTHS)]))
 
