@@ -151,6 +151,7 @@ TEST_CASE("transcribe: the rendered pattern becomes a MIDI file of drum notes on
   }
 }
 
+namespace {
 // The median velocity of the notes of class `cls` matched (within 30 ms, the nearest) to the
 // pattern's hits of that class struck at `velocity`.
 int median_velocity_of_hits(const std::vector<NoteEvent>& notes, ScoreClass cls, uint8_t velocity) {
@@ -169,6 +170,7 @@ int median_velocity_of_hits(const std::vector<NoteEvent>& notes, ScoreClass cls,
   std::nth_element(matched.begin(), matched.begin() + long(matched.size() / 2), matched.end());
   return matched[matched.size() / 2];
 }
+}  // namespace
 
 // The pattern strikes its first kick of a bar at 120 and the others at 100, and its hi-hats on
 // the beat at 95 and between at 75. Render reads a kick's level once its low end has sounded
