@@ -6,17 +6,19 @@ Each estimated note is matched to the nearest reference hit of its group (KD, SD
 within 30 ms. Per file and group, the rank correlation (Spearman) of the reference velocities
 and the notes' velocities over the matched hits; printed per group: the median over the files
 where 10 hits or more matched and the reference velocities vary, and how many such files.
-Ranks within a file, since each kit and mix has a loudness of its own. Numpy only.
+Ranks within a file, since each kit and mix has a loudness of its own. The groups are the
+corpus's classes (corpus.CLASS), open and closed hi-hats as one, rides among the cymbals.
 """
+import os
 import sys
 
 import numpy as np
 
-GROUP_OF = {}
-for group, notes in enumerate(((35, 36), (37, 38, 40), (42, 44, 46), (41, 43, 45, 47, 48, 50), (49, 51, 52, 53, 55, 57, 59))):
-    for n in notes:
-        GROUP_OF[n] = group
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from corpus import CLASS  # noqa: E402
+
 GROUPS = ("KD", "SD", "HH", "TT", "CY")
+GROUP_OF = {note: GROUPS.index({"HHC": "HH", "HHO": "HH", "RD": "CY"}.get(c, c)) for note, c in CLASS.items()}
 MATCH_S, MIN_HITS = 0.03, 10
 
 

@@ -90,35 +90,35 @@ def main():
                 os.rename(out + ".tmp", out)
 
         ref = np.sort([t for t, g in read_notes(job[1], ()) if g == group])
-        kicks = np.sort([t for t, g in read_notes(base + notes_name, ()) if g == group])
+        hits = np.sort([t for t, g in read_notes(base + notes_name, ()) if g == group])
         cand = np.array([(t, s) for t, g, s in read_notes(base + ".tsv", (3,)) if g == group]).reshape(-1, 2)
         strength = np.array([cand[np.argmin(np.abs(cand[:, 0] - t)), 1] if len(cand) and np.min(np.abs(cand[:, 0] - t)) < 0.006
-                             else 1.0 for t in kicks])
+                             else 1.0 for t in hits])
         x, rate = sf.read(audio, dtype="float32", always_2d=True)
         x = x.mean(axis=1)
         cosine = {}
         for name, (window, edges, used) in profile_set.items():
-            if len(kicks) < MIN_KICKS:
-                cosine[name] = np.ones(len(kicks))
+            if len(hits) < MIN_KICKS:
+                cosine[name] = np.ones(len(hits))
                 continue
-            p = profiles(x, rate, kicks, int(round(window * rate / 44100)), edges, used)
+            p = profiles(x, rate, hits, int(round(window * rate / 44100)), edges, used)
             base_p = p[strength >= SURE] if np.sum(strength >= SURE) >= MIN_SURE else p
             template = np.median(base_p, axis=0)
             cosine[name] = p @ (template / (np.linalg.norm(template) + 1e-9))
-        return job[0], ref, kicks, strength, cosine
+        return job[0], ref, hits, strength, cosine
 
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
         songs = list(ex.map(run, jobs))
 
     for part in ("drums", "mix"):
         mine = [s for s in songs if s[0] == part]
-        none = sum(counts(ref, kicks) for _, ref, kicks, _, _ in mine)
+        none = sum(counts(ref, hits) for _, ref, hits, _, _ in mine)
         print(f"{part}: {a.group} F with none dropped {f(none):.4f} ({len(mine)} clips)")
         for name in profile_set:
             cells = []
             for q in COSINES:
                 for top in STRENGTHS:
-                    c = sum(counts(ref, kicks[~((cos[name] < q) & (s < top))]) for _, ref, kicks, s, cos in mine)
+                    c = sum(counts(ref, hits[~((cos[name] < q) & (s < top))]) for _, ref, hits, s, cos in mine)
                     cells.append(f"{q}/{'any' if np.isinf(top) else top} {f(c) - f(none):+.4f}")
             print(f"  {name}: cosine/strength below which a {a.group} goes, the F it gains:")
             for i in range(0, len(cells), len(STRENGTHS)):

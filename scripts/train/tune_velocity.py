@@ -13,7 +13,8 @@ where 10 notes or more match and the reference velocities vary. Ranks within a c
 kit's loudness is its own.
 --peaks (for Live, which decides 9 ms into a hit, before its bands have their level): the peak
 of the input's absolute value over [onset - 3 ms, onset + 9 ms] instead, through each filter of
-FILTERS (second-order Butterworth sections, as percussion_detector.cpp runs them).
+FILTERS (second-order Butterworth sections). Tried for Live and not shipped: the detector
+has no such filters (scripts/train/README.md, "Live velocities from the input's peaks").
 """
 import argparse
 import collections
