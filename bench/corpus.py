@@ -5,7 +5,10 @@
 For every (song, kit) pair it writes, under OUT/<kit>/:
   <song>.drums.flac   the drum part alone (stereo, 44.1 kHz)
   <song>.mix.flac     the drum part with the song's other instruments
-  <song>.tsv          ground truth: time_s, gm_note, velocity, class
+  <song>.tsv          ground truth: time_s, gm_note, velocity, class, of the notes the kit
+                      sounds (a Hydrogen kit with no instrument for a note, nor for its
+                      FALLBACK, stays silent there: BJA_Pacific has no high tom, so its
+                      songs' notes 48 and 50 are no hits to find)
 Kits are General MIDI soundfonts (rendered with fluidsynth) or Hydrogen drum kits
 (multi-sampled recordings of real drums, rendered here with velocity layers and
 hi-hat choke). Everything is deterministic for a given song, kit and seed.
@@ -183,6 +186,18 @@ def render_mics(kit, notes, length):
     return np.stack(out, axis=1)
 
 
+def sounding(kit, notes):
+    """The notes the kit plays: a soundfont plays them all, a Hydrogen kit those it has a voice for."""
+    return notes if kit in SF2 else [n for n in notes if h2kit(kit).voice(n[1]) is not None]
+
+
+def write_truth(song, kit, out_dir, notes=None):
+    if notes is None: notes = drum_notes(mido.MidiFile(os.path.join(SONGS, song + ".mid")))
+    with open(os.path.join(out_dir, song + ".tsv"), "w") as f:
+        for t, note, vel in sounding(kit, notes):
+            f.write(f"{t:.6f}\t{note}\t{vel}\t{CLASS.get(note, 'other')}\n")
+
+
 def render_pair(song, kit, out_dir, seed, stems=False):
     rng = np.random.default_rng(seed)
     with tempfile.TemporaryDirectory() as tmp:
@@ -209,9 +224,7 @@ def render_pair(song, kit, out_dir, seed, stems=False):
         mics = render_mics(h2kit(kit), notes, m.length)
         sf.write(os.path.join(out_dir, song + ".mics.flac"), mics * (0.89 / max(np.abs(mics).max(), 1e-6)), SR, subtype="PCM_16")
     sf.write(os.path.join(out_dir, song + ".mix.flac"), mix * g, SR, subtype="PCM_16")
-    with open(os.path.join(out_dir, song + ".tsv"), "w") as f:
-        for t, note, vel in notes:
-            f.write(f"{t:.6f}\t{note}\t{vel}\t{CLASS.get(note, 'other')}\n")
+    write_truth(song, kit, out_dir, notes)
 
 
 # Kits kept apart from development: the MuseScore soundfont and Hydrogen kits not in the dev split.
@@ -247,7 +260,9 @@ def main():
         for i, song in enumerate(split["songs"]):
             d = os.path.join(out, kit.replace(" ", "_"))
             done = os.path.exists(os.path.join(d, song + ".tsv"))
-            if done and (not stems or kit in SF2 or os.path.exists(os.path.join(d, song + ".mics.flac"))): continue
+            if done and (not stems or kit in SF2 or os.path.exists(os.path.join(d, song + ".mics.flac"))):
+                write_truth(song, kit, d)  # a corpus rendered before the truth left silent notes out
+                continue
             render_pair(song, kit, d, seed=i * 7919 + len(kit), stems=stems)
             print(kit, song, flush=True)
 

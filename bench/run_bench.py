@@ -85,14 +85,15 @@ def main():
         sys.exit(f"run_bench: {a.corpus} holds other songs than --songs {a.songs} --skip-songs {a.skip_songs} name; "
                  "pass another --corpus")
     missing = [k for k in wanted["kits"] if not have or k not in have["kits"]]
+    # corpus.py writes the kits it renders into split.json: name those the corpus has too. It
+    # runs every time, since it also writes the truth of a corpus rendered by an older version.
+    kits = (have["kits"] if have else []) + missing
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
+           os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs),
+           "--skip-songs", str(a.skip_songs), "--kits", ",".join(kits)]
     if missing:
-        # corpus.py writes the kits it renders into split.json: name those the corpus has too.
-        kits = (have["kits"] if have else []) + missing
-        cmd = ["/usr/bin/python3", os.path.join(HERE, "corpus.py"), a.corpus, "--eval",
-               os.path.join(ROOT, "scripts", "train", "dev-split.json"), "--max-songs", str(a.songs),
-               "--skip-songs", str(a.skip_songs), "--kits", ",".join(kits)]
         print("rendering the evaluation corpus into", a.corpus, file=sys.stderr)
-        subprocess.run(cmd, check=True)
+    subprocess.run(cmd, check=True)
     split = wanted
 
     env = dict(os.environ, LV2_PATH=os.path.join(build, "lv2"))

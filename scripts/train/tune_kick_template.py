@@ -24,7 +24,7 @@ import soundfile as sf
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from tune_song_pass import ROOT, counts, f, read_notes, val_clips, val_kits_args  # noqa: E402
+from tune_song_pass import ROOT, counts, f, read_notes, truth, val_clips, val_kits_args  # noqa: E402
 
 GROUPS = {"kick": 0, "snare": 1}
 SURE, MIN_KICKS, MIN_SURE = 1.5, 8, 4
@@ -89,7 +89,7 @@ def main():
                                check=True, capture_output=True)
                 os.rename(out + ".tmp", out)
 
-        ref = np.sort([t for t, g in read_notes(job[1], ()) if g == group])
+        ref = np.sort([t for t, g in truth(job[1]) if g == group])
         hits = np.sort([t for t, g in read_notes(base + notes_name, ()) if g == group])
         cand = np.array([(t, s) for t, g, s in read_notes(base + ".tsv", (3,)) if g == group]).reshape(-1, 2)
         strength = np.array([cand[np.argmin(np.abs(cand[:, 0] - t)), 1] if len(cand) and np.min(np.abs(cand[:, 0] - t)) < 0.006

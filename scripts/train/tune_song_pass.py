@@ -22,8 +22,10 @@ the notes of a group; notes are matched as in training (evaluate.py: mir_eval at
 import argparse
 import collections
 import concurrent.futures
+import functools
 import glob
 import itertools
+import json
 import os
 import subprocess
 import sys
@@ -34,6 +36,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import dataset  # noqa: E402
+import kit_playable  # noqa: E402
 from evaluate import GROUP_NAMES as GROUPS  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -71,9 +74,27 @@ def val_clips(val_kits):
                 yield kit, clip, part, ref, audio
 
 
-def read_notes(path, cols):
+def read_notes(path, cols, playable=range(128)):
     rows = [line.rstrip("\n").split("\t") for line in open(path) if line.strip()]
-    return [(float(r[0]), NOTE_GROUP[int(r[1])]) + tuple(float(r[c]) for c in cols) for r in rows if int(r[1]) in NOTE_GROUP]
+    return [(float(r[0]), NOTE_GROUP[int(r[1])]) + tuple(float(r[c]) for c in cols) for r in rows
+            if int(r[1]) in NOTE_GROUP and int(r[1]) in playable]
+
+
+@functools.lru_cache(maxsize=None)
+def _recipes(val_kits):
+    return json.load(open(os.path.join(val_kits, "kits.json")))
+
+
+def sounding_notes(ref):
+    """The notes a val clip's kit sounds (kit_playable: a kit whose toms came from ElectricEmpireKit
+    has none), so that a silent note is no hit to find, as in training."""
+    kit_dir = os.path.dirname(os.path.abspath(ref))
+    return kit_playable.recipe_notes(_recipes(os.path.dirname(kit_dir))[os.path.basename(kit_dir)])
+
+
+def truth(ref):
+    """(time, group) of the reference's notes that sound."""
+    return read_notes(ref, (), sounding_notes(ref))
 
 
 def thinned(times):
@@ -163,7 +184,7 @@ def main():
 
     songs = collections.defaultdict(list)  # (kit, part) -> clips of [ref per group, candidates]
     for kit, part, ref, _, out in jobs:
-        refs = [[t for t, g in read_notes(ref, ()) if g == gi] for gi in range(5)]
+        refs = [[t for t, g in truth(ref) if g == gi] for gi in range(5)]
         cand = np.array(read_notes(out, (3,))).reshape(-1, 3)  # time, group, strength
         live = np.array(read_notes(out[:-4] + ".live.tsv", ())).reshape(-1, 2)
         confirmed = np.array([bool(np.any((live[:, 1] == g) & (np.abs(live[:, 0] - t) <= CONFIRM_S))) for t, g, _ in cand])

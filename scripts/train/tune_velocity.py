@@ -33,7 +33,7 @@ sys.path.insert(0, HERE)
 import dataset  # noqa: E402
 from evaluate import GROUP_NAMES as GROUPS  # noqa: E402
 from export_model import read_line  # noqa: E402
-from tune_song_pass import val_clips  # noqa: E402
+from tune_song_pass import sounding_notes, val_clips  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 NOTE_CLASS = dataset.NOTE_CLASS
@@ -91,9 +91,10 @@ def main():
     rho = collections.defaultdict(list)  # (part, group, measure) -> per clip
     for (kit, name, part, ref_path, audio), key in zip(clips, keys):
         ref = collections.defaultdict(list)
+        playable = sounding_notes(ref_path)
         for line in open(ref_path):
             f = line.split("\t")
-            if int(f[1]) in NOTE_CLASS:
+            if int(f[1]) in NOTE_CLASS and int(f[1]) in playable:
                 ref[CLASS_GROUP[NOTE_CLASS[int(f[1])]]].append((float(f[0]), int(f[2])))
         power = 10.0 ** (np.fromfile(key + ".f32", dtype=np.float32).reshape(-1, BANDS) / 10.0)
         if a.peaks:
