@@ -102,16 +102,21 @@ transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options,
   return options;  // no model compiled in: the engine's baseline
 }
 
+std::string score_json_entry(std::string_view name, const ClassScore& k) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "\"%.*s\": {\"f\": %.4f, \"p\": %.4f, \"r\": %.4f, \"n_ref\": %d, \"n_est\": %d}, ",
+                int(name.size()), name.data(), k.f(), k.precision(), k.recall(), k.n_ref, k.n_est);
+  return buf;
+}
+
 std::string score_json(const TranscriptionScore& s) {
   std::string out = "{";
   char buf[200];
-  for (int c = 0; c < kScoreClassCount; ++c) {
-    const ClassScore& k = s.per_class[size_t(c)];
-    std::snprintf(buf, sizeof buf, "\"%s\": {\"f\": %.4f, \"p\": %.4f, \"r\": %.4f, \"n_ref\": %d, \"n_est\": %d}, ",
-                  std::string(score_class_name(ScoreClass(c))).c_str(), k.f(), k.precision(), k.recall(), k.n_ref,
-                  k.n_est);
-    out += buf;
-  }
+  for (int c = 0; c < kScoreClassCount; ++c) out += score_json_entry(score_class_name(ScoreClass(c)), s.per_class[size_t(c)]);
+  std::string sounds;
+  for (int d = 0; d < kDetectedSoundCount; ++d)
+    sounds += score_json_entry(detected_sound_name(DetectedSound(d)), s.per_sound[size_t(d)]);
+  out += "\"sounds\": {" + sounds.substr(0, sounds.size() - 2) + "}, ";
   std::vector<double> abs_offsets;
   for (const ClassScore& k : s.per_class)
     for (double o : k.offsets_s) abs_offsets.push_back(std::abs(o));
@@ -123,7 +128,8 @@ std::string score_json(const TranscriptionScore& s) {
   return out + buf;
 }
 
-int run_score(const std::vector<std::string>& pair, const std::string& pairs_file, double window_s, bool json) {
+int run_score(const std::vector<std::string>& pair, const std::string& pairs_file, double window_s, bool json,
+              bool by_sound) {
   ScoreOptions opt;
   opt.window_s = window_s;
   TranscriptionScore total;
@@ -140,7 +146,8 @@ int run_score(const std::vector<std::string>& pair, const std::string& pairs_fil
                                     transcribe::read_drum_notes(line.substr(tab + 1)), opt));
     }
   }
-  std::fputs(json ? (score_json(total) + "\n").c_str() : total.report().c_str(), stdout);
+  std::fputs(json ? (score_json(total) + "\n").c_str() : (total.report() + (by_sound ? total.sound_report() : "")).c_str(),
+             stdout);
   return 0;
 }
 
@@ -151,7 +158,8 @@ int main(int argc, char** argv) {
   std::string input, output, model, preset, pairs_file;
   std::vector<std::string> params, score;
   int format = 0;
-  bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false;
+  bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false,
+       by_sound = false;
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -173,7 +181,9 @@ int main(int argc, char** argv) {
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
   app.add_option("--window", window_s, "Tolerance of --score in seconds")->check(CLI::Range(0.001, 1.0));
-  app.add_flag("--json", json, "--score output as JSON");
+  app.add_flag("--json", json, "--score output as JSON (with the ten detected sounds)");
+  app.add_flag("--by-sound", by_sound,
+               "--score also per detected sound (closed, pedal and open hi-hat, high, mid and floor tom, crash, ride...)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -183,7 +193,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!score.empty() || !pairs_file.empty()) return run_score(score, pairs_file, window_s, json);
+    if (!score.empty() || !pairs_file.empty()) return run_score(score, pairs_file, window_s, json, by_sound);
     if (input.empty()) throw std::runtime_error("no input file (see --help)");
     if (output.empty()) throw std::runtime_error("no output file: give -o OUT.mid (or --tsv -o OUT.tsv)");
     if (output == "-" && !tsv) throw std::runtime_error("-o - (stdout) needs --tsv");

@@ -72,6 +72,12 @@ constexpr std::array<uint8_t, kDrumEventCount> kEventNotes{36, 38, 37, 40, 42, 4
 constexpr std::array<std::string_view, kKitPieceCount> kPieceNames{
     "kick", "snare", "hihat", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
 constexpr std::array<std::string_view, kScoreClassCount> kScoreNames{"KD", "SD", "HH", "TT", "CY"};
+using D = DetectedSound;
+constexpr std::array<DetectedSound, kDrumEventCount> kEventSounds{
+    D::Kick,   D::Snare,  D::Snare,    D::Snare, D::HiHatClosed, D::HiHatOpen, D::HiHatPedal,
+    D::TomHigh, D::TomMid, D::TomFloor, D::Crash, D::Ride,        D::Ride};
+constexpr std::array<std::string_view, kDetectedSoundCount> kSoundNames{
+    "kick", "snare", "hihat_closed", "hihat_pedal", "hihat_open", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
 
 static_assert([] {
   for (int i = 0; i < kGmPercussionCount; ++i)
@@ -102,6 +108,13 @@ std::optional<KitPiece> kit_piece_from_name(std::string_view name) { return find
 KitPiece kit_piece_of(DrumEvent e) { return kEventPieces.at(static_cast<size_t>(e)); }
 std::string_view score_class_name(ScoreClass c) { return kScoreNames.at(static_cast<size_t>(c)); }
 uint8_t gm_note_of(DrumEvent e) { return kEventNotes.at(static_cast<size_t>(e)); }
+
+std::optional<DetectedSound> detected_sound_of(int note) {
+  const GmPercussionSound* s = gm_percussion_sound(note);
+  if (!s || !s->score_class || !s->event) return std::nullopt;
+  return kEventSounds.at(static_cast<size_t>(*s->event));
+}
+std::string_view detected_sound_name(DetectedSound d) { return kSoundNames.at(static_cast<size_t>(d)); }
 
 std::vector<MappedDrumNote> map_gm_drums(const std::vector<NoteEvent>& notes, DrumMapReport* report) {
   std::vector<MappedDrumNote> out;

@@ -4,17 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string_view>
 
 namespace vdrum {
 namespace {
 
-std::vector<double> onset_times(const std::vector<NoteEvent>& notes, std::optional<ScoreClass> cls, double merge_s) {
+// The times of the scored notes `keep` takes, hits closer than merge_s counted once.
+template <typename Keep>
+std::vector<double> onset_times(const std::vector<NoteEvent>& notes, Keep keep, double merge_s) {
   std::vector<double> t;
   for (const NoteEvent& n : notes) {
     const GmPercussionSound* s = gm_percussion_sound(n.note);
-    if (!s || !s->score_class) continue;
-    if (cls && *s->score_class != *cls) continue;
-    t.push_back(n.time_s);
+    if (s && s->score_class && keep(*s, n.note)) t.push_back(n.time_s);
   }
   std::sort(t.begin(), t.end());
   std::vector<double> out;
@@ -78,32 +79,46 @@ double TranscriptionScore::median_offset_s() const {
 void TranscriptionScore::add(const TranscriptionScore& o) {
   for (int c = 0; c < kScoreClassCount; ++c) per_class[c].add(o.per_class[c]);
   any.add(o.any);
+  for (int d = 0; d < kDetectedSoundCount; ++d) per_sound[d].add(o.per_sound[d]);
 }
+
+namespace {
+
+std::string score_row(std::string_view name, int width, const ClassScore& c) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%-*.*s F=%.3f P=%.3f R=%.3f ref=%d est=%d\n", width, int(name.size()), name.data(),
+                c.f(), c.precision(), c.recall(), c.n_ref, c.n_est);
+  return line;
+}
+
+}  // namespace
 
 std::string TranscriptionScore::report() const {
   std::string out;
+  for (int c = 0; c < kScoreClassCount; ++c) out += score_row(score_class_name(ScoreClass(c)), 4, per_class[c]);
+  out += score_row("ANY", 4, any);
   char line[160];
-  auto row = [&](const char* name, const ClassScore& c) {
-    std::snprintf(line, sizeof line, "%-4s F=%.3f P=%.3f R=%.3f ref=%d est=%d\n", name, c.f(), c.precision(),
-                  c.recall(), c.n_ref, c.n_est);
-    out += line;
-  };
-  for (int c = 0; c < kScoreClassCount; ++c)
-    row(std::string(score_class_name(ScoreClass(c))).c_str(), per_class[c]);
-  row("ANY", any);
   std::snprintf(line, sizeof line, "F3=%.3f F5=%.3f median_offset_ms=%.2f\n", f3(), f5(), median_offset_s() * 1e3);
-  out += line;
+  return out + line;
+}
+
+std::string TranscriptionScore::sound_report() const {
+  std::string out;
+  for (int d = 0; d < kDetectedSoundCount; ++d) out += score_row(detected_sound_name(DetectedSound(d)), 12, per_sound[d]);
   return out;
 }
 
 TranscriptionScore score_transcription(const std::vector<NoteEvent>& reference, const std::vector<NoteEvent>& estimate,
                                        const ScoreOptions& opt) {
+  auto score = [&](auto keep) {
+    return score_times(onset_times(reference, keep, opt.merge_s), onset_times(estimate, keep, opt.merge_s), opt.window_s);
+  };
   TranscriptionScore s;
   for (int c = 0; c < kScoreClassCount; ++c)
-    s.per_class[c] = score_times(onset_times(reference, ScoreClass(c), opt.merge_s),
-                                 onset_times(estimate, ScoreClass(c), opt.merge_s), opt.window_s);
-  s.any = score_times(onset_times(reference, std::nullopt, opt.merge_s), onset_times(estimate, std::nullopt, opt.merge_s),
-                      opt.window_s);
+    s.per_class[c] = score([c](const GmPercussionSound& g, int) { return *g.score_class == ScoreClass(c); });
+  s.any = score([](const GmPercussionSound&, int) { return true; });
+  for (int d = 0; d < kDetectedSoundCount; ++d)
+    s.per_sound[d] = score([d](const GmPercussionSound&, int note) { return detected_sound_of(note) == DetectedSound(d); });
   return s;
 }
 

@@ -69,3 +69,34 @@ TEST_CASE("per-class scores, merging and offsets", "[score]") {
   CHECK(s.median_offset_s() == Approx(0.0).margin(1e-9));
   CHECK_THAT(s.report(), Catch::Contains("KD   F=0.500"));
 }
+
+TEST_CASE("per detected sound, a ride named a crash or an open hi-hat named a closed one is wrong", "[score]") {
+  // The same estimate as above: its crash is a ride, its pedal and closed hi-hats one open one.
+  const std::vector<NoteEvent> ref{hit(1.0, 36), hit(1.0, 37), hit(1.5, 42), hit(2.0, 44), hit(3.0, 49),
+                                   hit(3.5, 51), hit(3.75, 53), hit(4.0, 48), hit(4.25, 41)};
+  const std::vector<NoteEvent> est{hit(1.0, 35), hit(1.0, 38), hit(1.5, 46), hit(2.0, 44), hit(3.0, 51),
+                                   hit(3.5, 51), hit(3.75, 51), hit(4.0, 50), hit(4.25, 45), hit(5.0, 39)};
+  const TranscriptionScore s = score_transcription(ref, est);
+  auto sound = [&](DetectedSound d) { return s.per_sound[int(d)]; };
+  CHECK(sound(DetectedSound::Kick).f() == Approx(1.0));          // 35 and 36 are one kick
+  CHECK(sound(DetectedSound::Snare).f() == Approx(1.0));         // a side stick is the snare's
+  CHECK(sound(DetectedSound::HiHatClosed).recall() == 0.0);
+  CHECK(sound(DetectedSound::HiHatOpen).precision() == 0.0);
+  CHECK(sound(DetectedSound::HiHatPedal).f() == Approx(1.0));
+  CHECK(sound(DetectedSound::Crash).recall() == 0.0);
+  CHECK(sound(DetectedSound::Ride).n_ref == 2);                  // the bell is the ride's
+  CHECK(sound(DetectedSound::Ride).matched == 2);
+  CHECK(sound(DetectedSound::Ride).precision() == Approx(2.0 / 3));
+  CHECK(sound(DetectedSound::TomHigh).f() == Approx(1.0));       // 48 and 50 are the high tom
+  CHECK(sound(DetectedSound::TomFloor).recall() == 0.0);
+  CHECK(sound(DetectedSound::TomMid).precision() == 0.0);
+  // The five classes forgive all of that; the hand clap is scored by neither.
+  CHECK(s.per_class[int(ScoreClass::HH)].f() == Approx(1.0));
+  CHECK(s.per_class[int(ScoreClass::CY)].f() == Approx(1.0));
+  CHECK(s.per_class[int(ScoreClass::TT)].f() == Approx(1.0));
+  CHECK(s.any.n_est == 8);
+  CHECK_THAT(s.sound_report(), Catch::Contains("hihat_open   F=0.000 P=0.000 R=0.000 ref=0 est=1"));
+  TranscriptionScore sum = s;
+  sum.add(s);
+  CHECK(sum.per_sound[int(DetectedSound::Ride)].n_est == 6);
+}

@@ -332,11 +332,19 @@ TEST_CASE("transcribe: --score prints per-class precision, recall and F", "[tran
   REQUIRE(r.exit_code == 0);
   for (const char* cls : {"KD", "SD", "HH", "TT", "CY"}) CHECK(r.out.find(cls) != std::string::npos);
   CHECK(r.out.find("F3=") != std::string::npos);
+  CHECK(r.out.find("hihat_open") == std::string::npos);
+  // --by-sound adds the detector's ten sounds, each scored on its own.
+  const Run fine = run_cli("--score '" + material("pattern.tsv") + "' '" + est.string() + "' --by-sound");
+  REQUIRE(fine.exit_code == 0);
+  for (const char* sound : {"kick", "snare", "hihat_closed", "hihat_pedal", "hihat_open", "tom_high", "tom_mid",
+                            "tom_floor", "crash", "ride"})
+    CHECK(fine.out.find(std::string("\n") + sound + " ") != std::string::npos);
   // Scoring the reference against itself is perfect; the reference as MIDI works too.
   const Run self = run_cli("--score '" + material("pattern.tsv") + "' '" + material("pattern_mix.mid") + "' --json");
   INFO(self.err);
   REQUIRE(self.exit_code == 0);
   CHECK(self.out.find("\"any_f\": 1.0000") != std::string::npos);
+  CHECK(self.out.find("\"sounds\": {\"kick\": {\"f\": 1.0000") != std::string::npos);
   const Run bad = run_cli("--score '" + material("pattern.tsv") + "' '" + material("FluidR3_drums_44100.wav") + "'");
   CHECK(bad.exit_code != 0);
   CHECK(lines(bad.err) == 1);

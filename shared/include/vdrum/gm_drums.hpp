@@ -43,6 +43,24 @@ inline constexpr int kKitPieceCount = static_cast<int>(KitPiece::Count);
 enum class ScoreClass : uint8_t { KD, SD, HH, TT, CY, Count };
 inline constexpr int kScoreClassCount = static_cast<int>(ScoreClass::Count);
 
+// The ten sounds the percussion detector names, each on a note of its own: finer than the
+// five score classes, so that a ride named a crash, or an open hi-hat named a closed one, is
+// wrong here. Side stick and rim shot are the snare's, the bell the ride's.
+enum class DetectedSound : uint8_t {
+  Kick,
+  Snare,
+  HiHatClosed,
+  HiHatPedal,
+  HiHatOpen,
+  TomHigh,
+  TomMid,
+  TomFloor,
+  Crash,
+  Ride,
+  Count
+};
+inline constexpr int kDetectedSoundCount = static_cast<int>(DetectedSound::Count);
+
 struct GmPercussionSound {
   uint8_t note;
   std::string_view name;                 // the name in the General MIDI 1 specification
@@ -62,6 +80,9 @@ std::string_view kit_piece_name(KitPiece p);     // "kick", "snare", "hihat", "t
 std::optional<KitPiece> kit_piece_from_name(std::string_view name);
 KitPiece kit_piece_of(DrumEvent e);
 std::string_view score_class_name(ScoreClass c);  // "KD", "SD", ...
+// The detected sound of a scored note (one with a score class), or empty.
+std::optional<DetectedSound> detected_sound_of(int note);
+std::string_view detected_sound_name(DetectedSound d);  // "kick", "hihat_open", ... as kit_piece_name
 // The General MIDI note a drum event is written as (BASS -> 36, SNARE -> 38, ...).
 uint8_t gm_note_of(DrumEvent e);
 

@@ -29,11 +29,13 @@ struct ClassScore {
 struct TranscriptionScore {
   std::array<ClassScore, kScoreClassCount> per_class;
   ClassScore any;  // class-blind onsets
+  std::array<ClassScore, kDetectedSoundCount> per_sound;  // finer: the detector's ten notes
   double f3() const;  // mean F of KD, SD, HH
   double f5() const;  // mean F of all five
   double median_offset_s() const;  // over the matches of all classes; 0 if none
   void add(const TranscriptionScore& o);
   std::string report() const;  // one line a class, then F3, F5 and the median offset
+  std::string sound_report() const;  // one line a detected sound
 };
 
 struct ScoreOptions {
