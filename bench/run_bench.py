@@ -165,6 +165,12 @@ def main():
             s = sc[window]
             print(f"{key:<18}" + "".join(f"{s[c]['f']:>7.3f}" for c in CLASSES) +
                   f"{s['f3']:>7.3f}{s['f5']:>7.3f}{s['any_f']:>7.3f}{s['median_offset_ms']:>8.2f}{s['median_abs_offset_ms']:>9.2f}")
+    print("\nF per detected sound at 50ms (a ride named a crash, an open hi-hat named a closed one, is wrong here)")
+    sounds = list(next(iter(results["scores"].values()))["50ms"]["sounds"])
+    print(f"{'run':<18}" + "".join(f"{c:>13}" for c in sounds))
+    for key, sc in results["scores"].items():
+        cells = [sc["50ms"]["sounds"][c] for c in sounds]
+        print(f"{key:<18}" + "".join(f"{c['f']:>13.3f}" if c["n_ref"] or c["n_est"] else f"{'-':>13}" for c in cells))
     print("\nvelocity: rank correlation with the reference's, median over the files whose reference velocities vary (files)")
     for key, sc in results["scores"].items():
         print(f"{key:<18}" + "".join(f"{c:>5} {v['median']:.2f} ({v['files']})" if v["files"] else f"{c:>5} -" for c, v in sc["velocity"].items()))
