@@ -173,14 +173,15 @@ int median_velocity_of_hits(const std::vector<NoteEvent>& notes, ScoreClass cls,
 }  // namespace
 
 // The pattern strikes its first kick of a bar at 120 and the others at 100, and its hi-hats on
-// the beat at 95 and between at 75. Render reads a kick's level once its low end has sounded
-// (until 2026-12-24 it read the first 9 ms, and the kicks at 120 came out softer than those at
-// 100 on five of these six files).
+// the beat at 95 and between at 75. Render reads a kick's level once its low end has sounded;
+// Live, which decides 9 ms into it, from the input's low-passed peak (until 2026-12-24 both read
+// the bands' first 9 ms, and the kicks at 120 came out softer than those at 100 on five of these
+// six files).
 TEST_CASE("transcribe: a note's velocity follows how hard its drum was hit", "[transcribe][accuracy]") {
   for (const char* file : {"FluidR3_drums_44100.wav", "TimGM6mb_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav",
                            "FluidR3_drums_48000.wav", "TimGM6mb_mix_48000.wav"}) {
     CAPTURE(file);
-    for (const char* flags : {"", "--no-song-pass"}) {
+    for (const char* flags : {"", "--no-song-pass", "--live"}) {
       CAPTURE(flags);
       const auto notes = notes_of_cli(file, flags);
       CHECK(median_velocity_of_hits(notes, ScoreClass::KD, 120) > median_velocity_of_hits(notes, ScoreClass::KD, 100));

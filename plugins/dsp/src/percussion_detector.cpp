@@ -10,6 +10,7 @@
 #include "vdrum/dsp/denormal_guard.hpp"
 #include "vdrum/dsp/hit_queue.hpp"
 #include "vdrum/dsp/kick_profile.hpp"
+#include "vdrum/dsp/lowpass_peak.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 
 namespace vdrum::dsp {
@@ -26,8 +27,9 @@ constexpr int kRiseFromHops = 8, kRiseToHops = 3;
 constexpr uint64_t kOnsetSpanHops = 2;
 // A note's velocity is its level over this many hops after the onset, per group (kick, snare,
 // hi-hat, toms, cymbals), as far as the latency has heard them: a kick's low end takes 20 to
-// 35 ms to sound. Render hears them all; Live has heard 3 when it decides. Chosen on kits no
-// network heard: scripts/train/README.md, "Velocities read where the hit has sounded".
+// 35 ms to sound. Render hears them all; Live has heard 3 when it decides, and reads a kick's
+// from the input (lowpass_peak.hpp). Chosen on kits no network heard: scripts/train/README.md,
+// "Velocities read where the hit has sounded".
 constexpr std::array<uint64_t, kGroupCount> kVelocitySpanHops{12, 8, 8, 8, 12};
 // Onset hop + the network's look-ahead + the peak picker's frame (none with the rise picker):
 // 4 hops (512 frames at 44.1 kHz) for the band-flux baseline and the live model; 5 of 120 frames
@@ -97,6 +99,7 @@ struct PercussionDetector::Impl {
   std::vector<float> mono;
   uint64_t mono_mask = 0;
   KickProfiler kick_profiler;
+  LowpassPeak kick_peak;
   KickTemplate kick_template;
   bool kick_template_on = true;
   uint64_t unlike_kicks = 0;
@@ -256,6 +259,16 @@ struct PercussionDetector::Impl {
     return false;
   }
 
+  // A kick's level where its span has not been heard yet (Live): the input's low-passed peak
+  // around the onset, all of it heard by now.
+  float kick_peak_db(uint64_t onset_frame_index) const {
+    const int64_t onset = onset_sample_of(onset_frame_index);
+    const auto frames = [this](double s) { return int64_t(std::lround(s * sample_rate)); };
+    const auto sample = [this](int64_t i) { return i >= 0 && i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; };
+    return kick_peak.peak_db(sample, onset + frames(kKickPeakFromS),
+                             std::min(onset + frames(kKickPeakToS), int64_t(abs_frame)), frames(kKickPeakWarmupS));
+  }
+
   void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
     if (!enabled(cls)) return;
     const int64_t onset_sample = onset_sample_of(onset_frame_index);
@@ -327,7 +340,10 @@ struct PercussionDetector::Impl {
       const float strength = at(j) / thr;
       if (strength < candidate_floor && !confirmed(g, onset_sample_of(uint64_t(j)))) continue;
       if (best == int(DrumClass::Kick) && !kick_is_the_kits(uint64_t(j), strength)) continue;
-      const float velocity_db = onset_level_db(uint64_t(j), lo, hi, std::max(span, kVelocitySpanHops[size_t(g)]));
+      const uint64_t velocity_span = std::max(span, kVelocitySpanHops[size_t(g)]);
+      const float velocity_db = best == int(DrumClass::Kick) && uint64_t(j) + velocity_span >= step
+                                    ? kick_peak_db(uint64_t(j))
+                                    : onset_level_db(uint64_t(j), lo, hi, velocity_span);
       emit(best, uint64_t(j), velocity_of(velocity_db), strength);
     }
   }
@@ -414,6 +430,7 @@ void PercussionDetector::init(double sample_rate) {
   }
   d.queue.init(256);
   d.kick_profiler.init(sample_rate, kRenderKickWindowS);
+  d.kick_peak.init(sample_rate, kKickPeakLowpassHz);
   size_t ring = 1;
   while (ring < max_latency_frames(sample_rate) + 2 * d.kick_profiler.window_frames() + 4 * d.hop) ring <<= 1;
   d.mono.assign(ring, 0.f);
