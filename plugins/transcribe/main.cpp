@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
   app.add_option("--window", window_s, "Tolerance of --score in seconds")->check(CLI::Range(0.001, 1.0));
   app.add_flag("--json", json, "--score output as JSON (with the ten detected sounds)");
   app.add_flag("--by-sound", by_sound,
-               "--score also per detected sound (closed, pedal and open hi-hat, high, mid and floor tom, crash, ride...)");
+               "--score also per detected sound (closed, open and pedal hi-hat, high, mid and floor tom, crash, ride...)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

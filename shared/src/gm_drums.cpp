@@ -77,7 +77,7 @@ constexpr std::array<DetectedSound, kDrumEventCount> kEventSounds{
     D::Kick,   D::Snare,  D::Snare,    D::Snare, D::HiHatClosed, D::HiHatOpen, D::HiHatPedal,
     D::TomHigh, D::TomMid, D::TomFloor, D::Crash, D::Ride,        D::Ride};
 constexpr std::array<std::string_view, kDetectedSoundCount> kSoundNames{
-    "kick", "snare", "hihat_closed", "hihat_pedal", "hihat_open", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
+    "kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
 
 static_assert([] {
   for (int i = 0; i < kGmPercussionCount; ++i)

@@ -337,7 +337,7 @@ TEST_CASE("transcribe: --score prints per-class precision, recall and F", "[tran
   // --by-sound adds the detector's ten sounds, each scored on its own.
   const Run fine = run_cli("--score '" + material("pattern.tsv") + "' '" + est.string() + "' --by-sound");
   REQUIRE(fine.exit_code == 0);
-  for (const char* sound : {"kick", "snare", "hihat_closed", "hihat_pedal", "hihat_open", "tom_high", "tom_mid",
+  for (const char* sound : {"kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid",
                             "tom_floor", "crash", "ride"})
     CHECK(fine.out.find(std::string("\n") + sound + " ") != std::string::npos);
   // Scoring the reference against itself is perfect; the reference as MIDI works too.

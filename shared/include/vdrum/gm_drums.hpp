@@ -45,13 +45,14 @@ inline constexpr int kScoreClassCount = static_cast<int>(ScoreClass::Count);
 
 // The ten sounds the percussion detector names, each on a note of its own: finer than the
 // five score classes, so that a ride named a crash, or an open hi-hat named a closed one, is
-// wrong here. Side stick and rim shot are the snare's, the bell the ride's.
+// wrong here. Side stick and rim shot are the snare's, the bell the ride's. The order and names
+// are the plugin's (its DrumClass and port symbols).
 enum class DetectedSound : uint8_t {
   Kick,
   Snare,
   HiHatClosed,
-  HiHatPedal,
   HiHatOpen,
+  HiHatPedal,
   TomHigh,
   TomMid,
   TomFloor,
