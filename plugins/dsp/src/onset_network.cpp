@@ -126,6 +126,15 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
     else t.fail("picker must be 'peak' or 'rise', got '" + std::string(kind) + "'");
     next = t.word();
   }
+  std::array<float, kDrumClassCount> class_weights{};
+  class_weights.fill(1.f);
+  if (next == "class_weights") {  // optional: models before it name a group's loudest class
+    for (auto& v : class_weights) {
+      v = float(t.number());
+      if (!(v >= 0.01f && v <= 100.f)) t.fail("class_weights must be in 0.01..100");
+    }
+    next = t.word();
+  }
   // Format 2: an ensemble, "members K" and K networks; format 1: one network.
   int member_count = 1;
   if (version == 2) {
@@ -192,6 +201,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   velocity_bands_ = vb;
   min_rise_db_ = min_rise;
   picker_ = picker;
+  class_weights_ = class_weights;
   settle_on_silence();
 }
 

@@ -327,8 +327,9 @@ struct PercussionDetector::Impl {
       const float thr = clampf(network.threshold(g, full_mix) * sens_scale, 0.02f, 0.98f);
       if (!fires(network.picker(), at(j - 2), at(j - 1), at(j), at(j + 1), thr * (rise ? 1.f : floor))) continue;
       int best = grp.first;
+      const auto weighed = [&](int c) { return activation[c][j & (kHistory - 1)] * network.class_weight(c); };
       for (int c = grp.first + 1; c < grp.first + grp.count; ++c)
-        if (activation[c][j & (kHistory - 1)] > activation[best][j & (kHistory - 1)]) best = c;
+        if (weighed(c) > weighed(best)) best = c;
       const auto [lo, hi] = network.velocity_bands(best);
       const float onset_db = onset_level_db(uint64_t(j), lo, hi, span);
       // A hit that adds nothing in its own bands is another drum's: a snare read as a tom, a

@@ -81,6 +81,9 @@ class OnsetNetwork {
   float min_rise_db(int cls) const { return min_rise_db_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
   Picker picker() const { return picker_; }
+  // A hit of a group is named the class whose activation times its weight is largest: a network
+  // that hears an unseen kit's high toms as mid ones is corrected there.
+  float class_weight(int cls) const { return class_weights_[cls]; }
   int member_count() const { return int(members_.size()); }
 
  private:
@@ -98,6 +101,7 @@ class OnsetNetwork {
   std::array<std::array<float, kGroupCount>, 2> thresholds_{};
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
   std::array<float, kDrumClassCount> min_rise_db_{};
+  std::array<float, kDrumClassCount> class_weights_{};
 };
 
 }  // namespace vdrum::dsp
