@@ -89,6 +89,9 @@ $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICK
 # Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
 # ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
 $PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe"
+# Which class of its group a hit is named, weighed on kits no network heard (README, "class weights").
+$PY "$T/tune_class_weights.py" "$ROOT/plugins/dsp/model/$MODEL" "$WORK/vd-val" --transcribe "$BUILD/bin/vdrum-transcribe" \
+  --write "$ROOT/plugins/dsp/model/$MODEL"
 $TOOL --feature-version "$(echo "$VERSIONS" | tail -n 1)" "$T/../../tests/dsp/data/pattern_colombo.flac" "$WORK/vd-example.f32"
 (cd "$T" && $PY make_net_example.py "$(nets final)" "$WORK/vd-example.f32" "$ROOT/tests/dsp/data/$EXAMPLE")
 echo "wrote plugins/dsp/model/$MODEL and tests/dsp/data/$EXAMPLE"

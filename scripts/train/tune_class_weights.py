@@ -9,7 +9,8 @@ On a render_kits.py corpus of kits no network heard, `vdrum-transcribe --model` 
 with each candidate weight over every clip (drums alone and mixes), scored per detected sound
 (`--score-pairs --by-sound --json`, against the notes each clip's kit sounds). Coordinate search:
 each group's classes after its first (whose weight stays 1), one at a time, keeps the value with
-the best mean F of the group's sounds; ties keep the weight nearest 1. Prints every run and the
+the best mean F of the group's sounds; ties keep the weight nearest 1. It starts from the model
+file's own weights (1 where it has none); --passes 0 only scores them. Prints every run and the
 weights found; --write writes the model file with them.
 """
 import argparse
@@ -100,7 +101,8 @@ def main():
         print(" ".join(f"{w:g}" for w in weights), "| F3 %.4f F5 %.4f |" % (s["f3"], s["f5"]),
               " ".join(f"{n} {s['sounds'][n]['f']:.3f}" for n in SOUNDS[2:]), flush=True)
 
-    weights = [1.0] * len(SOUNDS)
+    own = [l.split()[1:] for l in text.split("\n") if l.startswith("class_weights ")]
+    weights = [float(w) for w in own[0]] if own else [1.0] * len(SOUNDS)
     values = [float(v) for v in a.values.split(",")]
     base = score(weights)
     show(weights, base)

@@ -29,6 +29,10 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise 0\n", "m"), Catch::Contains("expected 'norm_mean', got 'min_rise'"));
   CHECK_THROWS_WITH(net.parse(head + "picker top\n", "m"), Catch::Contains("line 11: picker must be 'peak' or 'rise', got 'top'"));
+  CHECK_THROWS_WITH(net.parse(head + "picker rise\nclass_weights 1 1 1 1 1 1 1 1 1 0\n", "m"),
+                    Catch::Contains("line 12: class_weights must be in 0.01..100"));
+  CHECK_THROWS_WITH(net.parse(head + "class_weights 1 1 1 500 1 1 1 1 1 1\n", "m"), Catch::Contains("class_weights must be in 0.01..100"));
+  CHECK_THROWS_WITH(net.parse(head + "class_weights 1 1\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));
   CHECK_FALSE(net.loaded());
 }
 
@@ -192,6 +196,16 @@ TEST_CASE("an ensemble model gives the mean of its networks' activations", "[dsp
   a.step(x.data(), pa.data());
   b.step(x.data(), pb.data());
   CHECK(std::abs(pe[0] - 0.5f * (pa[0] + pb[0])) < 1e-6f);  // reset() starts every member afresh
+}
+
+TEST_CASE("model parser: class weights are optional, 1 without them", "[dsp]") {
+  OnsetNetwork plain, weighed;
+  plain.parse(model_head(1) + member_text(1) + "end\n", "plain");
+  weighed.parse(model_head(1) + "picker rise\nclass_weights 1 1 1 1.4 2 1 1 1 1 0.5\n" + member_text(1) + "end\n", "weighed");
+  for (int c = 0; c < vdrum::dsp::kDrumClassCount; ++c) CHECK(plain.class_weight(c) == 1.f);
+  CHECK(weighed.class_weight(int(vdrum::dsp::DrumClass::HiHatOpen)) == Approx(1.4f));
+  CHECK(weighed.class_weight(int(vdrum::dsp::DrumClass::Ride)) == Approx(0.5f));
+  CHECK(weighed.picker() == OnsetNetwork::Picker::Rise);
 }
 
 TEST_CASE("model parser: an ensemble's member count is checked", "[dsp]") {

@@ -501,3 +501,37 @@ TEST_CASE("Render's second opinion: the live model beside it only adds weak peak
   // Any block size: the live model has decided the 30 ms after a peak before Render decides it.
   for (const uint32_t block : {1u, 1000u, 8192u}) CHECK(render_hits(true, block) == confirmed);
 }
+
+TEST_CASE("a group's hit is named after its class weights: the same hits, other names", "[dsp]") {
+  const auto ref = test::simple_beat(44100, 120, 4, 3000);
+  const auto audio = test::render(ref, 44100, 44100 * 9);
+  for (const char* path : {VDRUM_DETECTOR_MODEL_PATH, VDRUM_DETECTOR_OFFLINE_MODEL_PATH}) {
+    if (!*path) continue;
+    CAPTURE(path);
+    auto hits_with = [&](const std::string& weights) {
+      const std::string model = edited_model(path, "weighed_model.txt", [&](std::string& text) {
+        const size_t at = text.find("\nclass_weights ");
+        REQUIRE(at != std::string::npos);  // the shipped models have theirs
+        text.replace(at + 1, text.find('\n', at + 1) - at - 1, "class_weights " + weights);
+      });
+      PercussionDetector det;
+      det.load_model(model);
+      det.init(44100);
+      return run_fixed(det, audio, 256);
+    };
+    const auto closed = hits_with("1 1 1 0.01 0.01 1 1 1 1 1"), open = hits_with("1 1 1 100 0.01 1 1 1 1 1");
+    auto hats = [](const std::vector<AbsHit>& hits, std::optional<DrumClass> only) {
+      std::vector<int64_t> frames;
+      for (const AbsHit& h : hits)
+        if (group_of(h.drum) == 2 && (!only || h.drum == *only)) frames.push_back(h.frame);
+      return frames;
+    };
+    const size_t all = hats(closed, std::nullopt).size();
+    REQUIRE(all >= 10);
+    CHECK(hats(open, std::nullopt) == hats(closed, std::nullopt));  // the same hits
+    // The beat's hi-hats are closed ones: weighed down, the other two names are gone; the open
+    // one weighed up by a hundred takes a share of them.
+    CHECK(hats(closed, DrumClass::HiHatClosed).size() == all);
+    CHECK(hats(open, DrumClass::HiHatOpen).size() >= all / 4);
+  }
+}

@@ -43,10 +43,10 @@ inline constexpr int kKitPieceCount = static_cast<int>(KitPiece::Count);
 enum class ScoreClass : uint8_t { KD, SD, HH, TT, CY, Count };
 inline constexpr int kScoreClassCount = static_cast<int>(ScoreClass::Count);
 
-// The ten sounds the percussion detector names, each on a note of its own: finer than the
-// five score classes, so that a ride named a crash, or an open hi-hat named a closed one, is
-// wrong here. Side stick and rim shot are the snare's, the bell the ride's. The order and names
-// are the plugin's (its DrumClass and port symbols).
+// The ten sounds the percussion detector names (its DrumClass), each on a note of its own, and
+// scores finer than by the five classes: a ride named a crash, or an open hi-hat named a closed
+// one, is wrong here. Side stick and rim shot are the snare's, the bell the ride's. The order
+// is part of the plugin's port layout: append only.
 enum class DetectedSound : uint8_t {
   Kick,
   Snare,

@@ -8,23 +8,13 @@
 #include <string>
 #include <string_view>
 
+#include "vdrum/gm_drums.hpp"
+
 namespace vdrum::dsp {
 
-// The drums the detector names. Order is part of the plugin's port layout: append only.
-enum class DrumClass : uint8_t {
-  Kick,
-  Snare,
-  HiHatClosed,
-  HiHatOpen,
-  HiHatPedal,
-  TomHigh,
-  TomMid,
-  TomFloor,
-  Crash,
-  Ride,
-  Count
-};
-inline constexpr int kDrumClassCount = static_cast<int>(DrumClass::Count);
+// The drums the detector names: the sounds its notes are scored by (vdrum/gm_drums.hpp).
+using DrumClass = DetectedSound;
+inline constexpr int kDrumClassCount = kDetectedSoundCount;
 
 struct DrumClassInfo {
   std::string_view symbol;  // "kick", used in port symbols: enable_kick, note_kick
