@@ -22,5 +22,6 @@ vdrum_add_fuzzer(fuzz_note_tsv
   LIBS vdrum::core)
 target_include_directories(fuzz_note_tsv PRIVATE ${PROJECT_SOURCE_DIR}/plugins/transcribe)
 vdrum_add_fuzzer(fuzz_detector_model
-  SOURCES ${PROJECT_SOURCE_DIR}/tests/dsp/fuzz_detector_model.cpp ${PROJECT_SOURCE_DIR}/plugins/dsp/src/onset_network.cpp)
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/dsp/fuzz_detector_model.cpp ${PROJECT_SOURCE_DIR}/plugins/dsp/src/onset_network.cpp
+  LIBS vdrum::core)
 target_include_directories(fuzz_detector_model PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include)
