@@ -13,5 +13,5 @@ build/bin/vdrum-visualizer video "$mix" -o build/example/groove.mp4
 echo "wrote build/example/groove.mp4"
 out=build/example/groove.mix.transcribed.mid
 build/bin/vdrum-transcribe "$mix" -o "$out" --preset full_mix -q
-echo "transcription of the full mix against the groove's drum part:"
-build/bin/vdrum-transcribe --score examples/groove.drums.mid "$out"
+echo "transcription of the full mix against the groove's drum part (the five classes, then each detected sound):"
+build/bin/vdrum-transcribe --score examples/groove.drums.mid "$out" --by-sound
