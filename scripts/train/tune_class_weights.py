@@ -25,8 +25,7 @@ sys.path.insert(0, HERE)
 import dataset  # noqa: E402
 from tune_song_pass import ROOT, sounding_notes, val_clips  # noqa: E402
 
-SOUNDS = ["kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid", "tom_floor", "crash", "ride"]
-assert [c for c in dataset.CLASSES] == SOUNDS, "the scorer's sounds are the model's classes"
+SOUNDS = dataset.CLASSES  # the scorer's detected sounds are the model's classes, by name
 
 
 def with_weights(model_text, weights):

@@ -13,8 +13,9 @@ where 10 notes or more match and the reference velocities vary. Ranks within a c
 kit's loudness is its own.
 --peaks (for Live, which decides 9 ms into a hit, before its bands have their level): the peak
 of the input's absolute value over [onset - 3 ms, onset + 9 ms] instead, through each filter of
-FILTERS (second-order Butterworth sections). Tried for Live and not shipped: the detector
-has no such filters (scripts/train/README.md, "Live velocities from the input's peaks").
+FILTERS (second-order Butterworth sections). The detector runs lp300 for Live's kicks
+(vdrum/dsp/lowpass_peak.hpp); the other groups' were tried and not shipped (scripts/train/README.md,
+"Live velocities from the input's peaks", "Live's kicks from the input's low-passed peak").
 """
 import argparse
 import collections
@@ -33,7 +34,7 @@ sys.path.insert(0, HERE)
 import dataset  # noqa: E402
 from evaluate import GROUP_NAMES as GROUPS  # noqa: E402
 from export_model import read_line  # noqa: E402
-from tune_song_pass import sounding_notes, val_clips  # noqa: E402
+from tune_song_pass import read_notes, sounding_notes, val_clips  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 NOTE_CLASS = dataset.NOTE_CLASS
@@ -91,11 +92,8 @@ def main():
     rho = collections.defaultdict(list)  # (part, group, measure) -> per clip
     for (kit, name, part, ref_path, audio), key in zip(clips, keys):
         ref = collections.defaultdict(list)
-        playable = sounding_notes(ref_path)
-        for line in open(ref_path):
-            f = line.split("\t")
-            if int(f[1]) in NOTE_CLASS and int(f[1]) in playable:
-                ref[CLASS_GROUP[NOTE_CLASS[int(f[1])]]].append((float(f[0]), int(f[2])))
+        for t, g, velocity in read_notes(ref_path, (2,), sounding_notes(ref_path)):
+            ref[g].append((t, velocity))
         power = 10.0 ** (np.fromfile(key + ".f32", dtype=np.float32).reshape(-1, BANDS) / 10.0)
         if a.peaks:
             x, rate = soundfile.read(audio, always_2d=True)

@@ -76,8 +76,6 @@ using D = DetectedSound;
 constexpr std::array<DetectedSound, kDrumEventCount> kEventSounds{
     D::Kick,   D::Snare,  D::Snare,    D::Snare, D::HiHatClosed, D::HiHatOpen, D::HiHatPedal,
     D::TomHigh, D::TomMid, D::TomFloor, D::Crash, D::Ride,        D::Ride};
-constexpr std::array<std::string_view, kDetectedSoundCount> kSoundNames{
-    "kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
 
 static_assert([] {
   for (int i = 0; i < kGmPercussionCount; ++i)
@@ -114,7 +112,7 @@ std::optional<DetectedSound> detected_sound_of(int note) {
   if (!s || !s->score_class || !s->event) return std::nullopt;
   return kEventSounds.at(static_cast<size_t>(*s->event));
 }
-std::string_view detected_sound_name(DetectedSound d) { return kSoundNames.at(static_cast<size_t>(d)); }
+std::string_view detected_sound_name(DetectedSound d) { return kDetectedSoundNames.at(static_cast<size_t>(d)); }
 
 std::vector<MappedDrumNote> map_gm_drums(const std::vector<NoteEvent>& notes, DrumMapReport* report) {
   std::vector<MappedDrumNote> out;

@@ -15,7 +15,7 @@ std::vector<double> onset_times(const std::vector<NoteEvent>& notes, Keep keep, 
   std::vector<double> t;
   for (const NoteEvent& n : notes) {
     const GmPercussionSound* s = gm_percussion_sound(n.note);
-    if (s && s->score_class && keep(*s, n.note)) t.push_back(n.time_s);
+    if (s && s->score_class && keep(*s)) t.push_back(n.time_s);
   }
   std::sort(t.begin(), t.end());
   std::vector<double> out;
@@ -115,10 +115,10 @@ TranscriptionScore score_transcription(const std::vector<NoteEvent>& reference, 
   };
   TranscriptionScore s;
   for (int c = 0; c < kScoreClassCount; ++c)
-    s.per_class[c] = score([c](const GmPercussionSound& g, int) { return *g.score_class == ScoreClass(c); });
-  s.any = score([](const GmPercussionSound&, int) { return true; });
+    s.per_class[c] = score([c](const GmPercussionSound& g) { return *g.score_class == ScoreClass(c); });
+  s.any = score([](const GmPercussionSound&) { return true; });
   for (int d = 0; d < kDetectedSoundCount; ++d)
-    s.per_sound[d] = score([d](const GmPercussionSound&, int note) { return detected_sound_of(note) == DetectedSound(d); });
+    s.per_sound[d] = score([d](const GmPercussionSound& g) { return detected_sound_of(g.note) == DetectedSound(d); });
   return s;
 }
 

@@ -61,6 +61,9 @@ enum class DetectedSound : uint8_t {
   Count
 };
 inline constexpr int kDetectedSoundCount = static_cast<int>(DetectedSound::Count);
+// Their names, as the plugin's port symbols (enable_kick, note_hihat_open) and the scorer's rows.
+inline constexpr std::array<std::string_view, kDetectedSoundCount> kDetectedSoundNames{
+    "kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid", "tom_floor", "crash", "ride"};
 
 struct GmPercussionSound {
   uint8_t note;

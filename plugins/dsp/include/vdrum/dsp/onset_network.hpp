@@ -81,8 +81,9 @@ class OnsetNetwork {
   float min_rise_db(int cls) const { return min_rise_db_[cls]; }
   double onset_offset_hops() const { return onset_offset_hops_; }
   Picker picker() const { return picker_; }
-  // A hit of a group is named the class whose activation times its weight is largest: a network
-  // that hears an unseen kit's high toms as mid ones is corrected there.
+  // A hit of a group is named the class whose activation times its weight is largest: where a
+  // network leans towards one class of a group on unseen kits (closed hi-hats over pedal ones),
+  // its weight corrects the lean.
   float class_weight(int cls) const { return class_weights_[cls]; }
   int member_count() const { return int(members_.size()); }
 

@@ -22,16 +22,16 @@ struct DrumClassInfo {
   uint8_t default_note;     // General MIDI
 };
 inline constexpr std::array<DrumClassInfo, kDrumClassCount> kDrumClasses{{
-    {"kick", "Kick", 36},
-    {"snare", "Snare", 38},
-    {"hihat_closed", "Closed hi-hat", 42},
-    {"hihat_open", "Open hi-hat", 46},
-    {"hihat_pedal", "Pedal hi-hat", 44},
-    {"tom_high", "High tom", 50},
-    {"tom_mid", "Mid tom", 47},
-    {"tom_floor", "Floor tom", 43},
-    {"crash", "Crash", 49},
-    {"ride", "Ride", 51},
+    {kDetectedSoundNames[0], "Kick", 36},
+    {kDetectedSoundNames[1], "Snare", 38},
+    {kDetectedSoundNames[2], "Closed hi-hat", 42},
+    {kDetectedSoundNames[3], "Open hi-hat", 46},
+    {kDetectedSoundNames[4], "Pedal hi-hat", 44},
+    {kDetectedSoundNames[5], "High tom", 50},
+    {kDetectedSoundNames[6], "Mid tom", 47},
+    {kDetectedSoundNames[7], "Floor tom", 43},
+    {kDetectedSoundNames[8], "Crash", 49},
+    {kDetectedSoundNames[9], "Ride", 51},
 }};
 
 enum class ParamKind : uint8_t { Float, Integer, Toggle, Enum };
