@@ -35,7 +35,8 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None):
+def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None,
+            pitch_semitones=0.0):
     set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     neg = np.array([bool(i.get("negative")) for i in items])
@@ -65,6 +66,8 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
             y = it["ys"][start + reach - lookahead:start + reach - lookahead + frames]
             if len(x) < frames + reach or len(y) < frames:
                 continue
+            if pitch_semitones > 0:  # an unknown kit's tuning: every frequency scaled alike
+                x = pitch_shifted(x, 2.0 ** (rng.uniform(-pitch_semitones, pitch_semitones) / 12.0))
             # Level and colour: any gain, a tilt across the bands.
             band_index = BAND_INDEX[:x.shape[1]]
             tilt = rng.uniform(-8, 8) * (band_index * (2 / (dataset.BANDS - 1)) - 1)
@@ -88,6 +91,32 @@ def mel_band_index(hz):
 # bands (feature version 2) as it does the short window's bands of the same frequencies.
 _LONG = np.linspace(2595.0 * np.log10(1 + 30 / 700), 2595.0 * np.log10(1 + 1000 / 700), dataset.LONG_WINDOW_BANDS + 2)[1:-1]
 BAND_INDEX = np.concatenate([np.arange(dataset.BANDS), mel_band_index(700.0 * (10 ** (_LONG / 2595.0) - 1))]).astype(np.float32)
+
+
+# Each feature's centre (Hz) and, for a frequency, its fractional place among its own window's
+# bands: the short window's 48 mel bands, then version 2's long window's 24.
+_MEL = lambda f: 2595.0 * np.log10(1.0 + f / 700.0)
+_HZ = lambda m: 700.0 * (10 ** (m / 2595.0) - 1)
+_SHORT_STEP = (_MEL(16000.0) - _MEL(30.0)) / (dataset.BANDS + 1)
+_LONG_STEP = (_MEL(1000.0) - _MEL(30.0)) / (dataset.LONG_WINDOW_BANDS + 1)
+SHORT_HZ = _HZ(_MEL(30.0) + _SHORT_STEP * np.arange(1, dataset.BANDS + 1))
+LONG_HZ = _HZ(_LONG)
+
+
+def pitch_shifted(x, ratio):
+    """Features of the same sound with every frequency times ratio: each band reads the bands
+    of its window at its centre / ratio, interpolated in dB (held at the window's edges)."""
+    out = np.empty_like(x)
+    groups = [(0, SHORT_HZ, _SHORT_STEP)] + ([(dataset.BANDS, LONG_HZ, _LONG_STEP)] if x.shape[1] > dataset.BANDS else [])
+    for first, hz, step in groups:
+        n = len(hz)
+        src = np.clip((_MEL(hz / ratio) - _MEL(30.0)) / step - 1, 0, n - 1)
+        lo = np.floor(src).astype(int)
+        hi = np.minimum(lo + 1, n - 1)
+        w = (src - lo).astype(np.float32)
+        block = x[:, first:first + n]
+        out[:, first:first + n] = block[:, lo] * (1 - w) + block[:, hi] * w
+    return out
 
 
 def group_union_logp(logits):
@@ -181,6 +210,8 @@ def main():
                     help="positive weight of a class grows as (most frequent / its count) ** this")
     ap.add_argument("--eq-db", type=float, default=0.0,
                     help="random broad equaliser bumps of up to this many dB on every training crop")
+    ap.add_argument("--pitch-semitones", type=float, default=0.0,
+                    help="every training crop's frequencies scaled by a random factor of up to this many semitones either way")
     ap.add_argument("--noise", default=None, help="render_noise.py's files: noise in which no drum is struck")
     ap.add_argument("--noise-share", type=float, default=0.05, help="share of the crops drawn from --noise")
     ap.add_argument("--hold-songs", action="store_true",
@@ -229,7 +260,8 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares)
+    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares,
+                  a.pitch_semitones)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)

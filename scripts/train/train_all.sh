@@ -25,13 +25,15 @@ VARIANT=${3:-live}
 # (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks,
 # LIVE_MEMBERS="1:2" one live network (the live model is two seeds averaged since 2026-12-18:
 # the seed lottery in scripts/train/README.md).
+# TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
+# for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's.
 case "$VARIANT" in
-  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=vd-live MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
+  live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4 ;;  # 0.4 since 2026-12-22 (0.25 before)
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
-           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=vd-offline MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
+           MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=${RUN_TAG:-vd-offline} MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
            AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.25 STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT" ;;
@@ -64,7 +66,7 @@ for F in $VERSIONS; do
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in '$AUG_SETS'.split()]"
 done
-COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10"
+COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 ${TRAIN_ARGS:-}"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
