@@ -36,7 +36,7 @@ def soft_targets(y):
 
 
 def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None,
-            pitch_semitones=0.0):
+            pitch_semitones=0.0, mix_crops=0.0):
     set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     neg = np.array([bool(i.get("negative")) for i in items])
@@ -56,16 +56,28 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
             prob[mine] = share * lengths[mine] / lengths[mine].sum()
     if neg.any():  # render_noise.py's files get noise_share of the crops
         prob = np.where(neg, noise_share * lengths_all / lengths_all[neg].sum(), (1 - noise_share) * prob)
+    def crop(k):
+        it = items[k]
+        T = len(it["x"])
+        start = rng.integers(0, max(1, T - frames - reach))
+        x = it["x"][start:start + frames + reach].copy()
+        y = it["ys"][start + reach - lookahead:start + reach - lookahead + frames]
+        return (x, y) if len(x) == frames + reach and len(y) == frames else (None, None)
+
     while True:
         xs, ys = [], []
         for k in rng.choice(len(items), size=batch, p=prob):
-            it = items[k]
-            T = len(it["x"])
-            start = rng.integers(0, max(1, T - frames - reach))
-            x = it["x"][start:start + frames + reach].copy()
-            y = it["ys"][start + reach - lookahead:start + reach - lookahead + frames]
-            if len(x) < frames + reach or len(y) < frames:
+            x, y = crop(k)
+            if x is None:
                 continue
+            if mix_crops > 0 and rng.random() < mix_crops:
+                # Another crop sounding with it, up to 12 dB under it: drums of two kits struck
+                # together, one masking the other. Band energies add as powers.
+                x2, y2 = crop(rng.choice(len(items), p=prob))
+                if x2 is not None:
+                    gain_db = rng.uniform(-12.0, 0.0)
+                    x = (10.0 * np.log10(10.0 ** (x / 10.0) + 10.0 ** ((x2 + gain_db) / 10.0))).astype(np.float32)
+                    y = np.maximum(y, y2)
             if pitch_semitones > 0:  # an unknown kit's tuning: every frequency scaled alike
                 x = pitch_shifted(x, 2.0 ** (rng.uniform(-pitch_semitones, pitch_semitones) / 12.0))
             # Level and colour: any gain, a tilt across the bands.
@@ -212,6 +224,8 @@ def main():
                     help="random broad equaliser bumps of up to this many dB on every training crop")
     ap.add_argument("--pitch-semitones", type=float, default=0.0,
                     help="every training crop's frequencies scaled by a random factor of up to this many semitones either way")
+    ap.add_argument("--mix-crops", type=float, default=0.0,
+                    help="share of the training crops with a second crop laid over them (its hits labelled too)")
     ap.add_argument("--noise", default=None, help="render_noise.py's files: noise in which no drum is struck")
     ap.add_argument("--noise-share", type=float, default=0.05, help="share of the crops drawn from --noise")
     ap.add_argument("--hold-songs", action="store_true",
@@ -261,7 +275,7 @@ def main():
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
     gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares,
-                  a.pitch_semitones)
+                  a.pitch_semitones, a.mix_crops)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)
