@@ -86,6 +86,9 @@ def main():
                     help="the groups whose pools the --val-kits join (repeatable; default every group)")
     ap.add_argument("--picker", choices=["peak", "rise"], default="peak",
                     help="the detector's picker (OnsetNetwork::Picker): rise spends the peak's frame on look-ahead")
+    ap.add_argument("--transcribe", default=None,
+                    help="vdrum-transcribe: steady noise is heard by the detector itself, on the model file each "
+                         "trial's gates make (both presets), rather than by this script's mirror of its picker")
     ap.add_argument("--max-latency", type=int, default=None,
                     help="refuse a model whose latency at 44.1 kHz (PercussionDetector's) exceeds this many frames")
     a = ap.parse_args()
@@ -129,12 +132,21 @@ def main():
               "F5", round(r["F5"], 3), "thresholds", [round(t, 2) for t in thr[kind]])
     # The rise gate per group: the value that gives the best F summed over both pools, among
     # those with which the shipped networks hear no hit in steady noise (in either mode).
-    with tempfile.TemporaryDirectory() as tmp:
-        noise_x, steady = steady_noise(a.tool, tmp)
-        noise_x = np.array(noise_x)  # read now: the cached features go with the directory
+    tmp = tempfile.TemporaryDirectory()
+    noise_x, steady = steady_noise(a.tool, tmp.name)
+    noise_x = np.array(noise_x)  # read now: the cached features go with the directory
     noise_p = np.mean([train.activations(n, noise_x) for n in final], axis=0)
     vbands = export_model.velocity_bands()
     min_rise = [evaluate.NO_MIN_RISE_DB] * len(dataset.CLASSES)
+
+    def noise_hits_of(g, trial):
+        if not a.transcribe:  # this script's mirror of the detector's picker
+            return sum(hits_in_steady_noise(noise_p, noise_x, steady, thr[kind], offset, g, trial, vbands)
+                       for kind in ("drums", "mix"))
+        import quiet_gates  # the detector itself, on the model file these gates make
+        trial_path = os.path.join(tmp.name, "trial.txt")
+        export_model.export(final, trial_path, thr["drums"], thr["mix"], offset, trial, a.picker)
+        return quiet_gates.hits_per_group(a.transcribe, trial_path, os.path.join(tmp.name, "steady_noise.flac"), steady)[g]
     for g, members in enumerate(dataset.GROUPS):
         scores, noise_hits = {}, {}
         for gate in RISE_GRID_DB:
@@ -150,8 +162,7 @@ def main():
                         c3 += evaluate.counts(it["hits"], est)[0][g]
                 f += evaluate.fscores(c3[None])[0]
             scores[gate] = f / 2
-            noise_hits[gate] = sum(hits_in_steady_noise(noise_p, noise_x, steady, thr[kind], offset, g, trial, vbands)
-                                   for kind in ("drums", "mix"))
+            noise_hits[gate] = noise_hits_of(g, trial)
         quiet = [v for v in RISE_GRID_DB if noise_hits[v] == 0] or [RISE_GRID_DB[-1]]
         best = max(quiet, key=lambda v: scores[v])
         for c in members:

@@ -26,7 +26,9 @@ VARIANT=${3:-live}
 # LIVE_MEMBERS="1:2" one live network (the live model is two seeds averaged since 2026-12-18:
 # the seed lottery in scripts/train/README.md).
 # TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
-# for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's.
+# for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's;
+# SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
+# ship.py options.
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
@@ -42,6 +44,8 @@ esac
 PY=/usr/bin/python3
 cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
 TOOL=$BUILD/bin/vdrum-dsp-features
+VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
+if [ -z "${SHIP_ONLY:-}" ]; then
 nice $PY "$T/render_corpus.py" "$WORK/vd-corpus" "$T/dev-split.json"
 nice $PY "$T/render_patterns.py" "$WORK/vd-patterns" --per-kit 6
 # Many new kits made from the dev kits' samples and a synthesiser (render_kits.py). The
@@ -59,7 +63,6 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --se
 nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
 nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
 AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share $AUG_SHARE"
-VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
 # Warm the feature cache once per version, so the parallel runs below only read it.
 for F in $VERSIONS; do
   nice $PY -c "import sys, json; sys.path.insert(0, '$T'); import dataset, load_corpus; dataset.FEATURE_VERSION = $F; k = json.load(open('$T/dev-split.json'))['kits']; \
@@ -81,12 +84,13 @@ for M in $MEMBERS; do
   nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --out "$RUN-final-s$S.txt" &
   wait
 done
+fi
 nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
   local out="" M
   for M in $MEMBERS; do out="$out${out:+,}$WORK/$TAG-v${M%%:*}-$1-s${M#*:}.txt.pt"; done
   echo "$out"
 }
-$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP ${SHIP_ARGS:-} --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 # Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
 # ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
