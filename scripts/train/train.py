@@ -93,26 +93,31 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
         yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
 
 
+def _mel(hz):
+    return 2595.0 * np.log10(1.0 + hz / 700.0)
+
+
+def _hz(mel):
+    return 700.0 * (10 ** (mel / 2595.0) - 1)
+
+
 def mel_band_index(hz):
     """Where a frequency lies among the short window's mel bands (0 .. BANDS - 1, fractional)."""
-    mel = lambda f: 2595.0 * np.log10(1.0 + f / 700.0)
-    return (mel(hz) - mel(30.0)) / ((mel(16000.0) - mel(30.0)) / (dataset.BANDS + 1)) - 1
+    return (_mel(hz) - _mel(30.0)) / ((_mel(16000.0) - _mel(30.0)) / (dataset.BANDS + 1)) - 1
 
 
 # Every feature's place on the mel band scale, so a tilt or a boost colours the long window's
 # bands (feature version 2) as it does the short window's bands of the same frequencies.
-_LONG = np.linspace(2595.0 * np.log10(1 + 30 / 700), 2595.0 * np.log10(1 + 1000 / 700), dataset.LONG_WINDOW_BANDS + 2)[1:-1]
-BAND_INDEX = np.concatenate([np.arange(dataset.BANDS), mel_band_index(700.0 * (10 ** (_LONG / 2595.0) - 1))]).astype(np.float32)
+_LONG = np.linspace(_mel(30.0), _mel(1000.0), dataset.LONG_WINDOW_BANDS + 2)[1:-1]
+BAND_INDEX = np.concatenate([np.arange(dataset.BANDS), mel_band_index(_hz(_LONG))]).astype(np.float32)
 
 
-# Each feature's centre (Hz) and, for a frequency, its fractional place among its own window's
-# bands: the short window's 48 mel bands, then version 2's long window's 24.
-_MEL = lambda f: 2595.0 * np.log10(1.0 + f / 700.0)
-_HZ = lambda m: 700.0 * (10 ** (m / 2595.0) - 1)
-_SHORT_STEP = (_MEL(16000.0) - _MEL(30.0)) / (dataset.BANDS + 1)
-_LONG_STEP = (_MEL(1000.0) - _MEL(30.0)) / (dataset.LONG_WINDOW_BANDS + 1)
-SHORT_HZ = _HZ(_MEL(30.0) + _SHORT_STEP * np.arange(1, dataset.BANDS + 1))
-LONG_HZ = _HZ(_LONG)
+# Each feature's centre (Hz) and the mel step between its window's bands: the short window's 48
+# bands, then version 2's long window's 24.
+_SHORT_STEP = (_mel(16000.0) - _mel(30.0)) / (dataset.BANDS + 1)
+_LONG_STEP = (_mel(1000.0) - _mel(30.0)) / (dataset.LONG_WINDOW_BANDS + 1)
+SHORT_HZ = _hz(_mel(30.0) + _SHORT_STEP * np.arange(1, dataset.BANDS + 1))
+LONG_HZ = _hz(_LONG)
 
 
 def pitch_shifted(x, ratio):
@@ -122,7 +127,7 @@ def pitch_shifted(x, ratio):
     groups = [(0, SHORT_HZ, _SHORT_STEP)] + ([(dataset.BANDS, LONG_HZ, _LONG_STEP)] if x.shape[1] > dataset.BANDS else [])
     for first, hz, step in groups:
         n = len(hz)
-        src = np.clip((_MEL(hz / ratio) - _MEL(30.0)) / step - 1, 0, n - 1)
+        src = np.clip((_mel(hz / ratio) - _mel(30.0)) / step - 1, 0, n - 1)
         lo = np.floor(src).astype(int)
         hi = np.minimum(lo + 1, n - 1)
         w = (src - lo).astype(np.float32)
