@@ -36,7 +36,7 @@ def soft_targets(y):
 
 
 def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None,
-            pitch_semitones=0.0, mix_crops=0.0):
+            pitch_semitones=0.0, mix_crops=0.0, pitch_above_hz=0.0):
     set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     neg = np.array([bool(i.get("negative")) for i in items])
@@ -79,7 +79,7 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
                     x = (10.0 * np.log10(10.0 ** (x / 10.0) + 10.0 ** ((x2 + gain_db) / 10.0))).astype(np.float32)
                     y = np.maximum(y, y2)
             if pitch_semitones > 0:  # an unknown kit's tuning: every frequency scaled alike
-                x = pitch_shifted(x, 2.0 ** (rng.uniform(-pitch_semitones, pitch_semitones) / 12.0))
+                x = pitch_shifted(x, 2.0 ** (rng.uniform(-pitch_semitones, pitch_semitones) / 12.0), pitch_above_hz)
             # Level and colour: any gain, a tilt across the bands.
             band_index = BAND_INDEX[:x.shape[1]]
             tilt = rng.uniform(-8, 8) * (band_index * (2 / (dataset.BANDS - 1)) - 1)
@@ -120,14 +120,17 @@ SHORT_HZ = _hz(_mel(30.0) + _SHORT_STEP * np.arange(1, dataset.BANDS + 1))
 LONG_HZ = _hz(_LONG)
 
 
-def pitch_shifted(x, ratio):
+def pitch_shifted(x, ratio, above_hz=0.0):
     """Features of the same sound with every frequency times ratio: each band reads the bands
-    of its window at its centre / ratio, interpolated in dB (held at the window's edges)."""
+    of its window at its centre / ratio, interpolated in dB (held at the window's edges). With
+    above_hz, the bands below it keep their own values and lend none to those above."""
     out = np.empty_like(x)
     groups = [(0, SHORT_HZ, _SHORT_STEP)] + ([(dataset.BANDS, LONG_HZ, _LONG_STEP)] if x.shape[1] > dataset.BANDS else [])
     for first, hz, step in groups:
         n = len(hz)
-        src = np.clip((_mel(hz / ratio) - _mel(30.0)) / step - 1, 0, n - 1)
+        kept = int(np.searchsorted(hz, above_hz))
+        src = np.clip((_mel(hz / ratio) - _mel(30.0)) / step - 1, kept, n - 1)
+        src[:kept] = np.arange(kept)
         lo = np.floor(src).astype(int)
         hi = np.minimum(lo + 1, n - 1)
         w = (src - lo).astype(np.float32)
@@ -229,6 +232,8 @@ def main():
                     help="random broad equaliser bumps of up to this many dB on every training crop")
     ap.add_argument("--pitch-semitones", type=float, default=0.0,
                     help="every training crop's frequencies scaled by a random factor of up to this many semitones either way")
+    ap.add_argument("--pitch-above-hz", type=float, default=0.0,
+                    help="--pitch-semitones shifts only the bands above this frequency (the kick's and bass's stay)")
     ap.add_argument("--mix-crops", type=float, default=0.0,
                     help="share of the training crops with a second crop laid over them (its hits labelled too)")
     ap.add_argument("--noise", default=None, help="render_noise.py's files: noise in which no drum is struck")
@@ -280,7 +285,7 @@ def main():
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
     gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares,
-                  a.pitch_semitones, a.mix_crops)
+                  a.pitch_semitones, a.mix_crops, a.pitch_above_hz)
     t0 = time.time()
     for step in range(a.steps):
         x, y = next(gen)
