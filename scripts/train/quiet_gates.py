@@ -58,7 +58,9 @@ def main():
         quiet = [v for v in ship.RISE_GRID_DB if hits[v][g] == 0] or [ship.RISE_GRID_DB[-1]]
         for c in members:
             gates[c] = max(present[c], quiet[0])
-        print(evaluate.GROUP_NAMES[g], "hits in steady noise per gate (dB):", {v: hits[v][g] for v in ship.RISE_GRID_DB},
+        # A gate under the present one is never tried (the file keeps its own): not printed.
+        tried = [v for v in ship.RISE_GRID_DB if v >= min(present[c] for c in members)]
+        print(evaluate.GROUP_NAMES[g], "hits in steady noise per gate tried (dB):", {v: hits[v][g] for v in tried},
               "->", [gates[c] for c in members])
         if hits[quiet[0]][g]:
             print(f"quiet_gates.py: warning: {evaluate.GROUP_NAMES[g]} still fires in steady noise")
