@@ -29,6 +29,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_offline.txt)
 else()
   set(VDRUM_DETECTOR_OFFLINE_MODEL "" CACHE INTERNAL "offline detector model file")
 endif()
+# The second opinion's model (Render's and vdrum-transcribe's song pass's); without it, the live model.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_confirm.txt)
+  set(VDRUM_DETECTOR_CONFIRM_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_confirm.txt CACHE INTERNAL "second opinion model file")
+else()
+  set(VDRUM_DETECTOR_CONFIRM_MODEL "" CACHE INTERNAL "second opinion model file")
+endif()
 
 # Tools: features for training (the same code as the plugin), and a file-to-TSV driver.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

@@ -8,8 +8,9 @@ set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percuss
 
 # The model files, those the engine has, ship inside the bundle under their own names: the
 # live one, and the offline one (more look-ahead, about 3250 frames of latency), which the plugin runs
-# when its look-ahead is set to Render and vdrum-transcribe runs by default.
-# KIND is MODEL or OFFLINE_MODEL; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
+# when its look-ahead is set to Render and vdrum-transcribe runs by default, and the one that
+# gives Render's weak peaks (and vdrum-transcribe's song pass) a second opinion.
+# KIND is MODEL, OFFLINE_MODEL or CONFIRM_MODEL; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
 set(model_output "")
 function(vdrum_bundle_model kind file)
   set(name "")
@@ -26,12 +27,14 @@ function(vdrum_bundle_model kind file)
 endfunction()
 vdrum_bundle_model(MODEL "${VDRUM_DETECTOR_MODEL}")
 vdrum_bundle_model(OFFLINE_MODEL "${VDRUM_DETECTOR_OFFLINE_MODEL}")
+vdrum_bundle_model(CONFIRM_MODEL "${VDRUM_DETECTOR_CONFIRM_MODEL}")
 set(model_file_name "${PERCUSSION_DETECT_MODEL_FILE_NAME}")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)
 target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)
 target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}"
-  VDRUM_RENDER_MODEL_FILE_NAME="${PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME}")
+  VDRUM_RENDER_MODEL_FILE_NAME="${PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME}"
+  VDRUM_CONFIRM_MODEL_FILE_NAME="${PERCUSSION_DETECT_CONFIRM_MODEL_FILE_NAME}")
 set_target_properties(percussion_detect PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${bundle_dir}

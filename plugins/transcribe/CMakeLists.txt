@@ -11,13 +11,14 @@ target_link_libraries(vdrum-transcribe PRIVATE vdrum_transcribe_lib CLI11::CLI11
 vdrum_warnings(vdrum-transcribe)
 
 # The models are looked for where the build puts them (the plugin's bundle), then where
-# cmake --install puts them. The offline one is the default, the plugin's one is --live.
+# cmake --install puts them. The offline one is the default, the plugin's one is --live, the
+# confirming one gives the song pass its second opinion.
 if(IS_ABSOLUTE "${VDRUM_LV2_INSTALL_DIR}")
   set(installed_bundle ${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2)
 else()
   set(installed_bundle ${CMAKE_INSTALL_PREFIX}/${VDRUM_LV2_INSTALL_DIR}/percussion-detect.lv2)
 endif()
-foreach(kind MODEL OFFLINE_MODEL)
+foreach(kind MODEL OFFLINE_MODEL CONFIRM_MODEL)
   if(PERCUSSION_DETECT_${kind}_FILE_NAME)
     target_compile_definitions(vdrum-transcribe PRIVATE
       VDRUM_${kind}_BUILD_PATH="${PERCUSSION_DETECT_BUNDLE_DIR}/${PERCUSSION_DETECT_${kind}_FILE_NAME}"

@@ -86,7 +86,8 @@ std::string first_existing(const std::array<const char*, 2>& candidates) {
 }
 
 // The model files to run: the one given alone (whatever its look-ahead), else the plugin's
-// live model and the offline one (the lookahead parameter chooses; this tool defaults to it).
+// live model, the offline one (the lookahead parameter chooses; this tool defaults to it) and
+// the one that confirms the offline model's weak peaks.
 transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options, const std::string& given) {
   if (!given.empty()) {
     if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
@@ -96,6 +97,7 @@ transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options,
   const std::array<const char*, 2> live{VDRUM_MODEL_BUILD_PATH, VDRUM_MODEL_INSTALL_PATH};
   options.model_path = first_existing(live);
   options.render_model_path = first_existing({VDRUM_OFFLINE_MODEL_BUILD_PATH, VDRUM_OFFLINE_MODEL_INSTALL_PATH});
+  options.confirm_model_path = first_existing({VDRUM_CONFIRM_MODEL_BUILD_PATH, VDRUM_CONFIRM_MODEL_INSTALL_PATH});
   if (options.model_path.empty() && *live[0])
     throw std::runtime_error(std::string("model file not found (looked at ") + live[0] + " and " + live[1] +
                              "); give one with --model");

@@ -76,6 +76,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   dsp::PercussionDetector detector;
   detector.load_model(options.model_path);
   detector.load_render_model(options.render_model_path);
+  detector.load_confirm_model(options.confirm_model_path);
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
   // With the render model running, the live model gives the song pass a second opinion.
@@ -113,7 +114,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
     std::vector<std::vector<double>> confirming_s;
     if (second_opinion) {
       dsp::PercussionDetector live;
-      live.load_model(options.model_path);
+      live.load_model(options.confirm_model_path.empty() ? options.model_path : options.confirm_model_path);
       configure(live, audio.sample_rate, options);
       live.set_param(int(dsp::Param::Lookahead), 0.f);
       confirming_s.resize(dsp::kGroupCount);

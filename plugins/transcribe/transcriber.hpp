@@ -16,6 +16,7 @@ struct TranscribeOptions {
   std::array<float, dsp::kParamCount> params{};  // every parameter of the table, by index
   std::string model_path;                        // empty: the engine needs none
   std::string render_model_path;                 // the lookahead parameter's Render model (optional)
+  std::string confirm_model_path;                // the second opinion's model (optional; else model_path)
   std::function<void(double fraction_done)> progress;  // optional, called now and then
   // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
   // offline model); off, each hit is decided alone, as the plugin decides it.

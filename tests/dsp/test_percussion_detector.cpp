@@ -502,6 +502,43 @@ TEST_CASE("Render's second opinion: the live model beside it only adds weak peak
   for (const uint32_t block : {1u, 1000u, 8192u}) CHECK(render_hits(true, block) == confirmed);
 }
 
+TEST_CASE("Render's second opinion runs the confirming model where one is loaded", "[dsp]") {
+  const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (live.empty() || offline.empty()) return;
+  const auto file = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
+  std::vector<float> audio(file.frames(), 0.f);
+  for (const auto& ch : file.channels)
+    for (size_t i = 0; i < audio.size(); ++i) audio[i] += ch[i] / float(file.channels.size());
+  auto render_hits = [&](const std::string& confirm, bool second_opinion) {
+    PercussionDetector det;
+    det.load_model(live);
+    det.load_render_model(offline);
+    det.load_confirm_model(confirm);
+    det.init(file.sample_rate);
+    det.set_param(int(Param::Lookahead), 1.f);
+    det.set_second_opinion(second_opinion);
+    return run_fixed(det, audio, 512);
+  };
+  // A model that names nothing: no threshold is reached, and no rise is steep enough.
+  const std::string deaf = edited_model(live, "vdrum_deaf_model.txt", [](std::string& text) {
+    for (const char* key : {"\nthresholds_drum_bus ", "\nthresholds_full_mix "}) {
+      const size_t at = text.find(key);
+      REQUIRE(at != std::string::npos);
+      text.replace(at + 1, text.find('\n', at + 1) - at - 1, std::string(key + 1) + "0.999999 0.999999 0.999999 0.999999 0.999999");
+    }
+    const size_t at = text.find("\nmin_rise_db ");
+    REQUIRE(at != std::string::npos);
+    text.replace(at + 1, text.find('\n', at + 1) - at - 1, "min_rise_db 60 60 60 60 60 60 60 60 60 60");
+  });
+  const auto by_live = render_hits("", true), alone = render_hits("", false);
+  REQUIRE(by_live != alone);  // the live model confirms some weak peaks
+  CHECK(render_hits(live, true) == by_live);  // the same model under its own name: the same notes
+  CHECK(render_hits(deaf, true) == alone);    // a model that hears nothing confirms nothing
+  PercussionDetector det;
+  CHECK_THROWS_WITH(det.load_confirm_model(std::string(VDRUM_DSP_TEST_DATA) + "/no_such_model.txt"),
+                    Catch::Contains("no_such_model.txt"));
+}
+
 TEST_CASE("a group's hit is named after its class weights: the same hits, other names", "[dsp]") {
   const auto ref = test::simple_beat(44100, 120, 4, 3000);
   const auto audio = test::render(ref, 44100, 44100 * 9);

@@ -107,6 +107,7 @@ struct PercussionDetector::Impl {
   // Render's second opinion: a detector of the live model alone, fed the same input (made in
   // init when both models are loaded), and the onsets of its last hits per group.
   std::string live_model_path;
+  std::string confirm_model_path;  // empty: the live model confirms
   std::unique_ptr<PercussionDetector> confirmer;
   bool second_opinion_on = true;
   std::array<DrumHit, kConfirmerMaxHits> confirmer_hits{};
@@ -140,7 +141,7 @@ struct PercussionDetector::Impl {
     confirmer.reset();
     if (!networks[0].loaded() || !networks[1].loaded()) return;
     confirmer = std::make_unique<PercussionDetector>();
-    confirmer->load_model(live_model_path);
+    confirmer->load_model(confirm_model_path.empty() ? live_model_path : confirm_model_path);
     confirmer->init(sample_rate);
     for (int i = 0; i < kParamCount; ++i) forward_param(i);
   }
@@ -410,6 +411,14 @@ void PercussionDetector::load_model(const std::string& path) {
 }
 
 void PercussionDetector::load_render_model(const std::string& path) { impl_->load_slot(1, path); }
+
+void PercussionDetector::load_confirm_model(const std::string& path) {
+  if (path.empty()) return;
+  OnsetNetwork().load(path);  // throws on a bad file before it is kept
+  Impl& d = *impl_;
+  d.confirm_model_path = path;
+  if (d.initialised) d.make_confirmer();
+}
 
 void PercussionDetector::init(double sample_rate) {
   if (!(sample_rate >= 22050.0 && sample_rate <= 192000.0))

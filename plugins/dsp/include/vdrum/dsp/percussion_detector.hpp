@@ -2,7 +2,7 @@
 // The percussion detector: audio in, drum hits out. A plain class: the LV2 wrapper and
 // vdrum-transcribe only move data in and out of it.
 //
-// Real-time contract: init(), load_model() and load_render_model() allocate; process(), reset() and
+// Real-time contract: init() and the load_*_model() calls allocate; process(), reset() and
 // set_param() never allocate, lock, do I/O or loop without bound. process() accepts
 // any block length; hits depend only on the audio, never on how it was cut into blocks.
 #include <cstdint>
@@ -36,6 +36,9 @@ class PercussionDetector {
   // latency); without one, that setting runs load_model()'s. Switching the setting starts
   // detection afresh (pending hits are dropped) and changes latency_frames().
   void load_render_model(const std::string& path);
+  // The model of Render's second opinion (set_second_opinion()); without one, load_model()'s.
+  // The file is read here, to report a bad one at once, and again when the second opinion is made.
+  void load_confirm_model(const std::string& path);
   // Sample rates 22050..192000. Allocates every buffer process() will use.
   void init(double sample_rate);
   void reset();
@@ -69,9 +72,9 @@ class PercussionDetector {
   void set_kick_template(bool on);
   uint64_t unlike_kicks() const;
 
-  // With both models loaded and the lookahead set to Render, the live model runs beside the
-  // render model, and a weak peak of the render model (at 0.7 of its threshold or more) is a hit
-  // where the live model has a hit of its group within 30 ms. On by default; vdrum-transcribe's
+  // With both models loaded and the lookahead set to Render, the live model (or
+  // load_confirm_model()'s) runs beside the render model, and a weak peak of the render model (at
+  // 0.7 of its threshold or more) is a hit where the live model has a hit of its group within 30 ms. On by default; vdrum-transcribe's
   // song pass, which runs the live model over the whole file itself, turns it off.
   void set_second_opinion(bool on);
 
