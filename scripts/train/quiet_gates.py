@@ -42,12 +42,13 @@ def main():
     ap.add_argument("model")
     ap.add_argument("--transcribe", required=True)
     ap.add_argument("-o", "--out", help="default: rewrite MODEL")
+    ap.add_argument("--noise-bursts", type=int, default=ship.NOISE_BURSTS, help="as ship.py's")
     a = ap.parse_args()
     lines = open(a.model).read().split("\n")
     present = export_model.read_line(lines, "min_rise_db")
     with tempfile.TemporaryDirectory() as tmp:
         noise_path = os.path.join(tmp, "steady_noise.flac")
-        steady = ship.write_steady_noise(noise_path)
+        steady = ship.write_steady_noise(noise_path, a.noise_bursts)
         hits = {}
         for gate in ship.RISE_GRID_DB:
             path = os.path.join(tmp, "trial.txt")

@@ -36,19 +36,19 @@ SPLIT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dev-split.json
 RISE_GRID_DB = [evaluate.NO_MIN_RISE_DB, 0.0, 1.0, 2.0, 3.0, 6.0]
 # Steady noise is no drum: past its first STEADY_AFTER_S, a burst of white noise must give no
 # hit (PercussionDetector's contract; tests/plugin "steady noise inside a burst"). Our own
-# noise, two levels, NOISE_BURSTS bursts each of NOISE_BURST_S.
+# noise, two levels, NOISE_BURSTS bursts of each (by default) of NOISE_BURST_S.
 NOISE_BURSTS, NOISE_BURST_S, NOISE_GAP_S, STEADY_AFTER_S = 10, 0.3, 0.8, 0.06
 NOISE_RMS = (0.02, 0.2)
 
 
-def write_steady_noise(path):
-    """Writes white-noise bursts in silence to `path`; returns the (start, end) in seconds of
-    each burst's steady part."""
+def write_steady_noise(path, bursts=NOISE_BURSTS):
+    """Writes white-noise bursts in silence to `path`, `bursts` of each level; returns the
+    (start, end) in seconds of each burst's steady part. More bursts begin with the same ones."""
     rng = np.random.default_rng(20261218)
     period = NOISE_BURST_S + NOISE_GAP_S
-    audio = np.zeros((int(dataset.RATE * (NOISE_GAP_S + period * NOISE_BURSTS * len(NOISE_RMS))), 2), np.float32)
+    audio = np.zeros((int(dataset.RATE * (NOISE_GAP_S + period * bursts * len(NOISE_RMS))), 2), np.float32)
     steady = []
-    for b in range(NOISE_BURSTS * len(NOISE_RMS)):
+    for b in range(bursts * len(NOISE_RMS)):
         start = NOISE_GAP_S + b * period
         n = int(dataset.RATE * NOISE_BURST_S)
         i = int(dataset.RATE * start)
@@ -58,10 +58,10 @@ def write_steady_noise(path):
     return steady
 
 
-def steady_noise(tool, work_dir):
+def steady_noise(tool, work_dir, bursts=NOISE_BURSTS):
     """Band features of write_steady_noise's bursts, and their steady parts."""
     path = os.path.join(work_dir, "steady_noise.flac")
-    steady = write_steady_noise(path)
+    steady = write_steady_noise(path, bursts)
     return dataset.features(tool, path, work_dir), steady
 
 
@@ -89,6 +89,8 @@ def main():
     ap.add_argument("--transcribe", default=None,
                     help="vdrum-transcribe: steady noise is heard by the detector itself, on the model file each "
                          "trial's gates make (both presets), rather than by this script's mirror of its picker")
+    ap.add_argument("--noise-bursts", type=int, default=NOISE_BURSTS,
+                    help="bursts of each level in the steady noise that must give no hit (a rare false hit needs many)")
     ap.add_argument("--max-latency", type=int, default=None,
                     help="refuse a model whose latency at 44.1 kHz (PercussionDetector's) exceeds this many frames")
     a = ap.parse_args()
@@ -133,7 +135,7 @@ def main():
     # The rise gate per group: the value that gives the best F summed over both pools, among
     # those with which the shipped networks hear no hit in steady noise (in either mode).
     tmp = tempfile.TemporaryDirectory()
-    noise_x, steady = steady_noise(a.tool, tmp.name)
+    noise_x, steady = steady_noise(a.tool, tmp.name, a.noise_bursts)
     noise_x = np.array(noise_x)  # read now: the cached features go with the directory
     noise_p = np.mean([train.activations(n, noise_x) for n in final], axis=0)
     vbands = export_model.velocity_bands()

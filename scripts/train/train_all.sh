@@ -28,7 +28,8 @@ VARIANT=${3:-live}
 # TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
 # for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's;
 # SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
-# ship.py options.
+# ship.py options; NOISE_BURSTS: bursts of each level in ship.py's and quiet_gates.py's steady
+# noise (10 by default).
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
@@ -90,11 +91,12 @@ nets() {  # NAME: the members' networks, comma-separated (ship.py's ensemble)
   for M in $MEMBERS; do out="$out${out:+,}$WORK/$TAG-v${M%%:*}-$1-s${M#*:}.txt.pt"; done
   echo "$out"
 }
-$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP ${SHIP_ARGS:-} --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
+NOISE="--noise-bursts ${NOISE_BURSTS:-10}"
+$PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICKER $SHIP $NOISE ${SHIP_ARGS:-} --corpus "$WORK/vd-corpus" --tool "$TOOL" --cache "$WORK/vd-feat" \
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 # Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
 # ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
-$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe"
+$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe" $NOISE
 # Which class of its group a hit is named, weighed on kits no network heard (README, "class weights").
 $PY "$T/tune_class_weights.py" "$ROOT/plugins/dsp/model/$MODEL" "$WORK/vd-val" --transcribe "$BUILD/bin/vdrum-transcribe" \
   --write "$ROOT/plugins/dsp/model/$MODEL"
