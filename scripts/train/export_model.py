@@ -46,6 +46,15 @@ def with_line(lines, key, values):
     return [f"{key} {fmt(values)}" if line.startswith(key + " ") else line for line in lines]
 
 
+def with_kick_rise_lowpass(lines, span_ms):
+    """The lines with a `kick_rise_lowpass_ms` line (OnsetNetwork: the kick's rise gate on the
+    input's low-passed peak), after the tuned constants, before the networks."""
+    lines = [l for l in lines if not l.startswith("kick_rise_lowpass_ms ")]
+    keys = ("velocity_bands", "min_rise_db", "picker", "class_weights")
+    at = max(i for i, l in enumerate(lines) if l.split(" ")[0] in keys)
+    return lines[:at + 1] + [f"kick_rise_lowpass_ms {fmt([span_ms])}"] + lines[at + 1:]
+
+
 def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None, picker="peak"):
     """nets: one OnsetNet, or several (an ensemble, format 2: their activations are averaged);
     picker: the detector's picker the thresholds were chosen with (OnsetNetwork::Picker)."""

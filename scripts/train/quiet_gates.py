@@ -7,6 +7,8 @@ fold networks are gone cannot be weighed so. Here each group's gate becomes the 
 of ship.py's grid, never below its present one, with which vdrum-transcribe (the detector's own
 code, on the model file as it ships) names no hit inside ship.py's steady noise with either
 preset. No drum recording is read: the rule spends nothing of the held-out material.
+--kick-lowpass-ms MS writes a kick_rise_lowpass_ms line (the kick's gate on the input's low-passed
+peak over the MS before the onset) and chooses the kick's gate afresh, the smallest quiet one.
 """
 import argparse
 import os
@@ -43,9 +45,14 @@ def main():
     ap.add_argument("--transcribe", required=True)
     ap.add_argument("-o", "--out", help="default: rewrite MODEL")
     ap.add_argument("--noise-bursts", type=int, default=ship.NOISE_BURSTS, help="as ship.py's")
+    ap.add_argument("--kick-lowpass-ms", type=float, default=None,
+                    help="the kick's rise gate on the low-passed peak over this span (its gate chosen afresh)")
     a = ap.parse_args()
     lines = open(a.model).read().split("\n")
     present = export_model.read_line(lines, "min_rise_db")
+    if a.kick_lowpass_ms:
+        lines = export_model.with_kick_rise_lowpass(lines, a.kick_lowpass_ms)
+        present[dataset.GROUPS[0][0]] = ship.RISE_GRID_DB[0]  # another measure: its gate from the grid's lowest
     with tempfile.TemporaryDirectory() as tmp:
         noise_path = os.path.join(tmp, "steady_noise.flac")
         steady = ship.write_steady_noise(noise_path, a.noise_bursts)

@@ -32,6 +32,7 @@ def with_weights(model_text, weights):
     """The model text with its class_weights line (after picker, or min_rise_db, or velocity_bands)."""
     lines = [l for l in model_text.split("\n") if not l.startswith("class_weights ")]
     at = max(i for i, l in enumerate(lines) if l.split(" ")[0] in ("velocity_bands", "min_rise_db", "picker"))
+    # (class_weights comes before an optional kick_rise_lowpass_ms line, which stays where it is)
     return "\n".join(lines[:at + 1] + ["class_weights " + " ".join(f"{w:g}" for w in weights)] + lines[at + 1:])
 
 

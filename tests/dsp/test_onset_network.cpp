@@ -208,6 +208,18 @@ TEST_CASE("model parser: class weights are optional, 1 without them", "[dsp]") {
   CHECK(weighed.picker() == OnsetNetwork::Picker::Rise);
 }
 
+TEST_CASE("model parser: the kick's low-passed rise gate is optional, and its span checked", "[dsp]") {
+  OnsetNetwork plain, lowpass, net;
+  plain.parse(model_head(1) + member_text(1) + "end\n", "plain");
+  lowpass.parse(model_head(1) + "class_weights 1 1 1 1 1 1 1 1 1 1\nkick_rise_lowpass_ms 30\n" + member_text(1) + "end\n", "lp");
+  CHECK(plain.kick_rise_lowpass_ms() == 0.f);
+  CHECK(lowpass.kick_rise_lowpass_ms() == 30.f);
+  CHECK_THROWS_WITH(net.parse(model_head(1) + "kick_rise_lowpass_ms 5\n" + member_text(1) + "end\n", "m"),
+                    Catch::Contains("kick_rise_lowpass_ms must be in 10..100"));
+  CHECK_THROWS_WITH(net.parse(model_head(1) + "kick_rise_lowpass_ms 1e9\n" + member_text(1) + "end\n", "m"),
+                    Catch::Contains("kick_rise_lowpass_ms must be in 10..100"));
+}
+
 TEST_CASE("model parser: an ensemble's member count is checked", "[dsp]") {
   OnsetNetwork net;
   const std::string one = member_text(1);

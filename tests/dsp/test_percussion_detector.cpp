@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "audio_file.hpp"
@@ -537,6 +538,47 @@ TEST_CASE("Render's second opinion runs the confirming model where one is loaded
   PercussionDetector det;
   CHECK_THROWS_WITH(det.load_confirm_model(std::string(VDRUM_DSP_TEST_DATA) + "/no_such_model.txt"),
                     Catch::Contains("no_such_model.txt"));
+}
+
+TEST_CASE("the kick's low-passed rise gate drops kicks only, and more the higher it is", "[dsp]") {
+  const std::string live = VDRUM_DETECTOR_MODEL_PATH;
+  if (live.empty()) return;
+  const auto ref = test::simple_beat(44100, 120, 4, 3000);
+  auto audio = test::render(ref, 44100, 44100 * 9);
+  // A held bass note under the beat: the low end the gate's reference hears is never silence.
+  for (size_t i = 0; i < audio.size(); ++i) audio[i] += 0.02f * float(std::sin(2.0 * M_PI * 80.0 * double(i) / 44100.0));
+  auto hits_with = [&](const std::string& kick_gate_db, bool lowpass) {
+    const std::string model = edited_model(live, "vdrum_kick_gate_model.txt", [&](std::string& text) {
+      const size_t at = text.find("\nmin_rise_db ");
+      REQUIRE(at != std::string::npos);
+      const size_t first = at + std::string("\nmin_rise_db ").size();
+      text.replace(first, text.find(' ', first) - first, kick_gate_db);
+      if (lowpass) {
+        const size_t w = text.find("\nclass_weights ");
+        REQUIRE(w != std::string::npos);
+        text.insert(text.find('\n', w + 1) + 1, "kick_rise_lowpass_ms 30\n");
+      }
+    });
+    PercussionDetector det;
+    det.load_model(model);
+    det.init(44100);
+    return run_fixed(det, audio, 256);
+  };
+  auto split = [](const std::vector<AbsHit>& hits) {
+    std::vector<AbsHit> kicks, others;
+    for (const AbsHit& h : hits) (h.drum == DrumClass::Kick ? kicks : others).push_back(h);
+    return std::pair{kicks, others};
+  };
+  const auto [ungated, others] = split(hits_with("-100", false));
+  const auto [low, low_others] = split(hits_with("3", true));
+  const auto [high, high_others] = split(hits_with("60", true));
+  REQUIRE(ungated.size() >= 10);
+  CHECK(low_others == others);  // the other drums' hits do not move
+  CHECK(high_others == others);
+  CHECK(low.size() >= ungated.size() / 2);  // a beat's kicks rise well over 3 dB
+  for (const AbsHit& h : low) CHECK(std::find(ungated.begin(), ungated.end(), h) != ungated.end());
+  INFO(ungated.size() << " kicks ungated, " << low.size() << " at 3 dB, " << high.size() << " at 60 dB");
+  CHECK(high.empty());  // over the bass note no kick rises by 60 dB
 }
 
 TEST_CASE("a group's hit is named after its class weights: the same hits, other names", "[dsp]") {

@@ -135,6 +135,13 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
     }
     next = t.word();
   }
+  float kick_rise_lowpass_ms = 0.f;
+  if (next == "kick_rise_lowpass_ms") {  // optional: models before it gate kicks on their bands
+    kick_rise_lowpass_ms = float(t.number());
+    if (!(kick_rise_lowpass_ms >= 10.f && kick_rise_lowpass_ms <= kMaxKickRiseLowpassMs))
+      t.fail("kick_rise_lowpass_ms must be in 10..100");
+    next = t.word();
+  }
   // Format 2: an ensemble, "members K" and K networks; format 1: one network.
   int member_count = 1;
   if (version == 2) {
@@ -202,6 +209,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   min_rise_db_ = min_rise;
   picker_ = picker;
   class_weights_ = class_weights;
+  kick_rise_lowpass_ms_ = kick_rise_lowpass_ms;
   settle_on_silence();
 }
 

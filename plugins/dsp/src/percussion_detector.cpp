@@ -262,12 +262,19 @@ struct PercussionDetector::Impl {
 
   // A kick's level where its span has not been heard yet (Live): the input's low-passed peak
   // around the onset, all of it heard by now.
+  int64_t frames_of(double s) const { return int64_t(std::lround(s * sample_rate)); }
+  float mono_at(int64_t i) const { return i >= 0 && i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; }
   float kick_peak_db(uint64_t onset_frame_index) const {
     const int64_t onset = onset_sample_of(onset_frame_index);
-    const auto frames = [this](double s) { return int64_t(std::lround(s * sample_rate)); };
-    const auto sample = [this](int64_t i) { return i >= 0 && i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; };
-    return kick_peak.peak_db(sample, onset + frames(kKickPeakFromS),
-                             std::min(onset + frames(kKickPeakToS), int64_t(abs_frame)), frames(kKickPeakWarmupS));
+    const auto sample = [this](int64_t i) { return mono_at(i); };
+    return kick_peak.peak_db(sample, onset + frames_of(kKickPeakFromS),
+                             std::min(onset + frames_of(kKickPeakToS), int64_t(abs_frame)), frames_of(kKickPeakWarmupS));
+  }
+  // The same peak over the `span_ms` before the kick's own span begins (its rise gate's reference).
+  float kick_peak_before_db(uint64_t onset_frame_index, float span_ms) const {
+    const int64_t begin = onset_sample_of(onset_frame_index) + frames_of(kKickPeakFromS);
+    const auto sample = [this](int64_t i) { return mono_at(i); };
+    return kick_peak.peak_db(sample, begin - frames_of(span_ms * 1e-3), begin, frames_of(kKickPeakWarmupS));
   }
 
   void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
@@ -337,7 +344,10 @@ struct PercussionDetector::Impl {
       // kick's tail under a hi-hat (ship.py decides per class whether the gate pays).
       if (network.min_rise_db(best) > OnsetNetwork::kNoMinRiseDb) {
         const uint64_t from = uint64_t(std::max<int64_t>(0, j - kRiseFromHops)), to = uint64_t(std::max<int64_t>(0, j - kRiseToHops));
-        if (onset_db - bands_level_db(from, to, lo, hi) < network.min_rise_db(best)) continue;
+        const float rise_db = best == int(DrumClass::Kick) && network.kick_rise_lowpass_ms() > 0.f
+                                  ? kick_peak_db(uint64_t(j)) - kick_peak_before_db(uint64_t(j), network.kick_rise_lowpass_ms())
+                                  : onset_db - bands_level_db(from, to, lo, hi);
+        if (rise_db < network.min_rise_db(best)) continue;
       }
       const float strength = at(j) / thr;
       if (strength < candidate_floor && !confirmed(g, onset_sample_of(uint64_t(j)))) continue;
@@ -442,7 +452,9 @@ void PercussionDetector::init(double sample_rate) {
   d.kick_profiler.init(sample_rate, kRenderKickWindowS);
   d.kick_peak.init(sample_rate, kKickPeakLowpassHz);
   size_t ring = 1;
-  while (ring < max_latency_frames(sample_rate) + 2 * d.kick_profiler.window_frames() + 4 * d.hop) ring <<= 1;
+  // Also the kick rise gate's reference: the longest span before the onset, and its warm-up.
+  const auto gate_reach = uint64_t(std::ceil((OnsetNetwork::kMaxKickRiseLowpassMs * 1e-3 + kKickPeakWarmupS - kKickPeakFromS) * sample_rate));
+  while (ring < max_latency_frames(sample_rate) + std::max<uint64_t>(2 * d.kick_profiler.window_frames(), gate_reach) + 4 * d.hop) ring <<= 1;
   d.mono.assign(ring, 0.f);
   d.mono_mask = ring - 1;
   d.make_confirmer();

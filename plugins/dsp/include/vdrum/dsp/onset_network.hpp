@@ -85,6 +85,12 @@ class OnsetNetwork {
   // network leans towards one class of a group on unseen kits (closed hi-hats over pedal ones),
   // its weight corrects the lean.
   float class_weight(int cls) const { return class_weights_[cls]; }
+  // Where above 0, the kick's rise gate reads the input's low-passed peak (the kick's velocity,
+  // lowpass_peak.hpp) over the onset against its peak over this many ms before it, instead of
+  // the velocity bands: two 86 Hz bins swing by more than 3 dB in steady noise, a peak over
+  // tens of ms does not.
+  static constexpr float kMaxKickRiseLowpassMs = 100.f;
+  float kick_rise_lowpass_ms() const { return kick_rise_lowpass_ms_; }
   int member_count() const { return int(members_.size()); }
 
  private:
@@ -103,6 +109,7 @@ class OnsetNetwork {
   std::array<std::array<int, 2>, kDrumClassCount> velocity_bands_{};
   std::array<float, kDrumClassCount> min_rise_db_{};
   std::array<float, kDrumClassCount> class_weights_{};
+  float kick_rise_lowpass_ms_ = 0.f;
 };
 
 }  // namespace vdrum::dsp
