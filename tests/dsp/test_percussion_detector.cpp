@@ -553,6 +553,8 @@ TEST_CASE("the kick's low-passed rise gate drops kicks only, and more the higher
       REQUIRE(at != std::string::npos);
       const size_t first = at + std::string("\nmin_rise_db ").size();
       text.replace(first, text.find(' ', first) - first, kick_gate_db);
+      const size_t had = text.find("\nkick_rise_lowpass_ms ");
+      if (had != std::string::npos) text.erase(had + 1, text.find('\n', had + 1) - had);
       if (lowpass) {
         const size_t w = text.find("\nclass_weights ");
         REQUIRE(w != std::string::npos);
