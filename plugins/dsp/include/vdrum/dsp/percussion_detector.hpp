@@ -74,8 +74,9 @@ class PercussionDetector {
 
   // With both models loaded and the lookahead set to Render, the live model (or
   // load_confirm_model()'s) runs beside the render model, and a weak peak of the render model (at
-  // 0.7 of its threshold or more) is a hit where the live model has a hit of its group within 30 ms. On by default; vdrum-transcribe's
-  // song pass, which runs the live model over the whole file itself, turns it off.
+  // 0.7 of its threshold or more) is a hit where the live model has a hit of its group within
+  // 30 ms. On by default; vdrum-transcribe's song pass, which runs the live model over the whole
+  // file itself, turns it off.
   void set_second_opinion(bool on);
 
  private:
