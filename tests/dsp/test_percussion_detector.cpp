@@ -66,6 +66,14 @@ std::string edited_model(const std::string& path, const std::string& file_name, 
   return out;
 }
 
+// The file's channels averaged: what the detector hears of a stereo file.
+std::vector<float> mono_of(const tools::AudioFile& file) {
+  std::vector<float> mono(file.frames(), 0.f);
+  for (const auto& ch : file.channels)
+    for (size_t i = 0; i < mono.size(); ++i) mono[i] += ch[i] / float(file.channels.size());
+  return mono;
+}
+
 bool model_available() {
   std::FILE* f = std::fopen(VDRUM_DETECTOR_MODEL_PATH, "rb");
   if (f) std::fclose(f);
@@ -465,9 +473,7 @@ TEST_CASE("Render's second opinion: the live model beside it only adds weak peak
   const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
   if (live.empty() || offline.empty()) return;
   const auto file = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
-  std::vector<float> audio(file.frames(), 0.f);
-  for (const auto& ch : file.channels)
-    for (size_t i = 0; i < audio.size(); ++i) audio[i] += ch[i] / float(file.channels.size());
+  const std::vector<float> audio = mono_of(file);
   const double rate = file.sample_rate;
   uint32_t render_latency = 0;
   auto render_hits = [&](bool second_opinion, uint32_t block) {
@@ -507,9 +513,7 @@ TEST_CASE("Render's second opinion runs the confirming model where one is loaded
   const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
   if (live.empty() || offline.empty()) return;
   const auto file = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
-  std::vector<float> audio(file.frames(), 0.f);
-  for (const auto& ch : file.channels)
-    for (size_t i = 0; i < audio.size(); ++i) audio[i] += ch[i] / float(file.channels.size());
+  const std::vector<float> audio = mono_of(file);
   auto render_hits = [&](const std::string& confirm, bool second_opinion) {
     PercussionDetector det;
     det.load_model(live);
