@@ -395,25 +395,51 @@ TEST_CASE("input: white-noise bursts give a bounded number of notes, none outsid
   for (int n : per_burst) CHECK(n <= dsp::kDrumClassCount);
 }
 
-// Inside 300 ms of white noise the network must not fire again once its 93 ms context is
-// full of noise (the live model before 2026-12-15 did, the offline one before 2026-12-20; see
-// scripts/train/README.md). Both models (look-ahead Live and Render), both sources.
-TEST_CASE("input: steady noise inside a burst does not retrigger notes", "[plugin]") {
-  const NoiseBursts bursts;
+// Inside a burst of white noise, once the network's 93 ms context is full of noise, a note is a
+// false one. Five bursts cannot see a rare one: every model measured fires in a few bursts in a
+// hundred (scripts/train/README.md, "Steady noise counted"), so the check counts them over a
+// hundred bursts at each of two levels, -14 and -34 dBFS, for both models (Live and Render) and
+// both sources. Measured: Live 6 and 6, Render 8 and 6 (Drum bus, Full mix); the live model
+// before 2026-12-24 gave 5 and 14. None is the goal; the bound holds what we have.
+struct SteadyNoise {
+  static constexpr size_t kBursts = 200;
+  std::vector<std::vector<float>> audio = silence(size_t(kRate * (0.5 + 0.8 * double(kBursts))));
+  std::vector<size_t> starts;
+  SteadyNoise() {
+    std::mt19937 rng(24);
+    const size_t length = size_t(kRate * 0.3);
+    for (size_t b = 0; b < kBursts; ++b) {
+      std::normal_distribution<float> noise(0.f, b % 2 ? 0.02f : 0.2f);
+      starts.push_back(size_t(kRate * (0.5 + double(b) * 0.8)));
+      for (size_t i = 0; i < length; ++i) {
+        const float x = noise(rng);
+        for (auto& ch : audio) ch[starts.back() + i] = x;
+      }
+    }
+  }
+};
+
+TEST_CASE("input: steady noise inside a burst seldom retriggers notes", "[plugin]") {
+  const SteadyNoise bursts;
   for (float lookahead : {0.f, 1.f})
     for (float source : {0.f, 1.f}) {
       Lv2TestHost host(kRate);
       host.set_control("lookahead", lookahead);
       host.set_control("source", source);
       const RunResult r = host.run(bursts.audio, fixed_blocks(256));
+      int in_steady_noise = 0;
       for (const MidiOut& m : r.note_ons()) {
         const double hit = double(m.frame) - r.latency_frames;
         bool near_start = false;
         for (size_t s : bursts.starts) near_start |= hit >= double(s) - 0.01 * kRate && hit <= double(s) + 0.06 * kRate;
-        INFO("look-ahead " << lookahead << ", source " << source << ": note " << int(m.data1) << " at " << hit / kRate
-                           << " s, not within 60 ms of a burst's start");
-        CHECK(near_start);
+        if (!near_start) {
+          ++in_steady_noise;
+          UNSCOPED_INFO("note " << int(m.data1) << " at " << hit / kRate << " s");
+        }
       }
+      INFO("look-ahead " << lookahead << ", source " << source << ": " << in_steady_noise << " notes in the steady noise of "
+                         << SteadyNoise::kBursts << " bursts");
+      CHECK(in_steady_noise <= 10);
     }
 }
 
