@@ -44,7 +44,10 @@ def features(tool, audio_path, cache_dir):
     out = os.path.join(cache_dir, key)
     if not os.path.exists(out):
         version = [] if FEATURE_VERSION == 1 else ["--feature-version", str(FEATURE_VERSION)]
-        subprocess.run([tool, *version, audio_path, out], check=True, stdout=subprocess.DEVNULL)
+        # Written aside and renamed: a run beside this one must never map a half-written file.
+        part = f"{out}.{os.getpid()}.part"
+        subprocess.run([tool, *version, audio_path, part], check=True, stdout=subprocess.DEVNULL)
+        os.replace(part, out)
     if os.path.getsize(out) == 0:  # shorter than a hop (numpy cannot map an empty file)
         return np.zeros((0, feature_count()), dtype=np.float32)
     # Mapped, not read: runs trained side by side share the cached features' pages.
