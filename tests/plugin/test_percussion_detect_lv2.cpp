@@ -399,8 +399,8 @@ TEST_CASE("input: white-noise bursts give a bounded number of notes, none outsid
 // false one. Five bursts cannot see a rare one: every model measured fires in a few bursts in a
 // hundred (scripts/train/README.md, "Steady noise counted"), so the check counts them over a
 // hundred bursts at each of two levels, -14 and -34 dBFS, for both models (Live and Render) and
-// both sources. Measured: Live 6 and 6, Render 8 and 6 (Drum bus, Full mix); the live model
-// before 2026-12-24 gave 5 and 14. None is the goal; the bound holds what we have.
+// both sources. Measured: Live 6 and 6, Render 4 and 4 (Drum bus, Full mix); before 2026-12-24
+// the live model gave 5 and 14, Render 8 and 6. None is the goal; the bound holds what we have.
 struct SteadyNoise {
   static constexpr size_t kBursts = 200;
   std::vector<std::vector<float>> audio = silence(size_t(kRate * (0.5 + 0.8 * double(kBursts))));
