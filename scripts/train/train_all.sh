@@ -25,6 +25,7 @@ VARIANT=${3:-live}
 # (model.on_common_features). OFFLINE_MEMBERS="2:1 2:2 2:3" trains three version-2 networks,
 # LIVE_MEMBERS="1:2" one live network (the live model is two seeds averaged since 2026-12-18:
 # the seed lottery in scripts/train/README.md).
+# RECIPE_ARGS: the shipped recipe's train.py options (empty: the recipe before 2026-12-24);
 # TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
 # for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's;
 # SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
@@ -34,12 +35,15 @@ case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
+        # Since 2026-12-24 the kick's gate reads the low-passed peak, quiet in 40 bursts of each level.
+        QUIET="--kick-lowpass-ms 30 --noise-bursts 40"
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4 ;;  # 0.4 since 2026-12-22 (0.25 before)
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=${RUN_TAG:-vd-offline} MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
            AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.25 STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
-           SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT" ;;
+           SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT --transcribe $BUILD/bin/vdrum-transcribe"
+           QUIET="" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -63,6 +67,8 @@ nice $PY "$T/render_kits.py" "$WORK/vd-aug4" --first 600 --kits 300 --fills --se
 # and the offline model's tom threshold and gate.
 nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --seed 41 --wide
 nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
+# Steady noise in which no drum is struck (RECIPE_ARGS' --noise).
+nice $PY "$T/render_noise.py" "$WORK/vd-noise"
 AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share $AUG_SHARE"
 # Warm the feature cache once per version, so the parallel runs below only read it.
 for F in $VERSIONS; do
@@ -70,7 +76,9 @@ for F in $VERSIONS; do
 load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.load('$WORK/vd-patterns', k, '$TOOL', '$WORK/vd-feat'); \
 [load_corpus.load('$WORK/' + d, load_corpus.augmented_kits('$WORK/' + d), '$TOOL', '$WORK/vd-feat') for d in '$AUG_SETS'.split()]"
 done
-COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 ${TRAIN_ARGS:-}"
+# Both shipped models since 2026-12-24: the crops pitch-shifted above 150 Hz, and steady noise.
+RECIPE_ARGS=${RECIPE_ARGS-"--pitch-semitones 3 --pitch-above-hz 150 --noise $WORK/vd-noise --noise-share 0.05"}
+COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 $RECIPE_ARGS ${TRAIN_ARGS:-}"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.
@@ -96,7 +104,7 @@ $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICK
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 # Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
 # ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
-$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe" $NOISE
+$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe" $NOISE $QUIET
 # Which class of its group a hit is named, weighed on kits no network heard (README, "class weights").
 $PY "$T/tune_class_weights.py" "$ROOT/plugins/dsp/model/$MODEL" "$WORK/vd-val" --transcribe "$BUILD/bin/vdrum-transcribe" \
   --write "$ROOT/plugins/dsp/model/$MODEL"
