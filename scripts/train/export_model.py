@@ -46,13 +46,23 @@ def with_line(lines, key, values):
     return [f"{key} {fmt(values)}" if line.startswith(key + " ") else line for line in lines]
 
 
+# The optional tuned-constant lines, in the order OnsetNetwork::parse() reads them.
+OPTIONAL_LINES = ("velocity_bands", "min_rise_db", "picker", "class_weights", "kick_rise_lowpass_ms")
+
+
+def with_optional_line(lines, key, values_text):
+    """The model file's lines with its `key` line (one of OPTIONAL_LINES) holding `values_text`,
+    added in its place after the lines the parser reads before it, or rewritten there."""
+    lines = [l for l in lines if not l.startswith(key + " ")]
+    before = OPTIONAL_LINES[:OPTIONAL_LINES.index(key)]
+    at = max(i for i, l in enumerate(lines) if l.split(" ")[0] in before)
+    return lines[:at + 1] + [f"{key} {values_text}"] + lines[at + 1:]
+
+
 def with_kick_rise_lowpass(lines, span_ms):
     """The lines with a `kick_rise_lowpass_ms` line (OnsetNetwork: the kick's rise gate on the
-    input's low-passed peak), after the tuned constants, before the networks."""
-    lines = [l for l in lines if not l.startswith("kick_rise_lowpass_ms ")]
-    keys = ("velocity_bands", "min_rise_db", "picker", "class_weights")
-    at = max(i for i, l in enumerate(lines) if l.split(" ")[0] in keys)
-    return lines[:at + 1] + [f"kick_rise_lowpass_ms {fmt([span_ms])}"] + lines[at + 1:]
+    input's low-passed peak)."""
+    return with_optional_line(lines, "kick_rise_lowpass_ms", fmt([span_ms]))
 
 
 def export(nets, path, thr_drums, thr_mix, offset_hops, min_rise_db=None, picker="peak"):

@@ -29,21 +29,21 @@ VARIANT=${3:-live}
 # TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
 # for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's;
 # SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
-# ship.py options; NOISE_BURSTS: bursts of each level in ship.py's and quiet_gates.py's steady
-# noise (10 by default).
+# ship.py options; NOISE_BURSTS: bursts of each level in ship.py's steady noise, and in
+# quiet_gates.py's for the offline variant (10 by default; the live one's quiet_gates.py takes 40).
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         # Since 2026-12-24 the kick's gate reads the low-passed peak, quiet in 40 bursts of each level.
-        QUIET="--kick-lowpass-ms 30 --noise-bursts 40"
+        QUIET="--kick-lowpass-ms 30" QUIET_BURSTS=40
         AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4 ;;  # 0.4 since 2026-12-22 (0.25 before)
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=${RUN_TAG:-vd-offline} MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
            AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.25 STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT --transcribe $BUILD/bin/vdrum-transcribe"
-           QUIET="" ;;
+           QUIET="" QUIET_BURSTS=${NOISE_BURSTS:-10} ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
 esac
 PY=/usr/bin/python3
@@ -104,7 +104,7 @@ $PY "$T/ship.py" "$(nets final)" "$ROOT/plugins/dsp/model/$MODEL" --picker $PICK
   "$(nets fold-ColomboAcousticDrumkit):ColomboAcousticDrumkit" "$(nets fold-TimGM6mb):TimGM6mb" "$(nets fold-Audiophob):Audiophob"
 # Rise gates raised where vdrum-transcribe itself (the C++ picker, not ship.py's) names a hit in
 # ship.py's steady noise; on 2026-12-21 it changed neither shipped model.
-$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe" $NOISE $QUIET
+$PY "$T/quiet_gates.py" "$ROOT/plugins/dsp/model/$MODEL" --transcribe "$BUILD/bin/vdrum-transcribe" --noise-bursts $QUIET_BURSTS $QUIET
 # Which class of its group a hit is named, weighed on kits no network heard (README, "class weights").
 $PY "$T/tune_class_weights.py" "$ROOT/plugins/dsp/model/$MODEL" "$WORK/vd-val" --transcribe "$BUILD/bin/vdrum-transcribe" \
   --write "$ROOT/plugins/dsp/model/$MODEL"

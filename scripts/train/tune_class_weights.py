@@ -23,17 +23,16 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import dataset  # noqa: E402
+import export_model  # noqa: E402
 from tune_song_pass import ROOT, sounding_notes, val_clips  # noqa: E402
 
 SOUNDS = dataset.CLASSES  # the scorer's detected sounds are the model's classes, by name
 
 
 def with_weights(model_text, weights):
-    """The model text with its class_weights line (after picker, or min_rise_db, or velocity_bands)."""
-    lines = [l for l in model_text.split("\n") if not l.startswith("class_weights ")]
-    at = max(i for i, l in enumerate(lines) if l.split(" ")[0] in ("velocity_bands", "min_rise_db", "picker"))
-    # (class_weights comes before an optional kick_rise_lowpass_ms line, which stays where it is)
-    return "\n".join(lines[:at + 1] + ["class_weights " + " ".join(f"{w:g}" for w in weights)] + lines[at + 1:])
+    """The model text with its class_weights line."""
+    lines = export_model.with_optional_line(model_text.split("\n"), "class_weights", " ".join(f"{w:g}" for w in weights))
+    return "\n".join(lines)
 
 
 def main():

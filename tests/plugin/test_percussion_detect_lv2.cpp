@@ -356,16 +356,18 @@ TEST_CASE("input: NaN and Inf produce no notes and do not poison the state", "[p
   CHECK(after.any.f() >= 0.85);  // the pattern test's floor
 }
 
-// Five 300 ms bursts of loud white noise in silence.
+// 300 ms bursts of white noise in silence, `count` of them `period_s` apart, their RMS levels
+// taking turns; by default five loud ones.
 struct NoiseBursts {
-  std::vector<std::vector<float>> audio = silence(size_t(kRate * 6));
+  std::vector<std::vector<float>> audio;
   std::vector<size_t> starts;
   size_t length = size_t(kRate * 0.3);
-  NoiseBursts() {
-    std::mt19937 rng(11);
-    std::normal_distribution<float> noise(0.f, 0.2f);
-    for (size_t b = 0; b < 5; ++b) {
-      starts.push_back(size_t(kRate * (0.5 + double(b) * 1.1)));
+  explicit NoiseBursts(size_t count = 5, double period_s = 1.1, std::vector<float> rms = {0.2f}, unsigned seed = 11)
+      : audio(silence(size_t(kRate * (0.5 + period_s * double(count))))) {
+    std::mt19937 rng(seed);
+    for (size_t b = 0; b < count; ++b) {
+      std::normal_distribution<float> noise(0.f, rms[b % rms.size()]);
+      starts.push_back(size_t(kRate * (0.5 + double(b) * period_s)));
       for (size_t i = 0; i < length; ++i)
         for (auto& ch : audio) ch[starts.back() + i] = noise(rng);
     }
@@ -399,28 +401,12 @@ TEST_CASE("input: white-noise bursts give a bounded number of notes, none outsid
 // false one. Five bursts cannot see a rare one: every model measured fires in a few bursts in a
 // hundred (scripts/train/README.md, "Steady noise counted"), so the check counts them over a
 // hundred bursts at each of two levels, -14 and -34 dBFS, for both models (Live and Render) and
-// both sources. Measured: Live 6 and 6, Render 4 and 4 (Drum bus, Full mix); before 2026-12-24
-// the live model gave 5 and 14, Render 8 and 6. None is the goal; the bound holds what we have.
-struct SteadyNoise {
-  static constexpr size_t kBursts = 200;
-  std::vector<std::vector<float>> audio = silence(size_t(kRate * (0.5 + 0.8 * double(kBursts))));
-  std::vector<size_t> starts;
-  SteadyNoise() {
-    std::mt19937 rng(24);
-    const size_t length = size_t(kRate * 0.3);
-    for (size_t b = 0; b < kBursts; ++b) {
-      std::normal_distribution<float> noise(0.f, b % 2 ? 0.02f : 0.2f);
-      starts.push_back(size_t(kRate * (0.5 + double(b) * 0.8)));
-      for (size_t i = 0; i < length; ++i) {
-        const float x = noise(rng);
-        for (auto& ch : audio) ch[starts.back() + i] = x;
-      }
-    }
-  }
-};
-
+// both sources. Measured: Live 6 and 6, Render 1 and 1 (Drum bus, Full mix); the models of
+// before 2026-12-24 gave Live 12 and 19, Render 16 and 16. None is the goal; the bound holds
+// what we have.
 TEST_CASE("input: steady noise inside a burst seldom retriggers notes", "[plugin]") {
-  const SteadyNoise bursts;
+  constexpr size_t kBursts = 200;
+  const NoiseBursts bursts(kBursts, 0.8, {0.2f, 0.02f}, 24);
   for (float lookahead : {0.f, 1.f})
     for (float source : {0.f, 1.f}) {
       Lv2TestHost host(kRate);
@@ -438,7 +424,7 @@ TEST_CASE("input: steady noise inside a burst seldom retriggers notes", "[plugin
         }
       }
       INFO("look-ahead " << lookahead << ", source " << source << ": " << in_steady_noise << " notes in the steady noise of "
-                         << SteadyNoise::kBursts << " bursts");
+                         << kBursts << " bursts");
       CHECK(in_steady_noise <= 10);
     }
 }

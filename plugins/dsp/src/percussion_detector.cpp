@@ -263,18 +263,19 @@ struct PercussionDetector::Impl {
   // A kick's level where its span has not been heard yet (Live): the input's low-passed peak
   // around the onset, all of it heard by now.
   int64_t frames_of(double s) const { return int64_t(std::lround(s * sample_rate)); }
-  float mono_at(int64_t i) const { return i >= 0 && i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; }
+  // The input's low-passed peak over [from, to), from the mono ring (silence outside what was heard).
+  float mono_peak_db(int64_t from, int64_t to) const {
+    const auto sample = [this](int64_t i) { return i >= 0 && i < int64_t(abs_frame) ? mono[uint64_t(i) & mono_mask] : 0.f; };
+    return kick_peak.peak_db(sample, from, to, frames_of(kKickPeakWarmupS));
+  }
   float kick_peak_db(uint64_t onset_frame_index) const {
     const int64_t onset = onset_sample_of(onset_frame_index);
-    const auto sample = [this](int64_t i) { return mono_at(i); };
-    return kick_peak.peak_db(sample, onset + frames_of(kKickPeakFromS),
-                             std::min(onset + frames_of(kKickPeakToS), int64_t(abs_frame)), frames_of(kKickPeakWarmupS));
+    return mono_peak_db(onset + frames_of(kKickPeakFromS), std::min(onset + frames_of(kKickPeakToS), int64_t(abs_frame)));
   }
   // The same peak over the `span_ms` before the kick's own span begins (its rise gate's reference).
   float kick_peak_before_db(uint64_t onset_frame_index, float span_ms) const {
     const int64_t begin = onset_sample_of(onset_frame_index) + frames_of(kKickPeakFromS);
-    const auto sample = [this](int64_t i) { return mono_at(i); };
-    return kick_peak.peak_db(sample, begin - frames_of(span_ms * 1e-3), begin, frames_of(kKickPeakWarmupS));
+    return mono_peak_db(begin - frames_of(span_ms * 1e-3), begin);
   }
 
   void emit(int cls, uint64_t onset_frame_index, uint8_t velocity, float strength = 1.f) {
