@@ -111,6 +111,20 @@ std::string score_json_entry(std::string_view name, const ClassScore& k) {
   return buf;
 }
 
+// {"KD": {"SD": n, ..., "nothing": n}, ...}: a row per class, as TranscriptionScore keeps them.
+std::string confusion_json(std::string_view name, const std::array<ConfusionRow, kScoreClassCount>& rows) {
+  std::string out = "\"" + std::string(name) + "\": {";
+  for (int c = 0; c < kScoreClassCount; ++c) {
+    out += std::string(c ? ", " : "") + "\"" + std::string(score_class_name(ScoreClass(c))) + "\": {";
+    for (int d = 0; d <= kConfusionNothing; ++d)
+      out += std::string(d ? ", " : "") + "\"" +
+             std::string(d == kConfusionNothing ? "nothing" : score_class_name(ScoreClass(d))) + "\": " +
+             std::to_string(rows[size_t(c)][size_t(d)]);
+    out += "}";
+  }
+  return out + "}, ";
+}
+
 std::string score_json(const TranscriptionScore& s) {
   std::string out = "{";
   char buf[200];
@@ -119,6 +133,7 @@ std::string score_json(const TranscriptionScore& s) {
   for (int d = 0; d < kDetectedSoundCount; ++d)
     sounds += score_json_entry(detected_sound_name(DetectedSound(d)), s.per_sound[size_t(d)]);
   out += "\"sounds\": {" + sounds.substr(0, sounds.size() - 2) + "}, ";
+  out += confusion_json("missed_as", s.missed_as) + confusion_json("false_at", s.false_at);
   std::vector<double> abs_offsets;
   for (const ClassScore& k : s.per_class)
     for (double o : k.offsets_s) abs_offsets.push_back(std::abs(o));
@@ -131,7 +146,7 @@ std::string score_json(const TranscriptionScore& s) {
 }
 
 int run_score(const std::vector<std::string>& pair, const std::string& pairs_file, double window_s, bool json,
-              bool by_sound) {
+              bool by_sound, bool confusion) {
   ScoreOptions opt;
   opt.window_s = window_s;
   TranscriptionScore total;
@@ -148,8 +163,10 @@ int run_score(const std::vector<std::string>& pair, const std::string& pairs_fil
                                     transcribe::read_drum_notes(line.substr(tab + 1)), opt));
     }
   }
-  std::fputs(json ? (score_json(total) + "\n").c_str() : (total.report() + (by_sound ? total.sound_report() : "")).c_str(),
-             stdout);
+  const std::string text = json ? score_json(total) + "\n"
+                                : total.report() + (by_sound ? total.sound_report() : "") +
+                                      (confusion ? total.confusion_report() : "");
+  std::fputs(text.c_str(), stdout);
   return 0;
 }
 
@@ -161,7 +178,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> params, score;
   int format = 0;
   bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false,
-       by_sound = false;
+       by_sound = false, confusion = false;
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -186,6 +203,9 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "--score output as JSON (with the ten detected sounds)");
   app.add_flag("--by-sound", by_sound,
                "--score also per detected sound (closed, open and pedal hi-hat, high, mid and floor tom, crash, ride...)");
+  app.add_flag("--confusion", confusion,
+               "--score also where each class's errors fall: a missed hit by the nearest note of another class named "
+               "within the window (a snare named a hi-hat), a false note by the nearest hit of another class struck");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -195,7 +215,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!score.empty() || !pairs_file.empty()) return run_score(score, pairs_file, window_s, json, by_sound);
+    if (!score.empty() || !pairs_file.empty()) return run_score(score, pairs_file, window_s, json, by_sound, confusion);
     if (input.empty()) throw std::runtime_error("no input file (see --help)");
     if (output.empty()) throw std::runtime_error("no output file: give -o OUT.mid (or --tsv -o OUT.tsv)");
     if (output == "-" && !tsv) throw std::runtime_error("-o - (stdout) needs --tsv");

@@ -100,3 +100,47 @@ TEST_CASE("per detected sound, a ride named a crash or an open hi-hat named a cl
   sum.add(s);
   CHECK(sum.per_sound[int(DetectedSound::Ride)].n_est == 6);
 }
+
+TEST_CASE("a class's errors are counted by the nearest note of another class", "[score]") {
+  using C = ScoreClass;
+  auto at = [](const std::array<ConfusionRow, kScoreClassCount>& rows, C c, int d) { return rows[int(c)][d]; };
+  const std::vector<NoteEvent> ref{hit(1.0, 38),  hit(2.0, 36), hit(3.0, 51), hit(5.0, 42), hit(6.0, 47),
+                                   hit(7.0, 36)};
+  const std::vector<NoteEvent> est{hit(1.01, 42),  // the snare named a hi-hat
+                                   hit(2.0, 36), hit(4.0, 36),  // a kick where nothing was struck
+                                   hit(5.0, 42), hit(5.02, 49),  // a crash on a hi-hat that was found
+                                   hit(6.03, 38), hit(6.01, 35),  // the tom missed: the kick is nearer
+                                   hit(7.0, 36), hit(7.2, 42)};   // a hi-hat outside the kick's window
+  const TranscriptionScore s = score_transcription(ref, est);
+  CHECK(at(s.missed_as, C::SD, int(C::HH)) == 1);
+  CHECK(at(s.missed_as, C::CY, kConfusionNothing) == 1);
+  CHECK(at(s.missed_as, C::TT, int(C::KD)) == 1);
+  CHECK(at(s.false_at, C::HH, int(C::SD)) == 1);
+  CHECK(at(s.false_at, C::HH, kConfusionNothing) == 1);
+  CHECK(at(s.false_at, C::KD, kConfusionNothing) == 1);
+  CHECK(at(s.false_at, C::KD, int(C::TT)) == 1);
+  CHECK(at(s.false_at, C::CY, int(C::HH)) == 1);
+  CHECK(at(s.false_at, C::SD, int(C::TT)) == 1);
+  CHECK_THAT(s.confusion_report(), Catch::Contains("missed hits") && Catch::Contains("false notes"));
+
+  // Every miss and every false note is counted once, in one cell of its class's row; sums add.
+  std::mt19937 rng(11);
+  const std::array<int, 9> notes{35, 36, 38, 40, 42, 46, 47, 49, 51};
+  for (int trial = 0; trial < 100; ++trial) {
+    std::vector<NoteEvent> r, e;
+    for (int k = int(rng() % 40); k > 0; --k) r.push_back(hit((rng() % 400) * 0.01, notes[rng() % notes.size()]));
+    for (int k = int(rng() % 40); k > 0; --k) e.push_back(hit((rng() % 400) * 0.01, notes[rng() % notes.size()]));
+    const TranscriptionScore t = score_transcription(r, e);
+    TranscriptionScore twice = t;
+    twice.add(t);
+    for (int c = 0; c < kScoreClassCount; ++c) {
+      const ClassScore& k = t.per_class[c];
+      int missed = 0, wrong = 0;
+      for (int d = 0; d <= kConfusionNothing; ++d) missed += t.missed_as[c][d], wrong += t.false_at[c][d];
+      CHECK(missed == k.n_ref - k.matched);
+      CHECK(wrong == k.n_est - k.matched);
+      CHECK(t.missed_as[c][c] == 0);
+      CHECK(twice.false_at[c][kConfusionNothing] == 2 * t.false_at[c][kConfusionNothing]);
+    }
+  }
+}

@@ -340,12 +340,20 @@ TEST_CASE("transcribe: --score prints per-class precision, recall and F", "[tran
   for (const char* sound : {"kick", "snare", "hihat_closed", "hihat_open", "hihat_pedal", "tom_high", "tom_mid",
                             "tom_floor", "crash", "ride"})
     CHECK(fine.out.find(std::string("\n") + sound + " ") != std::string::npos);
+  // --confusion adds where each class's errors fall, a row per class; --json always has them.
+  const Run conf = run_cli("--score '" + material("pattern.tsv") + "' '" + est.string() + "' --confusion");
+  REQUIRE(conf.exit_code == 0);
+  CHECK(conf.out.find("missed hits, by the nearest note of another class") != std::string::npos);
+  CHECK(conf.out.find("false notes, by the nearest hit of another class") != std::string::npos);
+  CHECK(conf.out.find("\nKD ") != std::string::npos);
   // Scoring the reference against itself is perfect; the reference as MIDI works too.
   const Run self = run_cli("--score '" + material("pattern.tsv") + "' '" + material("pattern_mix.mid") + "' --json");
   INFO(self.err);
   REQUIRE(self.exit_code == 0);
   CHECK(self.out.find("\"any_f\": 1.0000") != std::string::npos);
   CHECK(self.out.find("\"sounds\": {\"kick\": {\"f\": 1.0000") != std::string::npos);
+  CHECK(self.out.find("\"missed_as\": {\"KD\": {\"KD\": 0, \"SD\": 0, \"HH\": 0, \"TT\": 0, \"CY\": 0, \"nothing\": 0}") !=
+        std::string::npos);
   const Run bad = run_cli("--score '" + material("pattern.tsv") + "' '" + material("FluidR3_drums_44100.wav") + "'");
   CHECK(bad.exit_code != 0);
   CHECK(lines(bad.err) == 1);

@@ -26,8 +26,17 @@ struct ClassScore {
   void add(const ClassScore& o);
 };
 
+// Where a class's errors fall: for each missed reference hit, the class of the nearest estimate
+// of another class within the window (a snare named a hi-hat), and for each false estimate, the
+// class of the nearest reference hit of another class (a hi-hat named where a ride was struck);
+// kConfusionNothing where there is none.
+inline constexpr int kConfusionNothing = kScoreClassCount;
+using ConfusionRow = std::array<int, kScoreClassCount + 1>;
+
 struct TranscriptionScore {
   std::array<ClassScore, kScoreClassCount> per_class;
+  std::array<ConfusionRow, kScoreClassCount> missed_as{};  // [reference class][nearest other estimate]
+  std::array<ConfusionRow, kScoreClassCount> false_at{};   // [estimate class][nearest other reference]
   ClassScore any;  // class-blind onsets
   std::array<ClassScore, kDetectedSoundCount> per_sound;  // finer: the detector's ten notes
   double f3() const;  // mean F of KD, SD, HH
@@ -36,6 +45,7 @@ struct TranscriptionScore {
   void add(const TranscriptionScore& o);
   std::string report() const;  // one line a class, then F3, F5 and the median offset
   std::string sound_report() const;  // one line a detected sound
+  std::string confusion_report() const;  // missed_as and false_at as two tables
 };
 
 struct ScoreOptions {
