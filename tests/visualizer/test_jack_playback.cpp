@@ -96,6 +96,20 @@ TEST_CASE("JACK: the clip plays and the position follows the server's clock", "[
   std::remove(wav.c_str());
 }
 
+namespace {
+// The dummy server applies a transport request at its next cycle, which on a loaded machine may
+// come late, and a start waits for every slow-sync client: poll, with a bound.
+template <typename Pred>
+bool within_s(double timeout_s, Pred pred) {
+  const double until = vdrum::media::monotonic_s() + timeout_s;
+  while (!pred()) {
+    if (vdrum::media::monotonic_s() > until) return false;
+    std::this_thread::sleep_for(5ms);
+  }
+  return true;
+}
+}  // namespace
+
 TEST_CASE("JACK --transport: the position follows locate, start and stop", "[jack][play]") {
   Listener control;
   std::string why;
@@ -104,19 +118,24 @@ TEST_CASE("JACK --transport: the position follows locate, start and stop", "[jac
   out->start();
   jack_transport_stop(control.client);
   jack_transport_locate(control.client, 48000 * 10);
-  std::this_thread::sleep_for(200ms);
+  CHECK(within_s(2.0, [&] { return !out->rolling() && std::abs(out->position_s() - 10.0) <= 0.01; }));
+  std::this_thread::sleep_for(200ms);  // stopped, it stays where it was put
   CHECK_FALSE(out->rolling());
   CHECK(out->position_s() == Approx(10.0).margin(0.01));
   jack_transport_start(control.client);
+  REQUIRE(within_s(3.0, [&] { return out->rolling(); }));
+  // Rolling, it advances with the clock from where it started.
+  const double p0 = out->position_s(), t0 = vdrum::media::monotonic_s();
+  CHECK(p0 == Approx(10.0).margin(0.1));
   std::this_thread::sleep_for(700ms);
   CHECK(out->rolling());
-  CHECK(out->position_s() == Approx(10.7).margin(0.1));
+  CHECK(out->position_s() - p0 == Approx(vdrum::media::monotonic_s() - t0).margin(0.1));
   jack_transport_locate(control.client, 48000 * 30);  // relocate while rolling
+  CHECK(within_s(2.0, [&] { return out->position_s() >= 30.0; }));
   std::this_thread::sleep_for(200ms);
-  CHECK(out->position_s() == Approx(30.2).margin(0.1));
+  CHECK(out->position_s() == Approx(30.2).margin(0.15));
   jack_transport_stop(control.client);
-  std::this_thread::sleep_for(200ms);
-  CHECK_FALSE(out->rolling());
+  CHECK(within_s(2.0, [&] { return !out->rolling(); }));
 }
 
 namespace {
