@@ -46,6 +46,12 @@ def score(transcribe, pairs, window):
     return json.loads(run([transcribe, "--score-pairs", pairs, "--json", "--window", str(window)]))
 
 
+def commonest_confusions(table, most=3):
+    """(class, other class, count) of a --confusion table's largest cells between two classes."""
+    cells = [(c, d, n) for c, row in table.items() for d, n in row.items() if d != "nothing" and n > 0]
+    return sorted(cells, key=lambda x: -x[2])[:most]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -171,6 +177,11 @@ def main():
     for key, sc in results["scores"].items():
         cells = [sc["50ms"]["sounds"][c] for c in sounds]
         print(f"{key:<18}" + "".join(f"{c['f']:>13.3f}" if c["n_ref"] or c["n_est"] else f"{'-':>13}" for c in cells))
+    print("\nthe commonest confusions at 50ms (vdrum-transcribe --confusion): a missed hit by the other class named"
+          " nearest, a false note by the other class struck nearest")
+    for key, sc in results["scores"].items():
+        print(f"{key:<18}" + "; ".join(f"{w} {c} {how} {d} {n}" for w, how, table in (("missed", "as", "missed_as"), ("false", "on", "false_at"))
+                                      for c, d, n in commonest_confusions(sc["50ms"][table])))
     print("\nvelocity: rank correlation with the reference's, median over the files whose reference velocities vary (files)")
     for key, sc in results["scores"].items():
         print(f"{key:<18}" + "".join(f"{c:>5} {v['median']:.2f} ({v['files']})" if v["files"] else f"{c:>5} -" for c, v in sc["velocity"].items()))

@@ -10,7 +10,7 @@ over every clip with a candidate floor of 0.3 (vdrum-dsp-run --floor 0.3, the mi
     of -2P, -P, +P, +2P hold a sure hit; P the commonest gap of 1..5 s between sure hits);
   - F at 50 ms with the weak peaks taken at MIN_STRENGTH/MIN_SUPPORT, for a grid of both, and
     with none taken (each hit alone);
-  - of the weak peaks, how many are hits where the live model (the second opinion) has a hit of
+  - of the weak peaks, how many are hits where the second opinion (--live-model) has a hit of
     the group within 30 ms and where it has none, and F with support 4 or a confirmation at
     MIN_CONFIRMED_STRENGTH (a grid), the rule vdrum-transcribe runs;
   - for the cymbals, of the weak peaks those rules leave, how many are hits on a hi-hat note
@@ -169,7 +169,8 @@ def val_kits_args(doc, extra):
 
 def main():
     a, cache = val_kits_args(__doc__, lambda ap: ap.add_argument(
-        "--live-model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net.txt")))
+        "--live-model", default=os.path.join(ROOT, "plugins/dsp/model/onset_net_confirm.txt"),
+        help="the second opinion (default: the one vdrum-transcribe runs, onset_net_confirm.txt)"))
     jobs = [(kit, part, ref, audio, os.path.join(cache, f"{kit}.{clip}.{part}.tsv"))
             for kit, clip, part, ref, audio in val_clips(a.val_kits)]
 
