@@ -24,6 +24,11 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 7", "m"), Catch::Contains("unsupported format version"));
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 1\nfeature_version 1\nbands 12", "m"), Catch::Contains("line 3: band count"));
   CHECK_THROWS_AS(net.load("/nonexistent/model.txt"), std::runtime_error);
+  CHECK_THROWS_WITH(net.load(VDRUM_DSP_TEST_DATA), Catch::Contains("not a file"));
+  // Numbers are decimal, whatever the locale; a leading plus is allowed, a hexadecimal float is not.
+  CHECK_THROWS_WITH(net.parse("vdrum-onset-net +1\nfeature_version 1e0\nbands 12", "m"), Catch::Contains("line 3: band count"));
+  CHECK_THROWS_WITH(net.parse("vdrum-onset-net 0x1", "m"), Catch::Contains("not a finite number: '0x1'"));
+  CHECK_THROWS_WITH(net.parse("vdrum-onset-net 1e999", "m"), Catch::Contains("not a finite number: '1e999'"));
   const std::string head = model_head(2);
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0 0 0 0 0 0 0 99\n", "m"), Catch::Contains("line 11: min_rise_db must be in -100..60"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));

@@ -1,10 +1,11 @@
 #include "vdrum/dsp/onset_network.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "vdrum/dsp/band_frontend.hpp"
@@ -33,11 +34,14 @@ class Tokens {
     const auto got = word();
     if (got != w) fail("expected '" + std::string(w) + "', got '" + std::string(got) + "'");
   }
+  // from_chars, not strtod: the host's locale (a decimal comma) must not change what a model
+  // file says, and a model holds some 100000 numbers.
   double number() {
-    const std::string w(word());
-    char* end = nullptr;
-    const double v = std::strtod(w.c_str(), &end);
-    if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) fail("not a finite number: '" + w + "'");
+    const std::string_view w = word();
+    const char* first = w.data() + (w.front() == '+' ? 1 : 0);  // strtod took a leading plus
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(first, w.data() + w.size(), v);
+    if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(v)) fail("not a finite number: '" + std::string(w) + "'");
     return v;
   }
   size_t remaining() const { return text_.size() - pos_; }
@@ -64,11 +68,17 @@ int pow2_at_least(int v) {
 }  // namespace
 
 void OnsetNetwork::load(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("model " + path + ": cannot open (not a file)");
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw std::runtime_error("model " + path + ": cannot open");
-  std::ostringstream s;
-  s << f.rdbuf();
-  parse(s.str(), "model " + path);
+  const std::streamoff size = f.tellg();
+  if (size < 0) throw std::runtime_error("model " + path + ": cannot read");
+  if (size > kMaxFileBytes) throw std::runtime_error("model " + path + ": larger than " + std::to_string(kMaxFileBytes >> 20) + " MB");
+  std::string text(size_t(size), '\0');
+  f.seekg(0);
+  if (!f.read(text.data(), size)) throw std::runtime_error("model " + path + ": cannot read");
+  parse(text, "model " + path);
 }
 
 void OnsetNetwork::parse(std::string_view text, const std::string& name) {
@@ -269,13 +279,16 @@ inline void conv_block(const OnsetNetwork::Layer& l, int o0, float* __restrict y
   for (int j = 0; j < B; ++j) y[o0 + j] = acc[j];
 }
 
-// Outputs in blocks of 32, 16 and 8, then one by one. Built for AVX2 too (no FMA: the same sums
-// as SSE, so every machine computes the same hits).
+// Outputs in blocks of 48, 32, 16 and 8, then one by one. Each accumulator waits for its last
+// add, so a block's speed is its count of independent accumulators: 48 (six AVX2 registers)
+// keeps both adders busy where 32 and 16 in turn wait half the time. Built for AVX2 too (no
+// FMA: the same sums as SSE, so every machine computes the same hits).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
   int o0 = 0;
+  for (; o0 + 48 <= l.out; o0 += 48) conv_block<48>(l, o0, y);
   for (; o0 + 32 <= l.out; o0 += 32) conv_block<32>(l, o0, y);
   for (; o0 + 16 <= l.out; o0 += 16) conv_block<16>(l, o0, y);
   for (; o0 + 8 <= l.out; o0 += 8) conv_block<8>(l, o0, y);

@@ -25,7 +25,9 @@ AudioFile read_audio_file(const std::string& path) {
 
   AudioFile audio;
   audio.sample_rate = info.samplerate;
-  audio.channels.assign(size_t(info.channels), std::vector<float>(size_t(info.frames)));
+  // Each channel sized in place: filling from a prototype would write the whole file twice more.
+  audio.channels.resize(size_t(info.channels));
+  for (auto& ch : audio.channels) ch.resize(size_t(info.frames));
   constexpr sf_count_t kChunk = 65536;
   std::vector<float> interleaved(size_t(kChunk * info.channels));
   sf_count_t done = 0;

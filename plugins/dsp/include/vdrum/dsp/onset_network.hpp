@@ -61,6 +61,7 @@ class OnsetNetwork {
 
   // Throws std::runtime_error("model FILE: line N: what") on any problem.
   void load(const std::string& path);
+  static constexpr long long kMaxFileBytes = 64ll << 20;  // the shipped models are about 1 MB
   void parse(std::string_view text, const std::string& name = "model");
   bool loaded() const { return !members_.empty(); }
   // As after a long silence; copies a state computed at load, so it costs no network steps.
