@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """Real-time factor of percussion-detect bundles side by side (one model against another).
 
-usage: bench/compare_speed.py LV2_DIR [LV2_DIR...] [--corpus DIR] [--block 256] [--repeats 2] [--same-notes]
+usage: bench/compare_speed.py LV2_DIR [LV2_DIR...] [--corpus DIR] [--block 256] [--repeats 2] [--same-notes] [-c SYMBOL VALUE]...
        bench/compare_speed.py --transcribe VDRUM_TRANSCRIBE [VDRUM_TRANSCRIBE...] [--corpus DIR] [--repeats 2] [--same-notes]
 Each LV2_DIR holds a percussion-detect.lv2 (a copy of build/lv2 with another onset_net.txt, say).
 Every file of the corpus goes through build/bench/vdrum-lv2-bench once per bundle, the bundles
 in turn file by file, so a busy machine slows them alike; the factor is audio seconds over the
-CPU seconds spent in run(), summed over all files and repeats. With --transcribe the arguments
+CPU seconds spent in run(), summed over all files and repeats (`-c lookahead 1`: Render). With --transcribe the arguments
 are vdrum-transcribe binaries (two builds, say), each run as `BIN FILE --tsv -o OUT -q` and timed
 by its process CPU time, decoding and model loading included, as run_bench.py times it. With
 --same-notes, a change meant to leave the hits alone (a faster front end, say) is checked too:
@@ -30,6 +30,7 @@ def main():
     ap.add_argument("--block", type=int, default=256)
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--same-notes", action="store_true", help="fail unless every bundle writes the same notes")
+    ap.add_argument("-c", nargs=2, action="append", default=[], metavar=("SYMBOL", "VALUE"), help="a control of the plugin")
     a = ap.parse_args()
     files = sorted(glob.glob(os.path.join(a.corpus, "*", "*.flac")))
     if not files:
@@ -45,7 +46,8 @@ def main():
             c0 = child_cpu()
             run([d, f, "--tsv", "-o", out, "-q"])
             return soundfile.info(f).duration, child_cpu() - c0
-        j = json.loads(run([a.host, f, "-o", out, "-b", str(a.block)], env=dict(os.environ, LV2_PATH=d)))
+        controls = [x for symbol, value in a.c for x in ("-c", symbol, value)]
+        j = json.loads(run([a.host, f, "-o", out, "-b", str(a.block)] + controls, env=dict(os.environ, LV2_PATH=d)))
         return j["seconds"], j["cpu_s"]
 
     totals = {d: [0.0, 0.0] for d in a.bundles}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "kick_template.hpp"
 #include "song_pass.hpp"
@@ -18,21 +19,27 @@ std::array<float, dsp::kParamCount> default_params() {
 
 namespace {
 
-// Feeds the whole file, then the detector's latency in silence, through `detector`; calls
-// on_hit(hit, onset_s) for every hit, its onset compensated by the latency. Progress runs from
-// `from` to `to` of the whole job.
-template <typename OnHit>
-void run_detector(dsp::PercussionDetector& detector, const dsp::tools::AudioFile& audio, const TranscribeOptions& options,
-                  double from, double to, OnHit on_hit) {
+// One detector of a pass and what becomes of its hits: on_hit(hit, onset_s), the onset
+// compensated by the detector's latency.
+struct Listener {
+  dsp::PercussionDetector* detector;
+  std::function<void(const dsp::DrumHit&, double)> on_hit;
+};
+
+// Feeds the whole file, then each detector's latency in silence, through the detectors, each
+// block to every one of them in turn (a detector that shares another's front end after it).
+// Progress runs from 0 to 1.
+void run_detectors(const std::vector<Listener>& listeners, const dsp::tools::AudioFile& audio, const TranscribeOptions& options) {
   constexpr uint32_t kBlockFrames = 4096;
   constexpr uint32_t kMaxHits = 1024;
   const double rate = audio.sample_rate;
-  const uint32_t latency = detector.latency_frames();
+  uint32_t longest_latency = 0;
+  for (const Listener& l : listeners) longest_latency = std::max(longest_latency, l.detector->latency_frames());
   std::vector<dsp::DrumHit> hits(kMaxHits);
   const size_t frames = audio.frames();
   const uint32_t n_channels = uint32_t(audio.channels.size());
   std::vector<float> silence(kBlockFrames, 0.f);
-  const size_t total = frames + latency;
+  const size_t total = frames + longest_latency;
   size_t next_report = 0;
   for (size_t pos = 0; pos < total; pos += kBlockFrames) {
     const auto n = uint32_t(std::min<size_t>(kBlockFrames, total - pos));
@@ -48,11 +55,15 @@ void run_detector(dsp::PercussionDetector& detector, const dsp::tools::AudioFile
         in[c] = tail[c].data();
       }
     }
-    const uint32_t count = detector.process(in, n_channels, n, hits.data(), kMaxHits);
-    for (uint32_t i = 0; i < count; ++i)
-      on_hit(hits[i], std::max(0.0, (double(pos + hits[i].frame) - double(latency)) / rate));
+    for (const Listener& l : listeners) {
+      const uint32_t latency = l.detector->latency_frames();
+      if (pos >= frames + latency) continue;  // this one's latency is over
+      const uint32_t count = l.detector->process(in, n_channels, std::min<uint32_t>(n, uint32_t(frames + latency - pos)), hits.data(), kMaxHits);
+      for (uint32_t i = 0; i < count; ++i)
+        l.on_hit(hits[i], std::max(0.0, (double(pos + hits[i].frame) - double(latency)) / rate));
+    }
     if (options.progress && pos >= next_report) {
-      options.progress(from + (to - from) * double(pos) / double(total));
+      options.progress(double(pos) / double(total));
       next_report = pos + size_t(rate * 10);
     }
   }
@@ -97,32 +108,36 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   const auto channel = uint8_t(std::lround(options.params[size_t(dsp::Param::Channel)]) - 1);
   const double duration_s = options.params[size_t(dsp::Param::NoteLengthMs)] / 1000.0;
   std::vector<Candidate> candidates;
-  run_detector(detector, audio, options, 0.0, second_opinion ? 0.6 : 1.0, [&](const dsp::DrumHit& hit, double onset_s) {
-    NoteEvent e;
-    e.time_s = onset_s;
-    e.duration_s = duration_s;
-    e.channel = channel;
-    e.note = hit.note;
-    e.velocity = hit.velocity;
-    if (song) candidates.push_back({e, dsp::group_of(hit.drum), int(hit.drum), hit.strength});
-    else result.notes.push_back(e);
-  });
-  result.dropped_hits = detector.dropped_hits();
+  std::vector<Listener> listeners;
+  // The live model's second opinion hears each block before the render model, which takes the
+  // short window's bands from it (feature versions 1 and 2 share them).
+  dsp::PercussionDetector live;
+  std::vector<std::vector<double>> confirming_s;
+  if (second_opinion) {
+    live.load_model(options.confirm_model_path.empty() ? options.model_path : options.confirm_model_path);
+    configure(live, audio.sample_rate, options);
+    live.set_param(int(dsp::Param::Lookahead), 0.f);
+    confirming_s.resize(dsp::kGroupCount);
+    listeners.push_back({&live, [&](const dsp::DrumHit& hit, double onset_s) {
+                           confirming_s[size_t(dsp::group_of(hit.drum))].push_back(onset_s);
+                         }});
+    detector.share_front_end_of(&live);
+  }
+  listeners.push_back({&detector, [&](const dsp::DrumHit& hit, double onset_s) {
+                         NoteEvent e;
+                         e.time_s = onset_s;
+                         e.duration_s = duration_s;
+                         e.channel = channel;
+                         e.note = hit.note;
+                         e.velocity = hit.velocity;
+                         if (song) candidates.push_back({e, dsp::group_of(hit.drum), int(hit.drum), hit.strength});
+                         else result.notes.push_back(e);
+                       }});
+  run_detectors(listeners, audio, options);
+  result.dropped_hits = detector.dropped_hits() + live.dropped_hits();
   result.unlike_kicks = detector.unlike_kicks();
 
   if (song) {
-    std::vector<std::vector<double>> confirming_s;
-    if (second_opinion) {
-      dsp::PercussionDetector live;
-      live.load_model(options.confirm_model_path.empty() ? options.model_path : options.confirm_model_path);
-      configure(live, audio.sample_rate, options);
-      live.set_param(int(dsp::Param::Lookahead), 0.f);
-      confirming_s.resize(dsp::kGroupCount);
-      run_detector(live, audio, options, 0.6, 1.0, [&](const dsp::DrumHit& hit, double onset_s) {
-        confirming_s[size_t(dsp::group_of(hit.drum))].push_back(onset_s);
-      });
-      result.dropped_hits += live.dropped_hits();
-    }
     std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);
     if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono_mix(audio), audio.sample_rate);
     for (const Candidate& c : notes) result.notes.push_back(c.note);

@@ -156,3 +156,52 @@ TEST_CASE("front end: feature version 3 is version 1's bands at a shorter hop", 
     CHECK(same >= 5);
   }
 }
+
+TEST_CASE("front end: the short window taken from a donor that heard the same input gives the same features, bit for bit", "[dsp]") {
+  // A version 1 donor, a version 2 front end that takes from it and one that computes alone,
+  // fed the same noise bursts in blocks of 1..3000 samples, the donor first in each block.
+  BandFrontend donor, taker, alone;
+  donor.init(44100, 1);
+  taker.init(44100, 2);
+  alone.init(44100, 2);
+  uint32_t seed = 11;
+  auto sample = [&](int i) {
+    seed = seed * 1664525u + 1013904223u;
+    return (float(seed >> 8) / float(1 << 24) - 0.5f) * (i % 7000 < 300 ? 1.f : 0.02f);
+  };
+  constexpr int kSamples = 3 * 44100;
+  std::vector<float> input(kSamples);
+  for (int i = 0; i < kSamples; ++i) input[size_t(i)] = sample(i);
+  // The donor is reset once mid-stream on the hop grid, so that its next windows hold the zeros
+  // of the reset where the others' hold the input, and later hears the input at half the gain:
+  // neither may change a feature.
+  const int reset_at = 345 * 128, quieter_from = 2 * 44100;
+  int frames = 0, differing = 0;
+  uint64_t taken_before_reset = 0, taken_at_quieter = 0;
+  uint32_t block_seed = 5;
+  for (int pos = 0; pos < kSamples;) {
+    block_seed = block_seed * 1664525u + 1013904223u;
+    const int n = std::min<int>(kSamples - pos, 1 + int(block_seed >> 8) % 3000);
+    for (int i = pos; i < pos + n; ++i) {
+      if (i == reset_at) donor.reset();
+      donor.push(i >= quieter_from ? 0.5f * input[size_t(i)] : input[size_t(i)]);
+    }
+    for (int i = pos; i < pos + n; ++i) {
+      if (i == reset_at) taken_before_reset = taker.short_windows_taken();
+      if (i == quieter_from) taken_at_quieter = taker.short_windows_taken();
+      const bool a = taker.push(input[size_t(i)], &donor), b = alone.push(input[size_t(i)]);
+      REQUIRE(a == b);
+      if (!a) continue;
+      ++frames;
+      differing += taker.level_db() != alone.level_db();
+      for (int band = 0; band < alone.feature_count(); ++band) differing += taker.features()[band] != alone.features()[band];
+    }
+    pos += n;
+  }
+  CHECK(differing == 0);
+  // All frames but the first window's (3 of 128 frames), before and after the reset.
+  CHECK(taken_before_reset == 345 - 3);
+  CHECK(taken_at_quieter == taken_before_reset + (quieter_from / 128 - 345) - 3);
+  CHECK(taker.short_windows_taken() == taken_at_quieter);  // a donor that hears another input gives nothing
+  CHECK(frames == kSamples / 128);
+}

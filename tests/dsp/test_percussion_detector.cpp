@@ -509,6 +509,51 @@ TEST_CASE("Render's second opinion: the live model beside it only adds weak peak
   for (const uint32_t block : {1u, 1000u, 8192u}) CHECK(render_hits(true, block) == confirmed);
 }
 
+TEST_CASE("a detector that takes the short window of another hearing the same input finds the same hits", "[dsp]") {
+  const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
+  if (live.empty() || offline.empty()) return;
+  const auto file = tools::read_audio_file(std::string(VDRUM_DSP_TEST_DATA) + "/pattern_colombo.flac");
+  const std::vector<float> audio = mono_of(file);
+  const double rate = file.sample_rate;
+  auto render = [&](PercussionDetector& det, bool second_opinion) {
+    det.load_model(live);
+    det.load_render_model(offline);
+    det.init(rate);
+    det.set_param(int(Param::Lookahead), 1.f);
+    det.set_second_opinion(second_opinion);
+  };
+  // As vdrum-transcribe runs them: the live model first in each block, the render model after it.
+  PercussionDetector source, taker, alone;
+  source.load_model(live);
+  source.init(rate);
+  render(taker, false);
+  render(alone, false);
+  taker.share_front_end_of(&source);
+  std::vector<AbsHit> taken, computed;
+  std::vector<DrumHit> hits(512);
+  uint32_t seed = 3;
+  for (size_t pos = 0; pos < audio.size();) {
+    seed = seed * 1664525u + 1013904223u;
+    const auto n = uint32_t(std::min<size_t>(1 + (seed >> 8) % 4096, audio.size() - pos));
+    const float* in[2] = {audio.data() + pos, audio.data() + pos};
+    source.process(in, 2, n, hits.data(), uint32_t(hits.size()));
+    for (auto [det, out] : {std::pair{&taker, &taken}, std::pair{&alone, &computed}}) {
+      const uint32_t got = det->process(in, 2, n, hits.data(), uint32_t(hits.size()));
+      for (uint32_t i = 0; i < got; ++i) out->push_back({int64_t(pos + hits[i].frame), hits[i].drum, hits[i].note, hits[i].velocity});
+    }
+    pos += n;
+  }
+  REQUIRE(computed.size() > 20);
+  CHECK(taken == computed);
+  CHECK(taker.short_windows_taken() > audio.size() / taker.hop_frames() * 9 / 10);
+  CHECK(alone.short_windows_taken() == 0);
+  // Render takes its second opinion's.
+  PercussionDetector confirmed;
+  render(confirmed, true);
+  run_fixed(confirmed, audio, 256);
+  CHECK(confirmed.short_windows_taken() > audio.size() / confirmed.hop_frames() * 9 / 10);
+}
+
 TEST_CASE("Render's second opinion runs the confirming model where one is loaded", "[dsp]") {
   const std::string live = VDRUM_DETECTOR_MODEL_PATH, offline = VDRUM_DETECTOR_OFFLINE_MODEL_PATH;
   if (live.empty() || offline.empty()) return;

@@ -136,6 +136,11 @@ void BandFrontend::init(double sample_rate, int feature_version) {
   add_bands(kBandCount, kLowestHz, kHighestHz, 0);
   if (window_count_ == 2) add_bands(kLongWindowBandCount, kLowestHz, kLongWindowHighestHz, 1);
   features_db_.assign(centre_hz_.size(), kFloorDb);
+  short_frames_.assign(kShortFrameHistory, ShortFrame{});
+  frames_ = 0;
+  pushed_ = 0;
+  input_hash_ = kHashBasis;
+  short_windows_taken_ = 0;
   reset();
 }
 
@@ -202,6 +207,18 @@ void BandFrontend::reset() {
   level_db_ = kFloorDb;
   pos_ = 0;
   filled_ = 0;
+  since_reset_ = 0;
+}
+
+const BandFrontend::ShortFrame* BandFrontend::short_frame_ending_at(uint64_t end, uint64_t hash, const Window& window) const {
+  const Window& mine = windows_[0];
+  if (frames_ == 0 || mine.length != window.length || mine.fft_size != window.fft_size || mine.rate != window.rate) return nullptr;
+  const ShortFrame& last = short_frames_[(frames_ - 1) % kShortFrameHistory];
+  if (end > last.end || (last.end - end) % hop_ != 0) return nullptr;
+  const uint64_t back = (last.end - end) / hop_;
+  if (back >= std::min<uint64_t>(frames_, kShortFrameHistory)) return nullptr;
+  const ShortFrame& f = short_frames_[(frames_ - 1 - back) % kShortFrameHistory];
+  return f.end == end && f.input_hash == hash && f.whole ? &f : nullptr;
 }
 
 void BandFrontend::decimate() {
@@ -217,10 +234,17 @@ void BandFrontend::decimate() {
   low_pos_ = (low_pos_ + 1) & low_mask_;
 }
 
-void BandFrontend::compute_frame() {
+void BandFrontend::compute_frame(const BandFrontend* donor) {
+  const bool whole = since_reset_ >= windows_[0].length;
+  const ShortFrame* taken = donor && whole ? donor->short_frame_ending_at(pushed_, input_hash_, windows_[0]) : nullptr;
+  if (taken) {
+    std::copy(taken->bands_db.begin(), taken->bands_db.end(), features_db_.begin());
+    level_db_ = taken->level_db;
+    ++short_windows_taken_;
+  }
   // Each window: its last `length` samples, oldest first, windowed; the rest of the FFT input stays 0.
   // The ring is read as its two contiguous pieces, so the products vectorise.
-  for (int wi = 0; wi < window_count_; ++wi) {
+  for (int wi = taken ? 1 : 0; wi < window_count_; ++wi) {
     Window& w = windows_[wi];
     const float* __restrict ring = (wi == 0 ? ring_ : low_ring_).data();
     const uint32_t size = (wi == 0 ? ring_mask_ : low_mask_) + 1;
@@ -237,7 +261,7 @@ void BandFrontend::compute_frame() {
     float* __restrict power = w.power.data();
     for (size_t k = 0; k < w.power.size(); ++k) power[k] = out[k][0] * out[k][0] + out[k][1] * out[k][1];
   }
-  for (size_t b = 0; b < features_db_.size(); ++b) {
+  for (size_t b = taken ? kBandCount : 0; b < features_db_.size(); ++b) {
     const uint32_t count = band_weight_count_[b];
     if (count == 0) {
       features_db_[b] = kFloorDb;
@@ -250,6 +274,13 @@ void BandFrontend::compute_frame() {
     for (uint32_t k = 0; k < count; ++k) p += w[k] * power[k];
     features_db_[b] = std::max(kFloorDb, 10.f * std::log10(p * win.power_norm + 1e-12f));
   }
+  ShortFrame& kept = short_frames_[frames_ % kShortFrameHistory];
+  kept.end = pushed_;
+  kept.input_hash = input_hash_;
+  kept.whole = whole;
+  kept.level_db = level_db_;
+  std::copy(features_db_.begin(), features_db_.begin() + kBandCount, kept.bands_db.begin());
+  ++frames_;
 }
 
 }  // namespace vdrum::dsp

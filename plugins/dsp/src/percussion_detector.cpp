@@ -110,6 +110,7 @@ struct PercussionDetector::Impl {
   std::string confirm_model_path;  // empty: the live model confirms
   std::unique_ptr<PercussionDetector> confirmer;
   bool second_opinion_on = true;
+  const PercussionDetector* front_end_source = nullptr;  // share_front_end_of()
   std::array<DrumHit, kConfirmerMaxHits> confirmer_hits{};
   std::array<std::array<int64_t, kConfirmingOnsets>, kGroupCount> confirming_onsets{};
   std::array<size_t, kGroupCount> confirming_next{};
@@ -117,6 +118,7 @@ struct PercussionDetector::Impl {
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
   BandFrontend& frontend() { return frontends[size_t(active)]; }
+  const BandFrontend& frontend() const { return frontends[size_t(active)]; }
   const OnsetNetwork& net() const { return networks[size_t(active)]; }
   // Render when asked and a render model is loaded; otherwise the live model (or the baseline).
   int wanted_slot() const { return p(Param::Lookahead) >= 0.5f && networks[1].loaded() ? 1 : 0; }
@@ -509,7 +511,13 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
   const float gain = std::pow(10.f, d.p(Param::InputGainDb) / 20.f);
   const uint32_t ch = in ? std::min<uint32_t>(channels, 2) : 0;
   const float mix = ch ? gain / float(ch) : 0.f;
-  if (d.confirming()) d.hear_second_opinion(in, channels, n);
+  // The second opinion hears the block first, so its short window is there to take.
+  const PercussionDetector* source = d.front_end_source;
+  if (d.confirming()) {
+    d.hear_second_opinion(in, channels, n);
+    source = d.confirmer.get();
+  }
+  const BandFrontend* donor = source && source->impl_->initialised ? &source->impl_->frontend() : nullptr;
   BandFrontend& frontend = d.frontend();
   for (uint32_t i = 0; i < n; ++i) {
     float x = 0.f;
@@ -519,7 +527,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
     }
     d.mono[d.abs_frame & d.mono_mask] = x * mix;
     ++d.abs_frame;
-    if (frontend.push(x * mix)) d.on_frame();
+    if (frontend.push(x * mix, donor)) d.on_frame();
   }
   // Everything due before the end of this block goes out now; hits are never due before
   // the hop that found them, so their frame lies inside this block.
@@ -544,5 +552,12 @@ void PercussionDetector::set_kick_template(bool on) { impl_->kick_template_on = 
 uint64_t PercussionDetector::unlike_kicks() const { return impl_->unlike_kicks; }
 
 void PercussionDetector::set_second_opinion(bool on) { impl_->second_opinion_on = on; }
+
+void PercussionDetector::share_front_end_of(const PercussionDetector* source) { impl_->front_end_source = source == this ? nullptr : source; }
+
+uint64_t PercussionDetector::short_windows_taken() const {
+  const Impl& d = *impl_;
+  return d.frontends[0].short_windows_taken() + d.frontends[1].short_windows_taken();
+}
 
 }  // namespace vdrum::dsp

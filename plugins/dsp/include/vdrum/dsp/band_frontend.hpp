@@ -4,6 +4,7 @@
 // what the network learns on is exactly what it sees in the plugin.
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace vdrum::dsp {
@@ -60,16 +61,28 @@ class BandFrontend {
   double band_centre_hz(int band) const { return centre_hz_[band]; }  // band < feature_count()
 
   // Push one (already sanitised) sample; returns true when a hop completed and a new
-  // frame is in bands_db() / level_db().
-  bool push(float sample) {
+  // frame is in bands_db() / level_db(). With a donor: the short window's bands and level are
+  // taken from it where it has computed a frame that ends at this very sample of the same input
+  // (every sample since both were initialised) with the same window, and the window lay whole
+  // after both front ends' last reset; they are computed here otherwise. The features are the
+  // same either way, bit for bit: a detector and its second opinion hear the same input, and
+  // feature versions 1 and 2 share the short window.
+  bool push(float sample, const BandFrontend* donor = nullptr) {
     ring_[pos_] = sample;
     pos_ = (pos_ + 1) & ring_mask_;
+    uint32_t bits;
+    std::memcpy(&bits, &sample, sizeof bits);
+    input_hash_ = (input_hash_ ^ bits) * kHashPrime;
+    ++pushed_;
+    if (since_reset_ < windows_[0].length) ++since_reset_;
     if (decimation_ && ++phase_ == decimation_) decimate();
     if (++filled_ < hop_) return false;
     filled_ = 0;
-    compute_frame();
+    compute_frame(donor);
     return true;
   }
+  // Frames whose short window came from a donor, since init.
+  uint64_t short_windows_taken() const { return short_windows_taken_; }
   // The kBandCount bands of the short window, dB; features() has feature_count() values, these first.
   const float* bands_db() const { return features_db_.data(); }
   const float* features() const { return features_db_.data(); }
@@ -87,7 +100,19 @@ class BandFrontend {
     void* fft_out = nullptr;  // fftwf_complex*
     void* plan = nullptr;     // fftwf_plan
   };
-  void compute_frame();
+  // The short window's part of a frame, kept for the last kShortFrameHistory frames (a donor's).
+  struct ShortFrame {
+    uint64_t end = 0;         // samples pushed since init when the frame completed
+    uint64_t input_hash = 0;  // of every sample pushed since init
+    bool whole = false;       // the window lay after the last reset
+    float level_db = kFloorDb;
+    std::array<float, kBandCount> bands_db{};
+  };
+  static constexpr uint32_t kShortFrameHistory = 256;  // hops: an 8192-frame block at 22.05 kHz is 128
+  static constexpr uint64_t kHashBasis = 14695981039346656037ull, kHashPrime = 1099511628211ull;  // FNV-1a
+  // The donor's frame ending at sample `end` of the input whose hash is `hash`, with this window; or null.
+  const ShortFrame* short_frame_ending_at(uint64_t end, uint64_t hash, const Window& window) const;
+  void compute_frame(const BandFrontend* donor);
   void decimate();  // one low-passed sample into low_ring_
   void free_windows();
   // Appends `count` triangular mel bands from lo_hz to hi_hz read from window `wi`.
@@ -112,6 +137,11 @@ class BandFrontend {
   std::vector<float> band_weights_;
   std::vector<float> features_db_;
   float level_db_ = kFloorDb;
+  uint64_t pushed_ = 0, input_hash_ = kHashBasis;  // since init
+  uint32_t since_reset_ = 0;                       // samples, up to the short window's length
+  std::vector<ShortFrame> short_frames_;           // ring of kShortFrameHistory
+  uint64_t frames_ = 0;                            // frames since init
+  uint64_t short_windows_taken_ = 0;
 };
 
 }  // namespace vdrum::dsp

@@ -79,6 +79,15 @@ class PercussionDetector {
   // file itself, turns it off.
   void set_second_opinion(bool on);
 
+  // Where `source` hears the same input as this detector, and process() is called on it with
+  // each block before this one, this detector takes the short window's bands from its front end
+  // instead of computing them again (BandFrontend::push's donor): the same hits, in less time.
+  // Render does so with its second opinion; vdrum-transcribe with the model beside the offline
+  // one. nullptr (the default): none. Not while process() runs.
+  void share_front_end_of(const PercussionDetector* source);
+  // Frames whose short window came from another detector, since init.
+  uint64_t short_windows_taken() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
