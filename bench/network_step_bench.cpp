@@ -1,14 +1,15 @@
 // network_step_bench [IN.flac]: where the detector's time goes, stage by stage, with no host
 // and no file decoding in the figures. For each shipped model: the front end's time per hop
 // (BandFrontend::push over the audio) and the network's per step (OnsetNetwork::step over the
-// features the front end made), each the best of 7 runs, in microseconds, and as a multiple of
-// real time at the file's rate. Without a file: a synthetic beat (tests/dsp/synth_drums.hpp),
-// 60 s at 44.1 kHz. Also prints a checksum of the activations, so that two builds can be shown
-// to compute the same thing.
+// features the front end made, then step_two two frames at a time, as the detector runs it),
+// each the best of 7 runs, in microseconds, and as a multiple of real time at the file's rate.
+// Without a file: a synthetic beat (tests/dsp/synth_drums.hpp), 60 s at 44.1 kHz. Also prints a
+// checksum of the activations, so that two builds can be shown to compute the same thing.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
     }
     const double seconds = double(mono.size()) / rate;
     std::printf("%.1f s of audio at %.0f Hz, best of %d runs\n", seconds, rate, kRuns);
-    std::printf("%-24s %5s %10s %9s %10s %9s %12s\n", "model", "hops", "front us", "front x", "net us", "net x", "checksum");
+    std::printf("%-24s %5s %10s %9s %10s %9s %10s %9s %12s\n", "model", "hop", "front us", "front x", "net us", "net x", "twos us",
+                "twos x", "checksum");
     for (const char* path : {VDRUM_DETECTOR_MODEL_PATH, VDRUM_DETECTOR_CONFIRM_MODEL_PATH, VDRUM_DETECTOR_OFFLINE_MODEL_PATH}) {
       if (std::string(path).empty()) continue;
       OnsetNetwork net;
@@ -73,9 +75,20 @@ int main(int argc, char** argv) {
       });
       double checksum = 0.0;
       for (size_t i = 0; i < out.size(); ++i) checksum += double(out[i]) * double(1 + i % 7);
+      std::vector<float> out_two(out.size());
+      const double two_s = best_seconds([&] {
+        net.reset();
+        size_t h = 0;
+        for (; h + 2 <= hops; h += 2)
+          net.step_two(features.data() + h * size_t(width), features.data() + (h + 1) * size_t(width), out_two.data() + h * kDrumClassCount,
+                       out_two.data() + (h + 1) * kDrumClassCount);
+        for (; h < hops; ++h) net.step(features.data() + h * size_t(width), out_two.data() + h * kDrumClassCount);
+      });
+      if (out_two != out) throw std::runtime_error(std::string(path) + ": step_two() differs from step()");
       const std::string name = std::string(path).substr(std::string(path).find_last_of('/') + 1);
-      std::printf("%-24s %5d %10.2f %9.0f %10.2f %9.0f %12.6f\n", name.c_str(), int(frontend.hop_frames()),
-                  1e6 * front_s / double(hops), seconds / front_s, 1e6 * net_s / double(hops), seconds / net_s, checksum);
+      std::printf("%-24s %5d %10.2f %9.0f %10.2f %9.0f %10.2f %9.0f %12.6f\n", name.c_str(), int(frontend.hop_frames()),
+                  1e6 * front_s / double(hops), seconds / front_s, 1e6 * net_s / double(hops), seconds / net_s, 1e6 * two_s / double(hops),
+                  seconds / two_s, checksum);
     }
     return 0;
   } catch (const std::exception& e) {

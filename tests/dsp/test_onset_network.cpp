@@ -297,3 +297,63 @@ TEST_CASE("model parser: a model of feature version 2 reads the long window's ba
   head.replace(head.find("25 47\n"), 6, "25 60\n");
   CHECK_THROWS_WITH(net.parse(head + member_text(3, 2, wide) + "end\n", "m"), Catch::Contains("expected an integer in 25..47"));
 }
+
+namespace {
+// A member of three layers whose widths take every block size of the convolution (61 = 48 + 8
+// + 5 one by one, 40 = 32 + 8) and dilations that reach back several frames.
+std::string deep_member_text(int seed) {
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<float> w(-0.2f, 0.2f);
+  std::string m = "norm_mean";
+  for (int i = 0; i < 48; ++i) m += " -40";
+  m += "\nnorm_scale";
+  for (int i = 0; i < 48; ++i) m += " 0.05";
+  m += "\nlayers 3\n";
+  const int shapes[3][4] = {{48, 61, 3, 2}, {61, 40, 2, 4}, {40, 10, 1, 1}};
+  for (const auto& sh : shapes) {
+    m += "conv " + std::to_string(sh[0]) + " " + std::to_string(sh[1]) + " " + std::to_string(sh[2]) + " " + std::to_string(sh[3]) +
+         (sh[1] == 10 ? " sigmoid\n" : " relu\n");
+    for (int i = 0; i < sh[0] * sh[1] * sh[2]; ++i) m += std::to_string(w(rng)) + " ";
+    for (int o = 0; o < sh[1]; ++o) m += std::to_string(w(rng)) + " ";
+    m += "\n";
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("two steps at once give what two steps give, bit for bit", "[dsp]") {
+  std::vector<std::string> models = {model_head(2, 2) + "members 2\n" + deep_member_text(1) + deep_member_text(2) + "end\n"};
+  std::vector<std::string> files;
+  if (!std::string(VDRUM_DETECTOR_OFFLINE_MODEL_PATH).empty()) files.push_back(VDRUM_DETECTOR_OFFLINE_MODEL_PATH);
+  for (size_t m = 0; m < models.size() + files.size(); ++m) {
+    OnsetNetwork one_by_one, in_twos;
+    if (m < models.size()) {
+      one_by_one.parse(models[m], "deep");
+      in_twos.parse(models[m], "deep");
+    } else {
+      one_by_one.load(files[m - models.size()]);
+      in_twos.load(files[m - models.size()]);
+    }
+    const int bands = one_by_one.input_count();
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> db(-100.f, 0.f);
+    constexpr int kFrames = 300;
+    std::vector<float> x(size_t(kFrames) * bands);
+    for (auto& v : x) v = db(rng);
+    std::vector<float> a(size_t(kFrames) * vdrum::dsp::kDrumClassCount), b(a.size());
+    constexpr int C = vdrum::dsp::kDrumClassCount;
+    for (int t = 0; t < kFrames; ++t) one_by_one.step(x.data() + size_t(t) * bands, a.data() + size_t(t) * C);
+    // Twos and ones mixed, as the detector groups frames by block.
+    for (int t = 0; t < kFrames;) {
+      if (t % 7 != 3 && t + 1 < kFrames) {
+        in_twos.step_two(x.data() + size_t(t) * bands, x.data() + size_t(t + 1) * bands, b.data() + size_t(t) * C, b.data() + size_t(t + 1) * C);
+        t += 2;
+      } else {
+        in_twos.step(x.data() + size_t(t) * bands, b.data() + size_t(t) * C);
+        ++t;
+      }
+    }
+    CHECK(a == b);
+    CHECK(*std::max_element(a.begin(), a.end()) > *std::min_element(a.begin(), a.end()) + 0.05f);  // the outputs vary
+  }
+}

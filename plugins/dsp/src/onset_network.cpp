@@ -194,7 +194,8 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
           for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = float(t.number());
       l.bias.resize(l.out);
       for (auto& v : l.bias) v = float(t.number());
-      l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 1);
+      // Room for the input of the frame after: step_two() writes both before it convolves.
+      l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 2);
       l.history.assign(size_t(l.ring) * l.in, 0.f);
       width = l.out;
       widest = std::max(widest, width);
@@ -207,8 +208,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   t.expect("end");
 
   members_ = std::move(members);
-  buf_a_.assign(widest, 0.f);
-  buf_b_.assign(widest, 0.f);
+  for (auto* buf : {&buf_a_, &buf_b_, &buf_c_, &buf_d_}) buf->assign(widest, 0.f);
   lookahead_ = lookahead;
   feature_version_ = feature_version;
   input_count_ = bands;
@@ -294,35 +294,117 @@ void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
   for (; o0 + 8 <= l.out; o0 += 8) conv_block<8>(l, o0, y);
   for (; o0 < l.out; ++o0) conv_block<1>(l, o0, y);
 }
-}  // namespace
 
-void OnsetNetwork::step_member(Member& m, const float* bands, float* out) {
-  float* x = buf_a_.data();
-  float* y = buf_b_.data();
-  for (int i = 0; i < input_count_; ++i) x[i] = (std::max(bands[i], floor_db_) - m.norm_mean[i]) * m.norm_scale[i];
-  for (auto& l : m.layers) {
-    std::copy(x, x + l.in, l.history.data() + size_t(l.pos) * l.in);
-    causal_conv(l, y);
-    l.pos = (l.pos + 1) & (l.ring - 1);
-    if (l.act == Activation::Relu)
-      for (int o = 0; o < l.out; ++o) y[o] = std::max(0.f, y[o]);
-    else if (l.act == Activation::Sigmoid)
-      // A model with absurd weights can overflow to inf - inf: NaN reads as no onset.
-      for (int o = 0; o < l.out; ++o) y[o] = 1.f / (1.f + std::exp(-(std::isnan(y[o]) ? -30.f : std::clamp(y[o], -30.f, 30.f))));
-    std::swap(x, y);
+// Eight outputs' sums side by side, read and written in place (no alignment assumed).
+using Floats8 = float __attribute__((vector_size(32), aligned(4), may_alias));
+
+// conv_block for two consecutive frames, the first's input in ring slot pos0, the second's in
+// the next: each weight is read once for both (the weights do not fit in the first-level cache,
+// and a frame waits on reading them), each frame's sums added in conv_block's order.
+template <int V>
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline void conv_block_two(const OnsetNetwork::Layer& l, int pos0, int o0, float* __restrict y0, float* __restrict y1) {
+  const int ring_mask = l.ring - 1;
+  Floats8 a0[V], a1[V];
+  const auto* bias = reinterpret_cast<const Floats8*>(l.bias.data() + o0);
+  for (int v = 0; v < V; ++v) a0[v] = a1[v] = bias[v];
+  for (int k = 0; k < l.kernel; ++k) {
+    const int age = (l.kernel - 1 - k) * l.dilation;
+    const float* __restrict in0 = l.history.data() + size_t((pos0 - age) & ring_mask) * l.in;
+    const float* __restrict in1 = l.history.data() + size_t((pos0 + 1 - age) & ring_mask) * l.in;
+    const float* __restrict w = l.weight.data() + size_t(k) * l.in * l.out + o0;
+    for (int i = 0; i < l.in; ++i) {
+      const auto* row = reinterpret_cast<const Floats8*>(w + size_t(i) * l.out);
+      const float x0 = in0[i], x1 = in1[i];
+      for (int v = 0; v < V; ++v) {
+        const Floats8 wv = row[v];
+        a0[v] += wv * x0;
+        a1[v] += wv * x1;
+      }
+    }
   }
-  std::copy(x, x + kDrumClassCount, out);
+  for (int v = 0; v < V; ++v) {
+    *reinterpret_cast<Floats8*>(y0 + o0 + 8 * v) = a0[v];
+    *reinterpret_cast<Floats8*>(y1 + o0 + 8 * v) = a1[v];
+  }
 }
 
-void OnsetNetwork::step(const float* bands, float* out) {
-  if (members_.size() == 1) return step_member(members_.front(), bands, out);
-  std::array<float, kDrumClassCount> sum{}, one{};
+// One output of one frame, its input in ring slot pos.
+float conv_one(const OnsetNetwork::Layer& l, int pos, int o) {
+  float acc = l.bias[o];
+  for (int k = 0; k < l.kernel; ++k) {
+    const float* in = l.history.data() + size_t((pos - (l.kernel - 1 - k) * l.dilation) & (l.ring - 1)) * l.in;
+    const float* w = l.weight.data() + size_t(k) * l.in * l.out + o;
+    for (int i = 0; i < l.in; ++i) acc += w[size_t(i) * l.out] * in[i];
+  }
+  return acc;
+}
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void causal_conv_two(const OnsetNetwork::Layer& l, int pos0, float* __restrict y0, float* __restrict y1) {
+  int o0 = 0;
+  for (; o0 + 48 <= l.out; o0 += 48) conv_block_two<6>(l, pos0, o0, y0, y1);
+  for (; o0 + 32 <= l.out; o0 += 32) conv_block_two<4>(l, pos0, o0, y0, y1);
+  for (; o0 + 16 <= l.out; o0 += 16) conv_block_two<2>(l, pos0, o0, y0, y1);
+  for (; o0 + 8 <= l.out; o0 += 8) conv_block_two<1>(l, pos0, o0, y0, y1);
+  for (; o0 < l.out; ++o0) {
+    y0[o0] = conv_one(l, pos0, o0);
+    y1[o0] = conv_one(l, pos0 + 1, o0);
+  }
+}
+
+void activate(const OnsetNetwork::Layer& l, float* y) {
+  if (l.act == OnsetNetwork::Activation::Relu)
+    for (int o = 0; o < l.out; ++o) y[o] = std::max(0.f, y[o]);
+  else if (l.act == OnsetNetwork::Activation::Sigmoid)
+    // A model with absurd weights can overflow to inf - inf: NaN reads as no onset.
+    for (int o = 0; o < l.out; ++o) y[o] = 1.f / (1.f + std::exp(-(std::isnan(y[o]) ? -30.f : std::clamp(y[o], -30.f, 30.f))));
+}
+}  // namespace
+
+void OnsetNetwork::step_member(Member& m, const float* const* bands, int count, float* const* out) {
+  float* x[2] = {buf_a_.data(), buf_c_.data()};
+  float* y[2] = {buf_b_.data(), buf_d_.data()};
+  for (int t = 0; t < count; ++t)
+    for (int i = 0; i < input_count_; ++i) x[t][i] = (std::max(bands[t][i], floor_db_) - m.norm_mean[i]) * m.norm_scale[i];
+  for (auto& l : m.layers) {
+    const int pos0 = l.pos;
+    for (int t = 0; t < count; ++t) std::copy(x[t], x[t] + l.in, l.history.data() + size_t((pos0 + t) & (l.ring - 1)) * l.in);
+    if (count == 2) causal_conv_two(l, pos0, y[0], y[1]);
+    else causal_conv(l, y[0]);
+    l.pos = (pos0 + count) & (l.ring - 1);
+    for (int t = 0; t < count; ++t) {
+      activate(l, y[t]);
+      std::swap(x[t], y[t]);
+    }
+  }
+  for (int t = 0; t < count; ++t) std::copy(x[t], x[t] + kDrumClassCount, out[t]);
+}
+
+void OnsetNetwork::step_frames(const float* const* bands, int count, float* const* out) {
+  if (members_.size() == 1) return step_member(members_.front(), bands, count, out);
+  std::array<std::array<float, kDrumClassCount>, 2> sum{}, one{};
+  float* one_out[2] = {one[0].data(), one[1].data()};
   for (Member& m : members_) {
-    step_member(m, bands, one.data());
-    for (int k = 0; k < kDrumClassCount; ++k) sum[k] += one[k];
+    step_member(m, bands, count, one_out);
+    for (int t = 0; t < count; ++t)
+      for (int k = 0; k < kDrumClassCount; ++k) sum[t][k] += one[t][k];
   }
   const float inv = 1.f / float(members_.size());
-  for (int k = 0; k < kDrumClassCount; ++k) out[k] = sum[k] * inv;
+  for (int t = 0; t < count; ++t)
+    for (int k = 0; k < kDrumClassCount; ++k) out[t][k] = sum[t][k] * inv;
+}
+
+void OnsetNetwork::step(const float* bands, float* out) { step_frames(&bands, 1, &out); }
+
+void OnsetNetwork::step_two(const float* bands0, const float* bands1, float* out0, float* out1) {
+  const float* bands[2] = {bands0, bands1};
+  float* out[2] = {out0, out1};
+  step_frames(bands, 2, out);
 }
 
 }  // namespace vdrum::dsp

@@ -19,7 +19,9 @@ constexpr int kBands = BandFrontend::kBandCount;
 // Frames of band energies and activations kept (power of two): the rise gate reads 8 frames
 // before an onset that is decided up to lookahead + 1 frames after it came in.
 constexpr int kHistory = 64;
-static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2, "history shorter than the decision's reach");
+// Frames heard whose network step waits for the next (Impl::decide_pending).
+constexpr int kPendingFrames = 2;
+static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2 + kPendingFrames - 1, "history shorter than the decision's reach");
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
@@ -88,6 +90,11 @@ struct PercussionDetector::Impl {
 
   // Network: activations of the last frames, per class.
   std::array<std::array<float, kHistory>, kDrumClassCount> activation{};
+  // Frames heard whose network step waits for the next (or for the block's end): their
+  // features and the sample count at their end.
+  std::array<std::array<float, BandFrontend::kMaxFeatureCount>, kPendingFrames> pending_features{};
+  std::array<uint64_t, kPendingFrames> pending_end{};
+  int pending = 0;
 
   std::array<int64_t, kDrumClassCount> last_onset{};  // absolute frame of the last hit per class
   HitQueue queue;
@@ -203,6 +210,7 @@ struct PercussionDetector::Impl {
     for (auto& f : flux) f.fill(0.f);
     flux_mean.fill(0.f);
     for (auto& a : activation) a.fill(0.f);
+    pending = 0;
     last_onset.fill(INT64_MIN / 2);
     queue.clear();
     std::fill(mono.begin(), mono.end(), 0.f);
@@ -299,15 +307,36 @@ struct PercussionDetector::Impl {
     std::copy(b, b + kBands, bands_db[slot].begin());
     level_db[slot] = frontend().level_db();
     ++step;
-    if (net().loaded()) network_frame(f);
-    else baseline_frame(f);
+    if (!net().loaded()) return baseline_frame(f);
+    const BandFrontend& fe = frontend();
+    std::copy(fe.features(), fe.features() + fe.feature_count(), pending_features[size_t(pending)].begin());
+    pending_end[size_t(pending)] = abs_frame;
+    if (++pending == kPendingFrames) decide_pending();
   }
 
-  void network_frame(uint64_t f) {
-    // The network's output now is about frame f - lookahead.
-    std::array<float, kDrumClassCount> y{};
+  // The network steps over the frames waiting for it, two at a time where there are two (each
+  // weight read once for both); each is then decided as at its own end: the step and the
+  // samples heard are set back to what they were then, so a hit does not depend on how the
+  // frames were grouped, nor on the block size.
+  void decide_pending() {
+    if (pending == 0) return;
+    std::array<std::array<float, kDrumClassCount>, kPendingFrames> y{};
+    if (pending == 2) net().step_two(pending_features[0].data(), pending_features[1].data(), y[0].data(), y[1].data());
+    else net().step(pending_features[0].data(), y[0].data());
+    const uint64_t now_step = step, now_frame = abs_frame;
+    for (int k = 0; k < pending; ++k) {
+      step = now_step - uint64_t(pending - 1 - k);
+      abs_frame = pending_end[size_t(k)];
+      network_frame(step - 1, y[size_t(k)]);
+    }
+    step = now_step;
+    abs_frame = now_frame;
+    pending = 0;
+  }
+
+  // y: the network's output at frame f, which is about frame f - lookahead.
+  void network_frame(uint64_t f, const std::array<float, kDrumClassCount>& y) {
     OnsetNetwork& network = net();
-    network.step(frontend().features(), y.data());
     const int64_t target = int64_t(f) - network.lookahead_frames();
     if (target < 0) return;
     for (int c = 0; c < kDrumClassCount; ++c) activation[c][target & (kHistory - 1)] = y[c];
@@ -457,7 +486,8 @@ void PercussionDetector::init(double sample_rate) {
   size_t ring = 1;
   // Also the kick rise gate's reference: the longest span before the onset, and its warm-up.
   const auto gate_reach = uint64_t(std::ceil((OnsetNetwork::kMaxKickRiseLowpassMs * 1e-3 + kKickPeakWarmupS - kKickPeakFromS) * sample_rate));
-  while (ring < max_latency_frames(sample_rate) + std::max<uint64_t>(2 * d.kick_profiler.window_frames(), gate_reach) + 4 * d.hop) ring <<= 1;
+  // And a hop more: a frame decided after the next one is heard (Impl::decide_pending).
+  while (ring < max_latency_frames(sample_rate) + std::max<uint64_t>(2 * d.kick_profiler.window_frames(), gate_reach) + 5 * d.hop) ring <<= 1;
   d.mono.assign(ring, 0.f);
   d.mono_mask = ring - 1;
   d.make_confirmer();
@@ -529,6 +559,7 @@ uint32_t PercussionDetector::process(const float* const* in, uint32_t channels, 
     ++d.abs_frame;
     if (frontend.push(x * mix, donor)) d.on_frame();
   }
+  d.decide_pending();
   // Everything due before the end of this block goes out now; hits are never due before
   // the hop that found them, so their frame lies inside this block.
   const uint64_t block_start = d.abs_frame - n;

@@ -5,7 +5,9 @@
 // The weights come from a text file written by scripts/train/export_model.py; its format
 // is described in plugins/dsp/model/README.md. load() allocates; step() never does.
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +30,21 @@ constexpr int group_of(DrumClass drum) {
   return 0;
 }
 
+// Weights on cache-line boundaries: a row of 48 outputs is then three whole lines, and no
+// load of eight of them straddles two.
+template <typename T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  CacheLineAllocator() = default;
+  template <typename U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, size_t) { ::operator delete(p, kAlign); }
+  template <typename U>
+  bool operator==(const CacheLineAllocator<U>&) const { return true; }
+};
+
 class OnsetNetwork {
  public:
   enum class Activation : uint8_t { None, Relu, Sigmoid };
@@ -39,7 +56,7 @@ class OnsetNetwork {
   struct Layer {
     int in = 0, out = 0, kernel = 1, dilation = 1;
     Activation act = Activation::None;
-    std::vector<float> weight;  // [kernel][in][out], kernel 0 the oldest frame
+    std::vector<float, CacheLineAllocator<float>> weight;  // [kernel][in][out], kernel 0 the oldest frame
     std::vector<float> bias;    // [out]
     std::vector<float> history; // ring of inputs: [ring][in]
     int ring = 1, pos = 0;      // ring size (power of two), next write slot
@@ -69,6 +86,9 @@ class OnsetNetwork {
 
   // bands: input_count() values (BandFrontend::features()); out: kDrumClassCount activations in [0, 1].
   void step(const float* bands, float* out);
+  // Two steps at once, frame 0 then frame 1: what two calls of step() give, bit for bit, in less
+  // time, since each weight is read once for both.
+  void step_two(const float* bands0, const float* bands1, float* out0, float* out1);
 
   int lookahead_frames() const { return lookahead_; }
   // The BandFrontend features it was trained on (BandFrontend::init's feature_version).
@@ -95,11 +115,13 @@ class OnsetNetwork {
   int member_count() const { return int(members_.size()); }
 
  private:
-  void step_member(Member& m, const float* bands, float* out);
+  // count (1 or 2) consecutive frames.
+  void step_member(Member& m, const float* const* bands, int count, float* const* out);
+  void step_frames(const float* const* bands, int count, float* const* out);
   void settle_on_silence();
 
   std::vector<Member> members_;
-  std::vector<float> buf_a_, buf_b_;
+  std::vector<float> buf_a_, buf_b_, buf_c_, buf_d_;
   int lookahead_ = 0;
   int feature_version_ = 1;
   int input_count_ = 0;
