@@ -70,7 +70,7 @@ void run_detectors(const std::vector<Listener>& listeners, const dsp::tools::Aud
 }
 
 std::vector<float> mono_mix(const dsp::tools::AudioFile& audio) {
-  std::vector<float> mono(audio.frames(), 0.f);
+  std::vector<float> mono = dsp::tools::zeroed_samples(audio.frames());
   for (const auto& ch : audio.channels)
     for (size_t i = 0; i < mono.size(); ++i) mono[i] += ch[i] / float(audio.channels.size());
   return mono;

@@ -1,13 +1,31 @@
 #include "audio_file.hpp"
 
 #include <sndfile.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 namespace vdrum::dsp::tools {
+
+std::vector<float> zeroed_samples(size_t count) {
+  std::vector<float> v;
+  v.reserve(count);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  // Before the first touch: in 2 MB pages, a song's buffer takes a few page faults, not thousands.
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  const auto data = reinterpret_cast<uintptr_t>(v.data());
+  const uintptr_t begin = (data + kHuge - 1) & ~(kHuge - 1), end = (data + count * sizeof(float)) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+  v.resize(count);
+  return v;
+}
 
 AudioFile read_audio_file(const std::string& path) {
   std::error_code ec;
@@ -27,7 +45,7 @@ AudioFile read_audio_file(const std::string& path) {
   audio.sample_rate = info.samplerate;
   // Each channel sized in place: filling from a prototype would write the whole file twice more.
   audio.channels.resize(size_t(info.channels));
-  for (auto& ch : audio.channels) ch.resize(size_t(info.frames));
+  for (auto& ch : audio.channels) ch = zeroed_samples(size_t(info.frames));
   constexpr sf_count_t kChunk = 65536;
   std::vector<float> interleaved(size_t(kChunk * info.channels));
   sf_count_t done = 0;
