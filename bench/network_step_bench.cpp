@@ -1,4 +1,4 @@
-// network_step_bench [IN.flac]: where the detector's time goes, stage by stage, with no host
+// network_step_bench [--portable] [IN.flac]: where the detector's time goes, stage by stage, with no host
 // and no file decoding in the figures. For each shipped model: the front end's time per hop
 // (BandFrontend::push over the audio) and the network's per step (OnsetNetwork::step over the
 // features the front end made, then step_two two frames at a time, as the detector runs it),
@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   try {
     std::vector<float> mono;
     double rate = 44100.0;
+    if (argc > 1 && std::string(argv[1]) == "--portable") {  // step_two() without its AVX2 kernel
+      OnsetNetwork::use_portable_kernels(true);
+      --argc;
+      ++argv;
+    }
     if (argc > 1) {
       const auto audio = tools::read_audio_file(argv[1]);
       rate = audio.sample_rate;

@@ -322,6 +322,9 @@ std::string deep_member_text(int seed) {
 }  // namespace
 
 TEST_CASE("two steps at once give what two steps give, bit for bit", "[dsp]") {
+  // The kernel written for AVX2 (where the CPU has it) and the portable one.
+  const bool portable = GENERATE(false, true);
+  OnsetNetwork::use_portable_kernels(portable);
   std::vector<std::string> models = {model_head(2, 2) + "members 2\n" + deep_member_text(1) + deep_member_text(2) + "end\n"};
   std::vector<std::string> files;
   if (!std::string(VDRUM_DETECTOR_OFFLINE_MODEL_PATH).empty()) files.push_back(VDRUM_DETECTOR_OFFLINE_MODEL_PATH);
@@ -356,4 +359,5 @@ TEST_CASE("two steps at once give what two steps give, bit for bit", "[dsp]") {
     CHECK(a == b);
     CHECK(*std::max_element(a.begin(), a.end()) > *std::min_element(a.begin(), a.end()) + 0.05f);  // the outputs vary
   }
+  OnsetNetwork::use_portable_kernels(false);
 }

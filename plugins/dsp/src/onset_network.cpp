@@ -257,19 +257,20 @@ void OnsetNetwork::reset() {
 }
 
 namespace {
-// y[o0..o0+B) = bias + sum_k sum_i w[k][i][o] * x_k[i], the B accumulators in registers while
+// y[o0..o0+B) = bias + sum_k sum_i w[k][i][o] * x_k[i] for the frame whose input is in ring slot
+// pos, the B accumulators in registers while
 // each input is read once. Every block size adds in the same order, so the sums do not depend on it.
 template <int B>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline void conv_block(const OnsetNetwork::Layer& l, int o0, float* __restrict y) {
+inline void conv_block(const OnsetNetwork::Layer& l, int pos, int o0, float* __restrict y) {
   const int ring_mask = l.ring - 1;
   float acc[B];
   for (int j = 0; j < B; ++j) acc[j] = l.bias[o0 + j];
   for (int k = 0; k < l.kernel; ++k) {
     const int age = (l.kernel - 1 - k) * l.dilation;
-    const float* __restrict in = l.history.data() + size_t((l.pos - age) & ring_mask) * l.in;
+    const float* __restrict in = l.history.data() + size_t((pos - age) & ring_mask) * l.in;
     const float* __restrict w = l.weight.data() + size_t(k) * l.in * l.out + o0;
     for (int i = 0; i < l.in; ++i) {
       const float xi = in[i];
@@ -286,26 +287,27 @@ inline void conv_block(const OnsetNetwork::Layer& l, int o0, float* __restrict y
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void causal_conv(const OnsetNetwork::Layer& l, float* __restrict y) {
+void causal_conv(const OnsetNetwork::Layer& l, int pos, float* __restrict y) {
   int o0 = 0;
-  for (; o0 + 48 <= l.out; o0 += 48) conv_block<48>(l, o0, y);
-  for (; o0 + 32 <= l.out; o0 += 32) conv_block<32>(l, o0, y);
-  for (; o0 + 16 <= l.out; o0 += 16) conv_block<16>(l, o0, y);
-  for (; o0 + 8 <= l.out; o0 += 8) conv_block<8>(l, o0, y);
-  for (; o0 < l.out; ++o0) conv_block<1>(l, o0, y);
+  for (; o0 + 48 <= l.out; o0 += 48) conv_block<48>(l, pos, o0, y);
+  for (; o0 + 32 <= l.out; o0 += 32) conv_block<32>(l, pos, o0, y);
+  for (; o0 + 16 <= l.out; o0 += 16) conv_block<16>(l, pos, o0, y);
+  for (; o0 + 8 <= l.out; o0 += 8) conv_block<8>(l, pos, o0, y);
+  for (; o0 < l.out; ++o0) conv_block<1>(l, pos, o0, y);
 }
 
-// Eight outputs' sums side by side, read and written in place (no alignment assumed).
-using Floats8 = float __attribute__((vector_size(32), aligned(4), may_alias));
-
+#if defined(__GNUC__) && defined(__x86_64__)
+#define VDRUM_AVX2_KERNELS 1
 // conv_block for two consecutive frames, the first's input in ring slot pos0, the second's in
-// the next: each weight is read once for both (the weights do not fit in the first-level cache,
-// and a frame waits on reading them), each frame's sums added in conv_block's order.
+// the next, eight outputs' sums per AVX2 register: each weight is read once for both frames (a
+// frame waits on reading them: the weights do not fit in the first-level cache), each frame's
+// sums added in conv_block's order (no FMA). Written out: the compiler keeps no two frames'
+// plain arrays in registers. Only where the CPU has AVX2; elsewhere two frames are two
+// causal_conv()s, which costs no more than this would there.
+using Floats8 = float __attribute__((vector_size(32), aligned(4), may_alias));
 template <int V>
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-inline void conv_block_two(const OnsetNetwork::Layer& l, int pos0, int o0, float* __restrict y0, float* __restrict y1) {
+__attribute__((always_inline, target("avx2"))) inline void conv_block_two_avx2(const OnsetNetwork::Layer& l, int pos0, int o0,
+                                                                               float* __restrict y0, float* __restrict y1) {
   const int ring_mask = l.ring - 1;
   Floats8 a0[V], a1[V];
   const auto* bias = reinterpret_cast<const Floats8*>(l.bias.data() + o0);
@@ -330,31 +332,33 @@ inline void conv_block_two(const OnsetNetwork::Layer& l, int pos0, int o0, float
     *reinterpret_cast<Floats8*>(y1 + o0 + 8 * v) = a1[v];
   }
 }
-
-// One output of one frame, its input in ring slot pos.
-float conv_one(const OnsetNetwork::Layer& l, int pos, int o) {
-  float acc = l.bias[o];
-  for (int k = 0; k < l.kernel; ++k) {
-    const float* in = l.history.data() + size_t((pos - (l.kernel - 1 - k) * l.dilation) & (l.ring - 1)) * l.in;
-    const float* w = l.weight.data() + size_t(k) * l.in * l.out + o;
-    for (int i = 0; i < l.in; ++i) acc += w[size_t(i) * l.out] * in[i];
-  }
-  return acc;
-}
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
+// Read when the library loads, not in the audio thread.
+const bool kCpuHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
 #endif
-void causal_conv_two(const OnsetNetwork::Layer& l, int pos0, float* __restrict y0, float* __restrict y1) {
+bool portable_kernels_only = false;  // OnsetNetwork::use_portable_kernels()
+
+#if VDRUM_AVX2_KERNELS
+// The outputs in blocks of 48, 32, 16 and 8, then one by one (conv_block's), as causal_conv.
+__attribute__((target("avx2"), noinline)) void causal_conv_two_avx2(const OnsetNetwork::Layer& l, int pos0, float* __restrict y0,
+                                                                     float* __restrict y1) {
   int o0 = 0;
-  for (; o0 + 48 <= l.out; o0 += 48) conv_block_two<6>(l, pos0, o0, y0, y1);
-  for (; o0 + 32 <= l.out; o0 += 32) conv_block_two<4>(l, pos0, o0, y0, y1);
-  for (; o0 + 16 <= l.out; o0 += 16) conv_block_two<2>(l, pos0, o0, y0, y1);
-  for (; o0 + 8 <= l.out; o0 += 8) conv_block_two<1>(l, pos0, o0, y0, y1);
+  for (; o0 + 48 <= l.out; o0 += 48) conv_block_two_avx2<6>(l, pos0, o0, y0, y1);
+  for (; o0 + 32 <= l.out; o0 += 32) conv_block_two_avx2<4>(l, pos0, o0, y0, y1);
+  for (; o0 + 16 <= l.out; o0 += 16) conv_block_two_avx2<2>(l, pos0, o0, y0, y1);
+  for (; o0 + 8 <= l.out; o0 += 8) conv_block_two_avx2<1>(l, pos0, o0, y0, y1);
   for (; o0 < l.out; ++o0) {
-    y0[o0] = conv_one(l, pos0, o0);
-    y1[o0] = conv_one(l, pos0 + 1, o0);
+    conv_block<1>(l, pos0, o0, y0);
+    conv_block<1>(l, pos0 + 1, o0, y1);
   }
+}
+#endif
+
+void causal_conv_two(const OnsetNetwork::Layer& l, int pos0, float* __restrict y0, float* __restrict y1) {
+#if VDRUM_AVX2_KERNELS
+  if (kCpuHasAvx2 && !portable_kernels_only) return causal_conv_two_avx2(l, pos0, y0, y1);
+#endif
+  causal_conv(l, pos0, y0);
+  causal_conv(l, pos0 + 1, y1);
 }
 
 void activate(const OnsetNetwork::Layer& l, float* y) {
@@ -375,7 +379,7 @@ void OnsetNetwork::step_member(Member& m, const float* const* bands, int count, 
     const int pos0 = l.pos;
     for (int t = 0; t < count; ++t) std::copy(x[t], x[t] + l.in, l.history.data() + size_t((pos0 + t) & (l.ring - 1)) * l.in);
     if (count == 2) causal_conv_two(l, pos0, y[0], y[1]);
-    else causal_conv(l, y[0]);
+    else causal_conv(l, pos0, y[0]);
     l.pos = (pos0 + count) & (l.ring - 1);
     for (int t = 0; t < count; ++t) {
       activate(l, y[t]);
@@ -400,6 +404,8 @@ void OnsetNetwork::step_frames(const float* const* bands, int count, float* cons
 }
 
 void OnsetNetwork::step(const float* bands, float* out) { step_frames(&bands, 1, &out); }
+
+void OnsetNetwork::use_portable_kernels(bool on) { portable_kernels_only = on; }
 
 void OnsetNetwork::step_two(const float* bands0, const float* bands1, float* out0, float* out1) {
   const float* bands[2] = {bands0, bands1};

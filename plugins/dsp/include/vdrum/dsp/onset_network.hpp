@@ -89,6 +89,10 @@ class OnsetNetwork {
   // Two steps at once, frame 0 then frame 1: what two calls of step() give, bit for bit, in less
   // time, since each weight is read once for both.
   void step_two(const float* bands0, const float* bands1, float* out0, float* out1);
+  // step_two() runs a kernel written for AVX2 where the CPU has it, and two single steps'
+  // convolutions elsewhere; this makes it do the latter everywhere (the tests check that both
+  // give step()'s sums). Not while a step runs.
+  static void use_portable_kernels(bool on);
 
   int lookahead_frames() const { return lookahead_; }
   // The BandFrontend features it was trained on (BandFrontend::init's feature_version).
