@@ -257,9 +257,9 @@ void OnsetNetwork::reset() {
 }
 
 namespace {
-// y[o0..o0+B) = bias + sum_k sum_i w[k][i][o] * x_k[i] for the frame whose input is in ring slot
-// pos, the B accumulators in registers while
-// each input is read once. Every block size adds in the same order, so the sums do not depend on it.
+// y[o0..o0+B) = bias + sum_k sum_i w[k][i][o] * x_k[i] for the frame whose input is in ring
+// slot pos, the B accumulators in registers while each input is read once. Every block size
+// adds in the same order, so the sums do not depend on it.
 template <int B>
 #if defined(__GNUC__)
 __attribute__((always_inline))
@@ -280,10 +280,9 @@ inline void conv_block(const OnsetNetwork::Layer& l, int pos, int o0, float* __r
   for (int j = 0; j < B; ++j) y[o0 + j] = acc[j];
 }
 
-// Outputs in blocks of 48, 32, 16 and 8, then one by one. Each accumulator waits for its last
-// add, so a block's speed is its count of independent accumulators: 48 (six AVX2 registers)
-// keeps both adders busy where 32 and 16 in turn wait half the time. Built for AVX2 too (no
-// FMA: the same sums as SSE, so every machine computes the same hits).
+// Outputs in blocks of 48, 32, 16 and 8, then one by one: a 48-wide layer in one block of six
+// AVX2 registers steps in two thirds of the time it took as 32 then 16 (bench/network_step_bench).
+// Built for AVX2 too (no FMA: the same sums as SSE, so every machine computes the same hits).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif

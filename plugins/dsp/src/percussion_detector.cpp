@@ -90,10 +90,8 @@ struct PercussionDetector::Impl {
 
   // Network: activations of the last frames, per class.
   std::array<std::array<float, kHistory>, kDrumClassCount> activation{};
-  // Frames heard whose network step waits for the next (or for the block's end): their
-  // features and the sample count at their end.
+  // Frames heard whose network step waits for the next (or for the block's end): their features.
   std::array<std::array<float, BandFrontend::kMaxFeatureCount>, kPendingFrames> pending_features{};
-  std::array<uint64_t, kPendingFrames> pending_end{};
   int pending = 0;
 
   std::array<int64_t, kDrumClassCount> last_onset{};  // absolute frame of the last hit per class
@@ -310,7 +308,6 @@ struct PercussionDetector::Impl {
     if (!net().loaded()) return baseline_frame(f);
     const BandFrontend& fe = frontend();
     std::copy(fe.features(), fe.features() + fe.feature_count(), pending_features[size_t(pending)].begin());
-    pending_end[size_t(pending)] = abs_frame;
     if (++pending == kPendingFrames) decide_pending();
   }
 
@@ -326,7 +323,7 @@ struct PercussionDetector::Impl {
     const uint64_t now_step = step, now_frame = abs_frame;
     for (int k = 0; k < pending; ++k) {
       step = now_step - uint64_t(pending - 1 - k);
-      abs_frame = pending_end[size_t(k)];
+      abs_frame = step * hop;  // hops end on multiples of it since clear_state()
       network_frame(step - 1, y[size_t(k)]);
     }
     step = now_step;

@@ -43,7 +43,6 @@ AudioFile read_audio_file(const std::string& path) {
 
   AudioFile audio;
   audio.sample_rate = info.samplerate;
-  // Each channel sized in place: filling from a prototype would write the whole file twice more.
   audio.channels.resize(size_t(info.channels));
   for (auto& ch : audio.channels) ch = zeroed_samples(size_t(info.frames));
   constexpr sf_count_t kChunk = 65536;
