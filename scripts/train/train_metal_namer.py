@@ -1,0 +1,194 @@
+#!/usr/bin/python3
+"""Train the metal namer: which hi-hat or cymbal sounded at a metal note, from 280 ms of the hit.
+
+The onset networks hear at most 70 ms of a hit, and a stick on an unseen ride is heard as a
+closed hi-hat: the two differ most in how long they ring. Offline the whole song is there, so
+vdrum-transcribe asks a second, small network about each hi-hat or cymbal note it wrote: the
+front end's bands (feature version 1) around the note, averaged over bins of time from 23 ms
+before the onset to 280 ms after it, give five sigmoids (closed, open, pedal hi-hat, crash,
+ride). plugins/transcribe/metal_namer.hpp runs it.
+
+usage: train_metal_namer.py OUT.txt --corpus DIR [--corpus DIR ...] [--tool build/bin/vdrum-dsp-features]
+                            [--cache DIR] [--steps N] [--seed S]
+       train_metal_namer.py --eval MODEL.txt VAL_KITS_DIR [...]   (the rule's figures on kits no namer heard)
+Each corpus is a render_kits.py corpus (kits made from the dev kits only); its truth's metal notes
+that the kit sounds (kit_playable) are the examples, drums alone and mixes, notes within 10 ms of
+each other one example of several sounds.
+"""
+import argparse
+import collections
+import glob
+import json
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dataset  # noqa: E402
+import kit_playable  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SOUNDS = [2, 3, 4, 8, 9]  # dataset.CLASSES: closed, open, pedal hi-hat, crash, ride
+# Bins of feature frames (2.9 ms) relative to the frame that holds the onset: [first, last).
+BINS = [(-8, -3), (-3, 0), (0, 3), (3, 6), (6, 12), (12, 24), (24, 48), (48, 96)]
+ONSET_BIN = next(i for i, (a, b) in enumerate(BINS) if a <= 0 < b)
+FLOOR = -120.0  # the onset network's floor_db: band energies below are raised to it
+MERGE_S = 0.010
+
+
+def pooled(feats, frame):
+    """The namer's input: each bin's mean bands, less the loudest band of the onset's bin."""
+    n = len(feats)
+    out = []
+    for a, b in BINS:
+        lo, hi = frame + a, frame + b
+        seg = feats[max(0, lo):max(0, min(n, hi))]
+        pad = (hi - lo) - len(seg)
+        s = np.maximum(seg, FLOOR).sum(0) if len(seg) else np.zeros(feats.shape[1])
+        out.append((s + pad * FLOOR) / (hi - lo))
+    x = np.stack(out)
+    return (x - x[ONSET_BIN].max()).ravel().astype(np.float32)
+
+
+def metal_hits(tsv, playable):
+    """[(time_s, [sound indices])] of the truth's metal notes, merged within MERGE_S."""
+    hits = sorted((t, SOUNDS.index(c)) for t, c, _ in dataset.onsets(tsv, playable) if c in SOUNDS)
+    out = []
+    for t, s in hits:
+        if out and t - out[-1][0] <= MERGE_S:
+            out[-1][1].add(s)
+        else:
+            out.append((t, {s}))
+    return out
+
+
+def corpus_clips(corpus, max_kits=None):
+    recipes = json.load(open(os.path.join(corpus, "kits.json")))
+    kits = sorted(k for k in recipes if os.path.isdir(os.path.join(corpus, k)))[:max_kits]
+    for tsv in sorted(t for k in kits for t in glob.glob(os.path.join(corpus, k, "*.tsv"))):
+        kit = os.path.basename(os.path.dirname(tsv))
+        playable = kit_playable.recipe_notes(recipes[kit])
+        for part in ("drums", "mix"):
+            audio = tsv[:-4] + f".{part}.flac"
+            if os.path.exists(audio):
+                yield kit, tsv, audio, part, playable
+
+
+def frame_of(t):
+    return int(round(t * dataset.RATE)) // dataset.hop(1)
+
+
+def load_examples(corpora, tool, cache, jitter, max_kits=None):
+    xs, ys, kits = [], [], []
+    for corpus in corpora:
+        for kit, tsv, audio, _, playable in corpus_clips(corpus, max_kits):
+            feats = dataset.features(tool, audio, cache)
+            for t, sounds in metal_hits(tsv, playable):
+                for d in jitter:
+                    xs.append(pooled(feats, frame_of(t) + d))
+                    y = np.zeros(len(SOUNDS), np.float32)
+                    y[list(sounds)] = 1
+                    ys.append(y)
+                    kits.append(kit)
+    return np.array(xs), np.array(ys), kits
+
+
+def write_model(path, mean, scale, layers):
+    with open(path, "w") as f:
+        f.write("vdrum-metal-namer 1\n")
+        f.write(f"bins {len(BINS)} " + " ".join(f"{a} {b}" for a, b in BINS) + "\n")
+        f.write(f"bands {dataset.BANDS}\nfloor_db {FLOOR:g}\n")
+        f.write(f"sounds {len(SOUNDS)}\n")
+        f.write("norm_mean " + " ".join(f"{v:.7g}" for v in mean) + "\n")
+        f.write("norm_scale " + " ".join(f"{v:.7g}" for v in scale) + "\n")
+        f.write(f"layers {len(layers)}\n")
+        for w, b, act in layers:  # w: [out][in], torch's Linear order
+            f.write(f"dense {w.shape[1]} {w.shape[0]} {act}\n")
+            f.write(" ".join(f"{v:.7g}" for v in w.ravel()) + "\n")
+            f.write(" ".join(f"{v:.7g}" for v in b) + "\n")
+        f.write("end\n")
+
+
+def read_model(path):
+    lines = open(path).read().split("\n")
+    kv = {}
+    i = 0
+    layers = []
+    while i < len(lines):
+        p = lines[i].split()
+        i += 1
+        if not p:
+            continue
+        if p[0] == "end":
+            break
+        if p[0] == "dense":
+            n_in, n_out, act = int(p[1]), int(p[2]), p[3]
+            w = np.array(lines[i].split(), float).reshape(n_out, n_in).T
+            b = np.array(lines[i + 1].split(), float)
+            i += 2
+            layers.append((w, b, act))
+        else:
+            kv[p[0]] = p[1:]
+    return np.array(kv["norm_mean"], float), np.array(kv["norm_scale"], float), layers
+
+
+def namer_outputs(model, x):
+    mean, scale, layers = model
+    h = (x - mean) * scale
+    for w, b, act in layers:
+        h = h @ w + b
+        h = np.maximum(h, 0) if act == "relu" else 1 / (1 + np.exp(-h)) if act == "sigmoid" else h
+    return h
+
+
+def train(a):
+    import torch
+    torch.manual_seed(a.seed)
+    x, y, _ = load_examples(a.corpus, a.tool, a.cache, jitter=(-2, -1, 0, 1, 2), max_kits=a.max_kits)
+    print(f"{len(x)} examples (5 shifts each); sounds:", dict(zip(["closed", "open", "pedal", "crash", "ride"], y.sum(0).astype(int))))
+    mean = x.mean(0)
+    scale = 1 / (x.std(0) + 1e-3)
+    xt = torch.tensor((x - mean) * scale, dtype=torch.float32)
+    yt = torch.tensor(y)
+    net = torch.nn.Sequential(torch.nn.Linear(x.shape[1], a.hidden), torch.nn.ReLU(), torch.nn.Dropout(0.2),
+                              torch.nn.Linear(a.hidden, a.hidden), torch.nn.ReLU(), torch.nn.Linear(a.hidden, len(SOUNDS)))
+    opt = torch.optim.AdamW(net.parameters(), lr=1e-3, weight_decay=1e-3)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=2e-3, total_steps=a.steps)
+    gen = torch.Generator().manual_seed(a.seed)
+    loss_fn = torch.nn.BCEWithLogitsLoss()
+    for step in range(a.steps):
+        idx = torch.randint(0, len(xt), (512,), generator=gen)
+        noisy = xt[idx] + 0.1 * torch.randn(512, xt.shape[1], generator=gen)
+        loss = loss_fn(net(noisy), yt[idx])
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        sched.step()
+        if step % 1000 == 0 or step == a.steps - 1:
+            print(f"step {step} loss {loss.item():.4f}", flush=True)
+    net.eval()
+    lin = [m for m in net if isinstance(m, torch.nn.Linear)]
+    acts = ["relu"] * (len(lin) - 1) + ["sigmoid"]
+    write_model(a.out, mean, scale, [(m.weight.detach().numpy(), m.bias.detach().numpy(), act) for m, act in zip(lin, acts)])
+    print("wrote", a.out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", nargs="?")
+    ap.add_argument("--corpus", action="append", default=[])
+    ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-features"))
+    ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vdrum-features"))
+    ap.add_argument("--steps", type=int, default=6000)
+    ap.add_argument("--hidden", type=int, default=64)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--max-kits", type=int, default=None, help="the first N kits of each corpus")
+    a = ap.parse_args()
+    dataset.FEATURE_VERSION = 1
+    train(a)
+
+
+if __name__ == "__main__":
+    main()
