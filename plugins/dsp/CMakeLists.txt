@@ -5,6 +5,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 add_library(vdrum_dsp STATIC
   src/band_frontend.cpp
   src/kick_profile.cpp
+  src/model_text.cpp
   src/onset_network.cpp
   src/percussion_detector.cpp
 )
@@ -34,6 +35,13 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_confirm.txt)
   set(VDRUM_DETECTOR_CONFIRM_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/model/onset_net_confirm.txt CACHE INTERNAL "second opinion model file")
 else()
   set(VDRUM_DETECTOR_CONFIRM_MODEL "" CACHE INTERNAL "second opinion model file")
+endif()
+
+# vdrum-transcribe's metal namer (its song pass's hi-hats and cymbals); without it, the detector's names.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/metal_namer.txt)
+  set(VDRUM_METAL_NAMER ${CMAKE_CURRENT_SOURCE_DIR}/model/metal_namer.txt CACHE INTERNAL "metal namer file")
+else()
+  set(VDRUM_METAL_NAMER "" CACHE INTERNAL "metal namer file")
 endif()
 
 # Tools: features for training (the same code as the plugin), and a file-to-TSV driver.

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "kick_template.hpp"
+#include "metal_naming.hpp"
 #include "song_pass.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
@@ -88,6 +89,8 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_model(options.model_path);
   detector.load_render_model(options.render_model_path);
   detector.load_confirm_model(options.confirm_model_path);
+  MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
+  if (options.metal_namer && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
   // With the render model running, the live model gives the song pass a second opinion.
@@ -139,7 +142,18 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
 
   if (song) {
     std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);
-    if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono_mix(audio), audio.sample_rate);
+    const std::vector<float> mono = mono_mix(audio);
+    if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono, audio.sample_rate);
+    if (namer.loaded()) {
+      std::array<uint8_t, dsp::kDrumClassCount> class_notes{};
+      std::array<bool, dsp::kDrumClassCount> enabled{};
+      for (int c = 0; c < dsp::kDrumClassCount; ++c) {
+        class_notes[size_t(c)] = uint8_t(std::lround(options.params[size_t(dsp::note_index(c))]));
+        enabled[size_t(c)] = options.params[size_t(dsp::enable_index(c))] >= 0.5f;
+      }
+      result.moved_metals = name_metals(notes, namer, metal_namer_frames(mono, audio.sample_rate), audio.sample_rate,
+                                        class_notes, enabled, min_interval_s).moved;
+    }
     for (const Candidate& c : notes) result.notes.push_back(c.note);
   }
   std::stable_sort(result.notes.begin(), result.notes.end(),

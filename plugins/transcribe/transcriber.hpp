@@ -17,6 +17,7 @@ struct TranscribeOptions {
   std::string model_path;                        // empty: the engine needs none
   std::string render_model_path;                 // the lookahead parameter's Render model (optional)
   std::string confirm_model_path;                // the second opinion's model (optional; else model_path)
+  std::string metal_namer_path;                  // names the song pass's hi-hats and cymbals (optional)
   std::function<void(double fraction_done)> progress;  // optional, called now and then
   // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
   // offline model); off, each hit is decided alone, as the plugin decides it.
@@ -24,6 +25,10 @@ struct TranscribeOptions {
   // Kicks the model is not sure of, unlike the song's own, are dropped (kick_template.hpp; without
   // the song pass, the detector's own template of the sure kicks so far).
   bool kick_template = true;
+  // With the song pass and a metal namer file, each hi-hat and cymbal note is named by the namer,
+  // which hears 280 ms of the hit (metal_naming.hpp). Off by default: on held-out songs it names
+  // rides, crashes and open hi-hats better and loses hi-hats (scripts/train/README.md, "The metal namer").
+  bool metal_namer = false;
 };
 
 struct Transcription {
@@ -31,6 +36,7 @@ struct Transcription {
   uint32_t latency_frames = 0;
   uint64_t dropped_hits = 0;
   size_t unlike_kicks = 0;  // kicks the kick template dropped
+  size_t moved_metals = 0;  // hi-hat notes the metal namer made cymbals, or the other way round
 };
 
 Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options);

@@ -10,7 +10,7 @@ ride). plugins/transcribe/metal_namer.hpp runs it.
 
 usage: train_metal_namer.py OUT.txt --corpus DIR [--corpus DIR ...] [--tool build/bin/vdrum-dsp-features]
                             [--cache DIR] [--steps N] [--seed S]
-       train_metal_namer.py --eval MODEL.txt VAL_KITS_DIR [...]   (the rule's figures on kits no namer heard)
+       train_metal_namer.py --example DIR   (a small random namer and its outputs, for tests/plugin)
 Each corpus is a render_kits.py corpus (kits made from the dev kits only); its truth's metal notes
 that the kit sounds (kit_playable) are the examples, drums alone and mixes, notes within 10 ms of
 each other one example of several sounds.
@@ -175,9 +175,31 @@ def train(a):
     print("wrote", a.out)
 
 
+def write_example(out_dir, seed=7):
+    """A small random namer, random frames and what read_model/namer_outputs give for them: the C++
+    MetalNamer must give the same (tests/plugin/test_metal_namer.cpp)."""
+    rng = np.random.default_rng(seed)
+    n_in = len(BINS) * dataset.BANDS
+    layers = [(rng.normal(0, 0.05, (8, n_in)), rng.normal(0, 0.1, 8), "relu"),
+              (rng.normal(0, 0.5, (len(SOUNDS), 8)), rng.normal(0, 0.5, len(SOUNDS)), "sigmoid")]
+    model_path = os.path.join(out_dir, "metal_namer_example.txt")
+    write_model(model_path, rng.normal(-40, 5, n_in), rng.uniform(0.01, 0.05, n_in), layers)
+    model = read_model(model_path)
+    frames = rng.uniform(-135, 0, (150, dataset.BANDS)).astype(np.float32)
+    with open(os.path.join(out_dir, "metal_namer_example_io.txt"), "w") as f:
+        f.write(f"frames {len(frames)} {dataset.BANDS}\n" + " ".join(f"{v:.7g}" for v in frames.ravel()) + "\n")
+        onsets = [-20, -3, 0, 7, 60, 140, 149, 160]
+        f.write(f"cases {len(onsets)}\n")
+        for o in onsets:
+            p = namer_outputs(model, pooled(frames, o)[None])[0]
+            f.write(f"{o} " + " ".join(f"{v:.7g}" for v in p) + "\n")
+    print("wrote", model_path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("out", nargs="?")
+    ap.add_argument("--example", metavar="DIR")
     ap.add_argument("--corpus", action="append", default=[])
     ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-features"))
     ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vdrum-features"))
@@ -187,7 +209,10 @@ def main():
     ap.add_argument("--max-kits", type=int, default=None, help="the first N kits of each corpus")
     a = ap.parse_args()
     dataset.FEATURE_VERSION = 1
-    train(a)
+    if a.example:
+        write_example(a.example)
+    else:
+        train(a)
 
 
 if __name__ == "__main__":

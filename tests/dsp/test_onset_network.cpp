@@ -31,6 +31,8 @@ TEST_CASE("model parser gives clear errors", "[dsp]") {
   CHECK_THROWS_WITH(net.parse("vdrum-onset-net 1e999", "m"), Catch::Contains("not a finite number: '1e999'"));
   const std::string head = model_head(2);
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0 0 0 0 0 0 0 99\n", "m"), Catch::Contains("line 11: min_rise_db must be in -100..60"));
+  // A weight must be a finite float: 1e300 is a finite double and would be an infinite weight.
+  CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0 0 0 0 0 0 0 1e300\n", "m"), Catch::Contains("line 11: not a finite float"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise_db 0 0 0\nnorm_mean", "m"), Catch::Contains("not a finite number: 'norm_mean'"));
   CHECK_THROWS_WITH(net.parse(head + "min_rise 0\n", "m"), Catch::Contains("expected 'norm_mean', got 'min_rise'"));
   CHECK_THROWS_WITH(net.parse(head + "picker top\n", "m"), Catch::Contains("line 11: picker must be 'peak' or 'rise', got 'top'"));

@@ -23,5 +23,11 @@ vdrum_add_fuzzer(fuzz_note_tsv
 target_include_directories(fuzz_note_tsv PRIVATE ${PROJECT_SOURCE_DIR}/plugins/transcribe)
 vdrum_add_fuzzer(fuzz_detector_model
   SOURCES ${PROJECT_SOURCE_DIR}/tests/dsp/fuzz_detector_model.cpp ${PROJECT_SOURCE_DIR}/plugins/dsp/src/onset_network.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/dsp/src/model_text.cpp
   LIBS vdrum::core)
 target_include_directories(fuzz_detector_model PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include)
+vdrum_add_fuzzer(fuzz_metal_namer
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_metal_namer.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/metal_namer.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/dsp/src/model_text.cpp
+  LIBS vdrum::core)
+target_include_directories(fuzz_metal_namer PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include ${PROJECT_SOURCE_DIR}/plugins/transcribe)

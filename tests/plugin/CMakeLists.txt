@@ -47,6 +47,11 @@ vdrum_add_test(transcribe_kick_template
   SOURCES test_kick_template.cpp
   LIBS vdrum_transcribe_lib
   LABELS plugin)
+vdrum_add_test(transcribe_metal_namer
+  SOURCES test_metal_namer.cpp
+  LIBS vdrum_transcribe_lib
+  DEFINITIONS VDRUM_PLUGIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LABELS plugin)
 target_include_directories(transcribe_kick_template PRIVATE ${CMAKE_SOURCE_DIR}/tests/dsp)  # synth_kick.hpp
 # The tests load what the build made: the bundle and the executable must exist first.
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)

@@ -289,6 +289,43 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
   CHECK(dropped > 0);
 }
 
+TEST_CASE("transcribe: --metal-namer renames only hi-hats and cymbals, and names the pattern's ride a ride", "[transcribe][accuracy]") {
+  auto is_metal = [](const NoteEvent& e) {
+    const auto c = score_class_of(e.note);
+    return c == ScoreClass::HH || c == ScoreClass::CY;
+  };
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    const auto plain = notes_of_cli(file, ""), named = notes_of_cli(file, "--metal-namer");
+    size_t plain_metals = 0, named_metals = 0;
+    for (const auto& e : plain) {
+      if (is_metal(e)) ++plain_metals;
+      else CHECK(has_note(named, e));
+    }
+    for (const auto& e : named) {
+      if (is_metal(e)) ++named_metals;
+      else CHECK(has_note(plain, e));
+    }
+    CHECK(named_metals <= plain_metals);  // renamed, or merged with a note of the group it moved to
+    // The pattern keeps time on a ride for three bars. On these dev kits (whose pieces the namer's
+    // training kits are made of) the namer hears it: ride F 0.61 -> 0.90, 0.55 -> 0.85, 0.71 ->
+    // 0.96, 0.79 -> 0.93, cymbal F up by 0.15 to 0.23 (measured 2026-12-25).
+    const TranscriptionScore before = score_at(plain), after = score_at(named);
+    INFO(before.report() << "\n" << after.report());
+    CHECK(after.per_sound[size_t(DetectedSound::Ride)].f() >= before.per_sound[size_t(DetectedSound::Ride)].f() + 0.1);
+    CHECK(after.per_class[size_t(ScoreClass::CY)].f() >= before.per_class[size_t(ScoreClass::CY)].f() + 0.1);
+  }
+  const Run moved = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer --tsv -o '" + (scratch() / "namer.tsv").string() + "'");
+  CHECK(moved.exit_code == 0);
+  CHECK(moved.err.find("the metal namer made ") != std::string::npos);
+  for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer " + without_song_pass + " --tsv -o '" +
+                          (scratch() / "namer.tsv").string() + "'");
+    CHECK(r.exit_code != 0);
+    CHECK(r.err.find("--metal-namer names the song pass's notes") != std::string::npos);
+  }
+}
+
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {
   const fs::path out = scratch() / "models.tsv";
   // The latency must lie in (above, at_most] frames.

@@ -1,63 +1,15 @@
 #include "vdrum/dsp/onset_network.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include "vdrum/dsp/band_frontend.hpp"
+#include "vdrum/dsp/model_text.hpp"
 
 namespace vdrum::dsp {
 namespace {
-
-// Whitespace-separated tokens with line numbers, for error messages.
-class Tokens {
- public:
-  Tokens(std::string_view text, const std::string& name) : text_(text), name_(name) {}
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(name_ + ": line " + std::to_string(line_) + ": " + what);
-  }
-  std::string_view word() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
-    if (pos_ >= text_.size()) fail("unexpected end of file");
-    const size_t start = pos_;
-    while (pos_ < text_.size() && !(text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) ++pos_;
-    return text_.substr(start, pos_ - start);
-  }
-  void expect(std::string_view w) {
-    const auto got = word();
-    if (got != w) fail("expected '" + std::string(w) + "', got '" + std::string(got) + "'");
-  }
-  // from_chars, not strtod: the host's locale (a decimal comma) must not change what a model
-  // file says, and a model holds some 100000 numbers.
-  double number() {
-    const std::string_view w = word();
-    const char* first = w.data() + (w.front() == '+' ? 1 : 0);  // strtod took a leading plus
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(first, w.data() + w.size(), v);
-    if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(v)) fail("not a finite number: '" + std::string(w) + "'");
-    return v;
-  }
-  size_t remaining() const { return text_.size() - pos_; }
-  int integer(int lo, int hi) {
-    const double v = number();
-    if (v != std::floor(v) || v < lo || v > hi)
-      fail("expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-    return int(v);
-  }
-
- private:
-  std::string_view text_;
-  std::string name_;
-  size_t pos_ = 0;
-  int line_ = 1;
-};
 
 int pow2_at_least(int v) {
   int p = 1;
@@ -67,22 +19,10 @@ int pow2_at_least(int v) {
 
 }  // namespace
 
-void OnsetNetwork::load(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("model " + path + ": cannot open (not a file)");
-  std::ifstream f(path, std::ios::binary | std::ios::ate);
-  if (!f) throw std::runtime_error("model " + path + ": cannot open");
-  const std::streamoff size = f.tellg();
-  if (size < 0) throw std::runtime_error("model " + path + ": cannot read");
-  if (size > kMaxFileBytes) throw std::runtime_error("model " + path + ": larger than " + std::to_string(kMaxFileBytes >> 20) + " MB");
-  std::string text(size_t(size), '\0');
-  f.seekg(0);
-  if (!f.read(text.data(), size)) throw std::runtime_error("model " + path + ": cannot read");
-  parse(text, "model " + path);
-}
+void OnsetNetwork::load(const std::string& path) { parse(read_model_file(path, "model", kMaxFileBytes), "model " + path); }
 
 void OnsetNetwork::parse(std::string_view text, const std::string& name) {
-  Tokens t(text, name);
+  ModelTokens t(text, name);
   t.expect("vdrum-onset-net");
   const int version = t.integer(1, 1000);
   if (version != 1 && version != 2) t.fail("unsupported format version");
@@ -108,7 +48,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   for (int m = 0; m < 2; ++m) {
     t.expect(m == 0 ? "thresholds_drum_bus" : "thresholds_full_mix");
     for (auto& v : thr[m]) {
-      v = float(t.number());
+      v = t.float_number();
       if (!(v > 0.f && v < 1.f)) t.fail("thresholds must be in (0, 1)");
     }
   }
@@ -123,7 +63,7 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   auto next = t.word();
   if (next == "min_rise_db") {  // optional: models before it have no rise gate
     for (auto& v : min_rise) {
-      v = float(t.number());
+      v = t.float_number();
       if (v < kNoMinRiseDb || v > 60.f) t.fail("min_rise_db must be in -100..60");
     }
     next = t.word();
@@ -140,14 +80,14 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
   class_weights.fill(1.f);
   if (next == "class_weights") {  // optional: models before it name a group's loudest class
     for (auto& v : class_weights) {
-      v = float(t.number());
+      v = t.float_number();
       if (!(v >= 0.01f && v <= 100.f)) t.fail("class_weights must be in 0.01..100");
     }
     next = t.word();
   }
   float kick_rise_lowpass_ms = 0.f;
   if (next == "kick_rise_lowpass_ms") {  // optional: models before it gate kicks on their bands
-    kick_rise_lowpass_ms = float(t.number());
+    kick_rise_lowpass_ms = t.float_number();
     if (!(kick_rise_lowpass_ms >= 10.f && kick_rise_lowpass_ms <= kMaxKickRiseLowpassMs))
       t.fail("kick_rise_lowpass_ms must be in 10..100");
     next = t.word();
@@ -166,9 +106,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
     if (next != "norm_mean") t.fail("expected 'norm_mean', got '" + std::string(next) + "'");
     m.norm_mean.resize(bands);
     m.norm_scale.resize(bands);
-    for (auto& v : m.norm_mean) v = float(t.number());
+    for (auto& v : m.norm_mean) v = t.float_number();
     t.expect("norm_scale");
-    for (auto& v : m.norm_scale) v = float(t.number());
+    for (auto& v : m.norm_scale) v = t.float_number();
     t.expect("layers");
     m.layers.resize(t.integer(1, 64));
     int width = bands;
@@ -191,9 +131,9 @@ void OnsetNetwork::parse(std::string_view text, const std::string& name) {
       l.weight.assign(size_t(l.kernel) * l.in * l.out, 0.f);
       for (int o = 0; o < l.out; ++o)
         for (int i = 0; i < l.in; ++i)
-          for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = float(t.number());
+          for (int k = 0; k < l.kernel; ++k) l.weight[(size_t(k) * l.in + i) * l.out + o] = t.float_number();
       l.bias.resize(l.out);
-      for (auto& v : l.bias) v = float(t.number());
+      for (auto& v : l.bias) v = t.float_number();
       // Room for the input of the frame after: step_two() writes both before it convolves.
       l.ring = pow2_at_least((l.kernel - 1) * l.dilation + 2);
       l.history.assign(size_t(l.ring) * l.in, 0.f);

@@ -1,0 +1,74 @@
+#include "metal_naming.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "vdrum/dsp/band_frontend.hpp"
+
+namespace vdrum::transcribe {
+
+std::vector<float> metal_namer_frames(const std::vector<float>& mono, double sample_rate) {
+  dsp::BandFrontend fe;
+  fe.init(sample_rate, dsp::BandFrontend::kFeatureVersion);
+  const auto bands = size_t(fe.feature_count());
+  std::vector<float> frames;
+  frames.reserve(mono.size() / fe.hop_frames() * bands + bands);
+  for (const float x : mono)
+    if (fe.push(std::isfinite(x) ? x : 0.f)) frames.insert(frames.end(), fe.features(), fe.features() + bands);
+  return frames;
+}
+
+namespace {
+constexpr int kHiHats = 2, kCymbals = 4;  // groups in dsp::kDrumGroups
+}  // namespace
+
+MetalNaming name_metals(std::vector<Candidate>& notes, const MetalNamer& namer, const std::vector<float>& frames,
+                        double sample_rate, const std::array<uint8_t, dsp::kDrumClassCount>& class_notes,
+                        const std::array<bool, dsp::kDrumClassCount>& enabled, double min_interval_s) {
+  static_assert(dsp::group_of(MetalNamer::kSounds[0]) == kHiHats && dsp::group_of(MetalNamer::kSounds[4]) == kCymbals);
+  MetalNaming result;
+  const auto bands = size_t(namer.bands());
+  const size_t n_frames = bands ? frames.size() / bands : 0;
+  const double hop = dsp::BandFrontend::hop_frames_for(sample_rate, dsp::BandFrontend::kFeatureVersion);
+  for (Candidate& c : notes) {
+    if (c.group != kHiHats && c.group != kCymbals) continue;
+    const auto onset_frame = int64_t(std::floor(std::round(c.note.time_s * sample_rate) / hop));
+    const auto p = namer.name(frames.data(), n_frames, onset_frame);
+    // The group by all five sounds (which metal sounded), the name by the enabled ones.
+    std::array<float, 2> likeliest{0.f, 0.f};
+    std::array<int, 2> best_enabled{-1, -1};
+    for (int s = 0; s < MetalNamer::kSoundCount; ++s) {
+      const auto g = size_t(s < MetalNamer::kHiHatSounds ? 0 : 1);
+      likeliest[g] = std::max(likeliest[g], p[size_t(s)]);
+      if (enabled[size_t(MetalNamer::kSounds[size_t(s)])] && (best_enabled[g] < 0 || p[size_t(s)] > p[size_t(best_enabled[g])]))
+        best_enabled[g] = s;
+    }
+    const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
+    const int group = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin ? other : own;
+    if (best_enabled[size_t(group)] < 0) continue;  // none of the group's sounds is enabled: left as it is
+    const dsp::DrumClass sound = MetalNamer::kSounds[size_t(best_enabled[size_t(group)])];
+    if (group != own) ++result.moved;
+    else if (int(sound) != c.drum_class) ++result.renamed;
+    c.group = dsp::group_of(sound);
+    c.drum_class = int(sound);
+    c.note.note = class_notes[size_t(sound)];
+  }
+  std::array<double, dsp::kGroupCount> last_s;
+  last_s.fill(-std::numeric_limits<double>::infinity());
+  size_t kept = 0;
+  for (const Candidate& c : notes) {
+    if (c.group == kHiHats || c.group == kCymbals) {
+      if (c.note.time_s - last_s[size_t(c.group)] < min_interval_s) {
+        ++result.merged;
+        continue;
+      }
+      last_s[size_t(c.group)] = c.note.time_s;
+    }
+    notes[kept++] = c;
+  }
+  notes.resize(kept);
+  return result;
+}
+
+}  // namespace vdrum::transcribe

@@ -1,0 +1,192 @@
+// vdrum-transcribe's metal namer: the network against the training script's numbers, its file
+// checks, and the rule that renames the song's hi-hat and cymbal notes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "metal_naming.hpp"
+#include "vdrum/dsp/band_frontend.hpp"
+
+using namespace vdrum;
+using namespace vdrum::transcribe;
+using dsp::DrumClass;
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+constexpr int kBands = dsp::BandFrontend::kBandCount;
+constexpr int kRingBand = 40;
+
+// A one-layer namer that hears only how loud band kRingBand stays over the 270 ms after the onset's
+// bin (x, dB against the onset's loudest band): ride = sigmoid((x + 20) / 2), closed hi-hat its
+// opposite, the other three sounds 0.007.
+std::string ring_namer_text() {
+  std::ostringstream t;
+  t << "vdrum-metal-namer 1\nbins 2 0 3 3 96\nbands " << kBands << "\nfloor_db -120\nsounds 5\nnorm_mean";
+  for (int i = 0; i < 2 * kBands; ++i) t << " 0";
+  t << "\nnorm_scale";
+  for (int i = 0; i < 2 * kBands; ++i) t << " 1";
+  t << "\nlayers 1\ndense " << 2 * kBands << " 5 sigmoid\n";
+  const int ring_input = kBands + kRingBand;
+  const double w[5] = {-0.5, 0, 0, 0, 0.5};
+  for (int o = 0; o < 5; ++o)
+    for (int i = 0; i < 2 * kBands; ++i) t << (i == ring_input ? w[o] : 0.0) << ' ';
+  t << "\n-10 -5 -5 -5 10\nend\n";
+  return t.str();
+}
+
+// Frames at the floor; at each hit, the onset's 3 frames at 0 dB in every band, then band
+// kRingBand at ring_db for 93 frames.
+struct Hit {
+  double t;
+  float ring_db;
+};
+std::vector<float> frames_with(const std::vector<Hit>& hits, double rate, size_t n_frames) {
+  std::vector<float> f(n_frames * kBands, dsp::BandFrontend::kFloorDb);
+  const double hop = dsp::BandFrontend::hop_frames_for(rate);
+  for (const Hit& h : hits) {
+    const auto at = size_t(std::floor(std::round(h.t * rate) / hop));
+    for (size_t i = at; i < at + 3; ++i)
+      for (int b = 0; b < kBands; ++b) f[i * kBands + size_t(b)] = 0.f;
+    for (size_t i = at + 3; i < at + 96; ++i) f[i * kBands + kRingBand] = h.ring_db;
+  }
+  return f;
+}
+
+Candidate metal(double t, DrumClass cls) {
+  Candidate c;
+  c.note.time_s = t;
+  c.note.note = dsp::kDrumClasses[size_t(cls)].default_note;
+  c.drum_class = int(cls);
+  c.group = dsp::group_of(cls);
+  return c;
+}
+}  // namespace
+
+TEST_CASE("metal namer: the C++ gives what the training script gives", "[transcribe]") {
+  MetalNamer namer;
+  namer.load(VDRUM_PLUGIN_TEST_DATA "/metal_namer_example.txt");
+  REQUIRE(namer.bands() == kBands);
+  std::istringstream io(slurp(VDRUM_PLUGIN_TEST_DATA "/metal_namer_example_io.txt"));
+  std::string word;
+  size_t n_frames = 0, bands = 0;
+  io >> word >> n_frames >> bands;
+  REQUIRE(word == "frames");
+  REQUIRE(bands == size_t(kBands));
+  std::vector<float> frames(n_frames * bands);
+  for (float& v : frames) io >> v;
+  int cases = 0;
+  io >> word >> cases;
+  REQUIRE(word == "cases");
+  REQUIRE(cases >= 8);
+  for (int c = 0; c < cases; ++c) {  // onsets before, inside and after the frames
+    int64_t onset = 0;
+    io >> onset;
+    const auto p = namer.name(frames.data(), n_frames, onset);
+    for (int s = 0; s < MetalNamer::kSoundCount; ++s) {
+      float want = 0.f;
+      io >> want;
+      CAPTURE(onset, s);
+      CHECK(p[size_t(s)] == Approx(want).margin(2e-5));
+    }
+  }
+  REQUIRE(io);
+}
+
+TEST_CASE("metal namer: a bad file is refused with its line", "[transcribe]") {
+  const std::string good = ring_namer_text();
+  MetalNamer ok;
+  ok.parse(good);
+  CHECK(ok.loaded());
+  auto refused = [](const std::string& text, const std::string& why) {
+    MetalNamer namer;
+    CAPTURE(why);
+    CHECK_THROWS_WITH(namer.parse(text, "namer"), Catch::Contains(why));
+    CHECK(!namer.loaded());
+  };
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    REQUIRE(s.find(from) != std::string::npos);
+    return s.replace(s.find(from), from.size(), to);
+  };
+  refused("", "unexpected end of file");
+  refused(with("vdrum-metal-namer 1", "vdrum-onset-net 2"), "expected 'vdrum-metal-namer'");
+  refused(with("vdrum-metal-namer 1", "vdrum-metal-namer 2"), "unsupported format version");
+  refused(with("bins 2 0 3 3 96", "bins 2 1 3 3 96"), "no bin holds the onset's frame");
+  refused(with("bins 2 0 3 3 96", "bins 2 0 3 3 3"), "expected an integer in 4..");
+  refused(with("bands 48", "bands 47"), "band count does not match");
+  refused(with("sounds 5", "sounds 4"), "sound count does not match");
+  refused(with("5 sigmoid", "5 tanh"), "activation must be");
+  refused(with("5 sigmoid", "5 relu"), "hidden layers are relu, the last a sigmoid");
+  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 0x10"), "not a finite number: '0x10'");
+  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 1e999"), "not a finite number");
+  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 1e300"), "not a finite float");
+  refused(good.substr(0, good.size() - 4), "unexpected end of file");  // no "end"
+  refused(good.substr(0, good.size() / 2), "file too short for the layer's weights");
+  MetalNamer namer;
+  CHECK_THROWS_WITH(namer.load(VDRUM_PLUGIN_TEST_DATA), Catch::Contains("not a file"));
+  CHECK_THROWS_WITH(namer.load(VDRUM_PLUGIN_TEST_DATA "/no-such-namer.txt"), Catch::Contains("not a file"));
+}
+
+TEST_CASE("metal naming: a ringing hi-hat becomes a ride, a dry cymbal a closed hi-hat, the rest stays", "[transcribe]") {
+  const double rate = GENERATE(44100.0, 96000.0);
+  CAPTURE(rate);
+  MetalNamer namer;
+  namer.parse(ring_namer_text());
+  // ring -10 dB: ride 0.99, closed 0.007; -60 dB: the other way round; -19.6 dB: ride 0.55,
+  // closed 0.45, within the margin, and closed beats open and pedal.
+  const std::vector<Hit> hits{{1.0, -10.f}, {3.0, -60.f}, {5.0, -19.6f}, {8.0, -10.f}};
+  const std::vector<float> frames = frames_with(hits, rate, size_t(10 * rate / dsp::BandFrontend::hop_frames_for(rate)));
+  std::array<uint8_t, dsp::kDrumClassCount> notes{};
+  for (int c = 0; c < dsp::kDrumClassCount; ++c) notes[size_t(c)] = uint8_t(60 + c);  // not GM: the table's
+  std::array<bool, dsp::kDrumClassCount> enabled;
+  enabled.fill(true);
+  const std::vector<Candidate> song{metal(1.0, DrumClass::HiHatClosed), metal(3.0, DrumClass::Ride),
+                                    metal(5.0, DrumClass::HiHatPedal),  metal(7.0, DrumClass::Kick),
+                                    metal(8.0, DrumClass::HiHatClosed), metal(8.005, DrumClass::Crash)};
+
+  std::vector<Candidate> named = song;
+  const MetalNaming m = name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  CHECK(m.moved == 3);    // 1 s to a ride, 3 s to a closed hi-hat, 8 s to a ride
+  CHECK(m.renamed == 2);  // 5 s pedal to closed; 8.005 s crash to ride
+  CHECK(m.merged == 1);   // 8.005 s: the same hit as 8 s, now both rides
+  REQUIRE(named.size() == 5);
+  auto is = [&](size_t i, double t, DrumClass cls) {
+    CAPTURE(i, t);
+    CHECK(named[i].note.time_s == t);
+    CHECK(named[i].drum_class == int(cls));
+    CHECK(named[i].group == dsp::group_of(cls));
+    CHECK(int(named[i].note.note) == 60 + int(cls));
+  };
+  is(0, 1.0, DrumClass::Ride);
+  is(1, 3.0, DrumClass::HiHatClosed);
+  is(2, 5.0, DrumClass::HiHatClosed);
+  CHECK(named[3].drum_class == int(DrumClass::Kick));  // not a metal: untouched
+  CHECK(int(named[3].note.note) == 36);
+  is(4, 8.0, DrumClass::Ride);
+
+  // No enabled cymbal: nothing becomes one, and the hi-hat heard as a ride is left as it was.
+  enabled[size_t(DrumClass::Crash)] = enabled[size_t(DrumClass::Ride)] = false;
+  named = song;
+  name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  REQUIRE(named.size() == 6);
+  CHECK(named[0].drum_class == int(DrumClass::HiHatClosed));
+  CHECK(named[1].drum_class == int(DrumClass::HiHatClosed));
+  CHECK(named[5].drum_class == int(DrumClass::Crash));  // a cymbal note left: its group has no name to give
+  // With only the pedal hi-hat enabled of the hi-hats, a hi-hat is named a pedal one.
+  enabled.fill(true);
+  enabled[size_t(DrumClass::HiHatClosed)] = enabled[size_t(DrumClass::HiHatOpen)] = false;
+  named = song;
+  name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  CHECK(named[1].drum_class == int(DrumClass::HiHatPedal));
+  CHECK(named[2].drum_class == int(DrumClass::HiHatPedal));
+}
