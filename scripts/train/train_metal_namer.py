@@ -31,6 +31,8 @@ import kit_playable  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SOUNDS = [2, 3, 4, 8, 9]  # dataset.CLASSES: closed, open, pedal hi-hat, crash, ride
+# --sounds toms: a namer of the snares and toms instead (measured, "The tom namer").
+SOUND_SETS = {"metals": list(SOUNDS), "toms": [1, 5, 6, 7]}
 # Bins of feature frames (2.9 ms) relative to the frame that holds the onset: [first, last).
 BINS = [(-8, -3), (-3, 0), (0, 3), (3, 6), (6, 12), (12, 24), (24, 48), (48, 96)]
 ONSET_BIN = next(i for i, (a, b) in enumerate(BINS) if a <= 0 < b)
@@ -147,7 +149,7 @@ def train(a):
     import torch
     torch.manual_seed(a.seed)
     x, y, _ = load_examples(a.corpus, a.tool, a.cache, jitter=(-2, -1, 0, 1, 2), max_kits=a.max_kits)
-    print(f"{len(x)} examples (5 shifts each); sounds:", dict(zip(["closed", "open", "pedal", "crash", "ride"], y.sum(0).astype(int))))
+    print(f"{len(x)} examples (5 shifts each); sounds:", dict(zip([dataset.CLASSES[c] for c in SOUNDS], y.sum(0).astype(int))))
     mean = x.mean(0)
     scale = 1 / (x.std(0) + 1e-3)
     xt = torch.tensor((x - mean) * scale, dtype=torch.float32)
@@ -207,8 +209,10 @@ def main():
     ap.add_argument("--hidden", type=int, default=64)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--max-kits", type=int, default=None, help="the first N kits of each corpus")
+    ap.add_argument("--sounds", choices=sorted(SOUND_SETS), default="metals")
     a = ap.parse_args()
     dataset.FEATURE_VERSION = 1
+    SOUNDS[:] = SOUND_SETS[a.sounds]
     if a.example:
         write_example(a.example)
     else:
