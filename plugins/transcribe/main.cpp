@@ -90,9 +90,6 @@ std::string first_existing(const std::array<const char*, 2>& candidates) {
 // one that confirms the offline model's weak peaks, and the song pass's metal namer.
 transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options, const std::string& given) {
   options.metal_namer_path = first_existing({VDRUM_METAL_NAMER_BUILD_PATH, VDRUM_METAL_NAMER_INSTALL_PATH});
-  if (options.metal_namer && options.metal_namer_path.empty())
-    throw std::runtime_error(std::string("--metal-namer: its file was not found (looked at ") + VDRUM_METAL_NAMER_BUILD_PATH +
-                             " and " + VDRUM_METAL_NAMER_INSTALL_PATH + ")");
   if (!given.empty()) {
     if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
     options.model_path = given;
@@ -182,7 +179,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> params, score;
   int format = 0;
   bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false,
-       metal_namer = false, by_sound = false, confusion = false;
+       by_sound = false, confusion = false;
+  std::string metal_namer = "cymbals";
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -200,10 +198,13 @@ int main(int argc, char** argv) {
                "Keep the kicks the model is unsure of even where their low end is unlike the song's sure kicks' (by "
                "default they are dropped: a bass or piano note on a mix; without the song pass, as the plugin's Render "
                "does, unlike the sure kicks heard before them)");
-  app.add_flag("--metal-namer", metal_namer,
-               "With the song pass, name the hi-hats and cymbals by a small network that hears 280 ms of each hit (a ride "
-               "rings, a closed hi-hat does not): on held-out songs rides, crashes and open hi-hats are named better, and "
-               "fewer hi-hats are found");
+  app.add_option("--metal-namer", metal_namer,
+                 "With the song pass, a small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does "
+                 "not) names the hi-hats and cymbals. 'cymbals' (the default): it adds a cymbal where it hears one on a "
+                 "hi-hat note and names the cymbal notes, and the hi-hats stay the detector's; 'all': it names every hi-hat "
+                 "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
+                 "better, and fewer hi-hats are found); 'off': the detector's names")
+      ->check(CLI::IsMember({"off", "cymbals", "all"}));
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -232,14 +233,27 @@ int main(int argc, char** argv) {
     options.params = transcribe::default_params();
     options.song_pass = !no_song_pass;
     options.kick_template = !no_kick_template;
-    options.metal_namer = metal_namer;
     // Offline, nothing waits for the notes: the render look-ahead, unless --live.
     options.params[size_t(dsp::Param::Lookahead)] = live ? 0.f : 1.f;
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
     if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
-    if (metal_namer && (live || no_song_pass)) throw std::runtime_error("--metal-namer names the song pass's notes: not with --live or --no-song-pass");
+    // The namer names the song pass's notes: --live and --no-song-pass have none for it.
+    if (live || no_song_pass) {
+      if (app.count("--metal-namer") && metal_namer != "off")
+        throw std::runtime_error("--metal-namer names the song pass's notes: not with --live or --no-song-pass");
+      metal_namer = "off";
+    }
+    options.metal_namer = metal_namer == "all"       ? transcribe::MetalNamerUse::All
+                          : metal_namer == "cymbals" ? transcribe::MetalNamerUse::Cymbals
+                                                     : transcribe::MetalNamerUse::Off;
     options = with_models(std::move(options), model);
+    if (options.metal_namer_path.empty() && options.metal_namer != transcribe::MetalNamerUse::Off) {
+      if (app.count("--metal-namer"))
+        throw std::runtime_error(std::string("--metal-namer: its file was not found (looked at ") + VDRUM_METAL_NAMER_BUILD_PATH +
+                                 " and " + VDRUM_METAL_NAMER_INSTALL_PATH + ")");
+      options.metal_namer = transcribe::MetalNamerUse::Off;  // a build without one: the detector's names
+    }
 
     const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
     const double seconds = double(audio.frames()) / audio.sample_rate;
@@ -264,9 +278,9 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::fprintf(stderr, "vdrum-transcribe: %zu notes in %.1f s of audio (latency %u frames compensated)\n",
                    result.notes.size(), seconds, result.latency_frames);
-    if (!quiet && result.moved_metals)
-      std::fprintf(stderr, "vdrum-transcribe: the metal namer made %zu hi-hat notes cymbals or cymbal notes hi-hats\n",
-                   result.moved_metals);
+    if (!quiet && (result.metals.moved || result.metals.added))
+      std::fprintf(stderr, "vdrum-transcribe: the metal namer moved %zu notes between hi-hats and cymbals and added %zu cymbals\n",
+                   result.metals.moved, result.metals.added);
     if (!quiet && result.unlike_kicks)
       std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the sure ones dropped (--no-kick-template keeps them)\n",
                    result.unlike_kicks);

@@ -23,14 +23,21 @@ namespace {
 constexpr int kHiHats = 2, kCymbals = 4;  // groups in dsp::kDrumGroups
 }  // namespace
 
-MetalNaming name_metals(std::vector<Candidate>& notes, const MetalNamer& namer, const std::vector<float>& frames,
+MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const MetalNamer& namer, const std::vector<float>& frames,
                         double sample_rate, const std::array<uint8_t, dsp::kDrumClassCount>& class_notes,
                         const std::array<bool, dsp::kDrumClassCount>& enabled, double min_interval_s) {
   static_assert(dsp::group_of(MetalNamer::kSounds[0]) == kHiHats && dsp::group_of(MetalNamer::kSounds[4]) == kCymbals);
   MetalNaming result;
+  if (use == MetalNamerUse::Off) return result;
   const auto bands = size_t(namer.bands());
   const size_t n_frames = bands ? frames.size() / bands : 0;
   const double hop = dsp::BandFrontend::hop_frames_for(sample_rate, dsp::BandFrontend::kFeatureVersion);
+  auto name_as = [&](Candidate& c, dsp::DrumClass sound) {
+    c.group = dsp::group_of(sound);
+    c.drum_class = int(sound);
+    c.note.note = class_notes[size_t(sound)];
+  };
+  std::vector<Candidate> added;
   for (Candidate& c : notes) {
     if (c.group != kHiHats && c.group != kCymbals) continue;
     const auto onset_frame = int64_t(std::floor(std::round(c.note.time_s * sample_rate) / hop));
@@ -45,20 +52,40 @@ MetalNaming name_metals(std::vector<Candidate>& notes, const MetalNamer& namer, 
         best_enabled[g] = s;
     }
     const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
-    const int group = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin ? other : own;
+    const bool heard_other = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin;
+    if (use == MetalNamerUse::Cymbals) {
+      if (best_enabled[1] < 0) continue;  // no cymbal is enabled
+      const dsp::DrumClass cymbal = MetalNamer::kSounds[size_t(best_enabled[1])];
+      if (own == 1) {
+        if (int(cymbal) != c.drum_class) ++result.renamed;
+        name_as(c, cymbal);
+      } else if (heard_other) {
+        added.push_back(c);
+        name_as(added.back(), cymbal);
+      }
+      continue;
+    }
+    const int group = heard_other ? other : own;
     if (best_enabled[size_t(group)] < 0) continue;  // none of the group's sounds is enabled: left as it is
     const dsp::DrumClass sound = MetalNamer::kSounds[size_t(best_enabled[size_t(group)])];
     if (group != own) ++result.moved;
     else if (int(sound) != c.drum_class) ++result.renamed;
-    c.group = dsp::group_of(sound);
-    c.drum_class = int(sound);
-    c.note.note = class_notes[size_t(sound)];
+    name_as(c, sound);
   }
+  if (!added.empty()) {
+    const size_t n = notes.size();
+    notes.insert(notes.end(), added.begin(), added.end());
+    std::inplace_merge(notes.begin(), notes.begin() + long(n), notes.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; });
+  }
+  // A hit is named once: of two notes of a group within min_interval_s, the later goes (the hi-hats
+  // only where they were named again).
   std::array<double, dsp::kGroupCount> last_s;
   last_s.fill(-std::numeric_limits<double>::infinity());
   size_t kept = 0;
   for (const Candidate& c : notes) {
-    if (c.group == kHiHats || c.group == kCymbals) {
+    const bool thinned = c.group == kCymbals || (c.group == kHiHats && use == MetalNamerUse::All);
+    if (thinned) {
       if (c.note.time_s - last_s[size_t(c.group)] < min_interval_s) {
         ++result.merged;
         continue;
@@ -68,6 +95,7 @@ MetalNaming name_metals(std::vector<Candidate>& notes, const MetalNamer& namer, 
     notes[kept++] = c;
   }
   notes.resize(kept);
+  result.added = added.size();
   return result;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Offline, after the song pass: each hi-hat and cymbal note is named by the metal namer, which
-// hears 280 ms of the hit (metal_namer.hpp). The margin was chosen on kits no network or namer
-// heard (scripts/train/README.md, "The metal namer").
+// Offline, after the song pass: the hi-hat and cymbal notes are named again by the metal namer,
+// which hears 280 ms of the hit (metal_namer.hpp). The margin was chosen on kits no network or
+// namer heard (scripts/train/README.md, "The metal namer", "The metal namer's cymbals alone").
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "metal_namer.hpp"
@@ -11,25 +12,40 @@
 
 namespace vdrum::transcribe {
 
-// A note moves to the other group (hi-hats, cymbals) where the namer's likeliest sound of that
-// group beats its own group's likeliest by this much.
+// The namer hears the other group (hi-hats, cymbals) at a note where its likeliest sound of that
+// group beats its likeliest of the note's own group by this much.
 inline constexpr float kMetalGroupMargin = 0.2f;
 
+// How vdrum-transcribe uses the namer.
+enum class MetalNamerUse : uint8_t {
+  Off,
+  // Hi-hat notes are left as they are; where the namer hears a cymbal on one (its likeliest cymbal
+  // beats its likeliest hi-hat by kMetalGroupMargin), a cymbal note is added beside it; cymbal
+  // notes are named the likeliest cymbal. The kicks, snares, hi-hats and toms stay the detector's.
+  Cymbals,
+  // Every hi-hat and cymbal note is named by the namer: its group by all five sounds, with
+  // kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the group has none
+  // enabled, the note is left as it is).
+  All,
+};
+
 struct MetalNaming {
-  size_t moved = 0;    // notes that changed group
+  size_t moved = 0;    // notes that changed group (All)
+  size_t added = 0;    // cymbal notes added on hi-hat notes (Cymbals)
   size_t renamed = 0;  // notes that kept their group and changed sound
-  size_t merged = 0;   // notes dropped: within min_interval_s of an earlier note of their new group
+  size_t merged = 0;   // notes dropped: within min_interval_s of an earlier note of their group
 };
 
 // The front end's frames (feature version 1) of a whole recording, mono: what the namer reads.
 std::vector<float> metal_namer_frames(const std::vector<float>& mono, double sample_rate);
 
-// Names each hi-hat and cymbal note of `notes` (time order) by the namer: its group by all five
-// sounds, with kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the
-// group has none enabled, the note is left as it is). class_notes: each class's MIDI note. A hi-hat or cymbal note within
-// min_interval_s of an earlier note of its group is then dropped: a hit is named once.
-MetalNaming name_metals(std::vector<Candidate>& notes, const MetalNamer& namer, const std::vector<float>& frames,
-                        double sample_rate, const std::array<uint8_t, dsp::kDrumClassCount>& class_notes,
+// Names the hi-hat and cymbal notes of `notes` (time order, kept so) by the namer as `use` says,
+// naming only enabled sounds. class_notes: each class's MIDI note. Then, of two cymbal notes
+// within min_interval_s (and of two hi-hat notes, with All), the later is dropped: a hit is named
+// once.
+MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const MetalNamer& namer,
+                        const std::vector<float>& frames, double sample_rate,
+                        const std::array<uint8_t, dsp::kDrumClassCount>& class_notes,
                         const std::array<bool, dsp::kDrumClassCount>& enabled, double min_interval_s);
 
 }  // namespace vdrum::transcribe

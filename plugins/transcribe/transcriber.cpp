@@ -5,7 +5,6 @@
 #include <functional>
 
 #include "kick_template.hpp"
-#include "metal_naming.hpp"
 #include "song_pass.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
@@ -90,7 +89,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_render_model(options.render_model_path);
   detector.load_confirm_model(options.confirm_model_path);
   MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
-  if (options.metal_namer && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
+  if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
   // With the render model running, the live model gives the song pass a second opinion.
@@ -151,8 +150,8 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
         class_notes[size_t(c)] = uint8_t(std::lround(options.params[size_t(dsp::note_index(c))]));
         enabled[size_t(c)] = options.params[size_t(dsp::enable_index(c))] >= 0.5f;
       }
-      result.moved_metals = name_metals(notes, namer, metal_namer_frames(mono, audio.sample_rate), audio.sample_rate,
-                                        class_notes, enabled, min_interval_s).moved;
+      result.metals = name_metals(notes, options.metal_namer, namer, metal_namer_frames(mono, audio.sample_rate),
+                                  audio.sample_rate, class_notes, enabled, min_interval_s);
     }
     for (const Candidate& c : notes) result.notes.push_back(c.note);
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "audio_file.hpp"
+#include "metal_naming.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/note_event.hpp"
 
@@ -25,10 +26,10 @@ struct TranscribeOptions {
   // Kicks the model is not sure of, unlike the song's own, are dropped (kick_template.hpp; without
   // the song pass, the detector's own template of the sure kicks so far).
   bool kick_template = true;
-  // With the song pass and a metal namer file, each hi-hat and cymbal note is named by the namer,
-  // which hears 280 ms of the hit (metal_naming.hpp). Off by default: on held-out songs it names
-  // rides, crashes and open hi-hats better and loses hi-hats (scripts/train/README.md, "The metal namer").
-  bool metal_namer = false;
+  // With the song pass and a metal namer file, how the namer, which hears 280 ms of each hit,
+  // names the hi-hat and cymbal notes (metal_naming.hpp; scripts/train/README.md, "The metal
+  // namer's cymbals alone").
+  MetalNamerUse metal_namer = MetalNamerUse::Cymbals;
 };
 
 struct Transcription {
@@ -36,7 +37,7 @@ struct Transcription {
   uint32_t latency_frames = 0;
   uint64_t dropped_hits = 0;
   size_t unlike_kicks = 0;  // kicks the kick template dropped
-  size_t moved_metals = 0;  // hi-hat notes the metal namer made cymbals, or the other way round
+  MetalNaming metals;       // what the metal namer did
 };
 
 Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options);

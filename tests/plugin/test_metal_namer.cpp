@@ -70,6 +70,30 @@ Candidate metal(double t, DrumClass cls) {
   c.group = dsp::group_of(cls);
   return c;
 }
+
+// Six notes over hits whose rings the ring namer hears: -10 dB (ride 0.99, closed 0.007), -60 dB
+// (the other way round), -19.6 dB (ride 0.55, closed 0.45: within the margin, and closed beats
+// open and pedal). Each class's MIDI note is 60 + its index (not GM: the table's).
+struct RingSong {
+  explicit RingSong(double rate_hz) : rate(rate_hz) {
+    namer.parse(ring_namer_text());
+    const std::vector<Hit> hits{{1.0, -10.f}, {3.0, -60.f}, {5.0, -19.6f}, {8.0, -10.f}};
+    frames = frames_with(hits, rate, size_t(10 * rate / dsp::BandFrontend::hop_frames_for(rate)));
+    for (int c = 0; c < dsp::kDrumClassCount; ++c) notes[size_t(c)] = uint8_t(60 + c);
+    enabled.fill(true);
+  }
+  MetalNaming name(std::vector<Candidate>& named, MetalNamerUse use) const {
+    return name_metals(named, use, namer, frames, rate, notes, enabled, 0.030);
+  }
+  double rate;
+  MetalNamer namer;
+  std::vector<float> frames;
+  std::array<uint8_t, dsp::kDrumClassCount> notes{};
+  std::array<bool, dsp::kDrumClassCount> enabled{};
+  const std::vector<Candidate> song{metal(1.0, DrumClass::HiHatClosed), metal(3.0, DrumClass::Ride),
+                                    metal(5.0, DrumClass::HiHatPedal),  metal(7.0, DrumClass::Kick),
+                                    metal(8.0, DrumClass::HiHatClosed), metal(8.005, DrumClass::Crash)};
+};
 }  // namespace
 
 TEST_CASE("metal namer: the C++ gives what the training script gives", "[transcribe]") {
@@ -137,25 +161,13 @@ TEST_CASE("metal namer: a bad file is refused with its line", "[transcribe]") {
   CHECK_THROWS_WITH(namer.load(VDRUM_PLUGIN_TEST_DATA "/no-such-namer.txt"), Catch::Contains("not a file"));
 }
 
-TEST_CASE("metal naming: a ringing hi-hat becomes a ride, a dry cymbal a closed hi-hat, the rest stays", "[transcribe]") {
+TEST_CASE("metal naming, all: a ringing hi-hat becomes a ride, a dry cymbal a closed hi-hat, the rest stays", "[transcribe]") {
   const double rate = GENERATE(44100.0, 96000.0);
   CAPTURE(rate);
-  MetalNamer namer;
-  namer.parse(ring_namer_text());
-  // ring -10 dB: ride 0.99, closed 0.007; -60 dB: the other way round; -19.6 dB: ride 0.55,
-  // closed 0.45, within the margin, and closed beats open and pedal.
-  const std::vector<Hit> hits{{1.0, -10.f}, {3.0, -60.f}, {5.0, -19.6f}, {8.0, -10.f}};
-  const std::vector<float> frames = frames_with(hits, rate, size_t(10 * rate / dsp::BandFrontend::hop_frames_for(rate)));
-  std::array<uint8_t, dsp::kDrumClassCount> notes{};
-  for (int c = 0; c < dsp::kDrumClassCount; ++c) notes[size_t(c)] = uint8_t(60 + c);  // not GM: the table's
-  std::array<bool, dsp::kDrumClassCount> enabled;
-  enabled.fill(true);
-  const std::vector<Candidate> song{metal(1.0, DrumClass::HiHatClosed), metal(3.0, DrumClass::Ride),
-                                    metal(5.0, DrumClass::HiHatPedal),  metal(7.0, DrumClass::Kick),
-                                    metal(8.0, DrumClass::HiHatClosed), metal(8.005, DrumClass::Crash)};
-
+  RingSong ring(rate);
+  const std::vector<Candidate>& song = ring.song;
   std::vector<Candidate> named = song;
-  const MetalNaming m = name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  const MetalNaming m = ring.name(named, MetalNamerUse::All);
   CHECK(m.moved == 3);    // 1 s to a ride, 3 s to a closed hi-hat, 8 s to a ride
   CHECK(m.renamed == 2);  // 5 s pedal to closed; 8.005 s crash to ride
   CHECK(m.merged == 1);   // 8.005 s: the same hit as 8 s, now both rides
@@ -175,18 +187,48 @@ TEST_CASE("metal naming: a ringing hi-hat becomes a ride, a dry cymbal a closed 
   is(4, 8.0, DrumClass::Ride);
 
   // No enabled cymbal: nothing becomes one, and the hi-hat heard as a ride is left as it was.
-  enabled[size_t(DrumClass::Crash)] = enabled[size_t(DrumClass::Ride)] = false;
+  ring.enabled[size_t(DrumClass::Crash)] = ring.enabled[size_t(DrumClass::Ride)] = false;
   named = song;
-  name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  ring.name(named, MetalNamerUse::All);
   REQUIRE(named.size() == 6);
   CHECK(named[0].drum_class == int(DrumClass::HiHatClosed));
   CHECK(named[1].drum_class == int(DrumClass::HiHatClosed));
   CHECK(named[5].drum_class == int(DrumClass::Crash));  // a cymbal note left: its group has no name to give
   // With only the pedal hi-hat enabled of the hi-hats, a hi-hat is named a pedal one.
-  enabled.fill(true);
-  enabled[size_t(DrumClass::HiHatClosed)] = enabled[size_t(DrumClass::HiHatOpen)] = false;
+  ring.enabled.fill(true);
+  ring.enabled[size_t(DrumClass::HiHatClosed)] = ring.enabled[size_t(DrumClass::HiHatOpen)] = false;
   named = song;
-  name_metals(named, namer, frames, rate, notes, enabled, 0.030);
+  ring.name(named, MetalNamerUse::All);
   CHECK(named[1].drum_class == int(DrumClass::HiHatPedal));
   CHECK(named[2].drum_class == int(DrumClass::HiHatPedal));
+}
+
+TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, cymbals are named, hi-hats stay", "[transcribe]") {
+  const RingSong ring(44100.0);
+  std::vector<Candidate> named = ring.song;
+  const MetalNaming m = ring.name(named, MetalNamerUse::Cymbals);
+  CHECK(m.moved == 0);
+  CHECK(m.added == 2);    // rides at 1 s and 8 s
+  CHECK(m.renamed == 2);  // 3 s ride to crash (the likelier of two unlikely cymbals); 8.005 s crash to ride
+  CHECK(m.merged == 1);   // 8.005 s: the ride added at 8 s names that hit
+  REQUIRE(named.size() == 7);
+  const std::pair<double, DrumClass> want[] = {{1.0, DrumClass::HiHatClosed}, {1.0, DrumClass::Ride},  {3.0, DrumClass::Crash},
+                                               {5.0, DrumClass::HiHatPedal},  {7.0, DrumClass::Kick},  {8.0, DrumClass::HiHatClosed},
+                                               {8.0, DrumClass::Ride}};
+  for (size_t i = 0; i < named.size(); ++i) {
+    CAPTURE(i);
+    CHECK(named[i].note.time_s == want[i].first);
+    CHECK(named[i].drum_class == int(want[i].second));
+    CHECK(named[i].group == dsp::group_of(want[i].second));
+  }
+  // The hi-hats and the kick are the detector's notes as they were, their MIDI notes too.
+  CHECK(int(named[0].note.note) == 42);
+  CHECK(int(named[3].note.note) == 44);
+  CHECK(int(named[4].note.note) == 36);
+  CHECK(int(named[1].note.note) == 60 + int(DrumClass::Ride));
+  // Off changes nothing.
+  named = ring.song;
+  const MetalNaming off = ring.name(named, MetalNamerUse::Off);
+  CHECK(off.added + off.moved + off.renamed + off.merged == 0);
+  CHECK(named.size() == ring.song.size());
 }

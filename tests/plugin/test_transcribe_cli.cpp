@@ -253,7 +253,8 @@ TEST_CASE("transcribe: the song pass's repetition and second opinion only add no
   size_t added = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template"), with_song = notes_of_cli(file, "--no-kick-template");
+    const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template"),
+               with_song = notes_of_cli(file, "--no-kick-template --metal-namer off");
     REQUIRE(!alone.empty());
     CHECK(with_song.size() >= alone.size());
     for (const auto& e : alone) CHECK(has_note(with_song, e));
@@ -289,14 +290,34 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
   CHECK(dropped > 0);
 }
 
-TEST_CASE("transcribe: --metal-namer renames only hi-hats and cymbals, and names the pattern's ride a ride", "[transcribe][accuracy]") {
+// By default the metal namer adds cymbals on hi-hat notes where it hears one and names the
+// cymbal notes: every other note is the detector's.
+TEST_CASE("transcribe: by default the metal namer touches only cymbals, and names the pattern's ride better", "[transcribe][accuracy]") {
+  double ride_gain = 0;
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    const auto off = notes_of_cli(file, "--metal-namer off"), named = notes_of_cli(file, "");
+    REQUIRE(!off.empty());
+    for (const auto& e : off)
+      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(named, e));
+    for (const auto& e : named)
+      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(off, e));
+    // Measured 2026-12-25, ride F: 0.607 -> 0.721, 0.554 -> 0.647, 0.710 -> 0.746, 0.792 -> 0.800.
+    const double before = score_at(off).per_sound[size_t(DetectedSound::Ride)].f(), after = score_at(named).per_sound[size_t(DetectedSound::Ride)].f();
+    CHECK(after >= before);
+    ride_gain += after - before;
+  }
+  CHECK(ride_gain >= 0.15);
+}
+
+TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and names the pattern's ride a ride", "[transcribe][accuracy]") {
   auto is_metal = [](const NoteEvent& e) {
     const auto c = score_class_of(e.note);
     return c == ScoreClass::HH || c == ScoreClass::CY;
   };
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto plain = notes_of_cli(file, ""), named = notes_of_cli(file, "--metal-namer");
+    const auto plain = notes_of_cli(file, "--metal-namer off"), named = notes_of_cli(file, "--metal-namer all");
     size_t plain_metals = 0, named_metals = 0;
     for (const auto& e : plain) {
       if (is_metal(e)) ++plain_metals;
@@ -315,11 +336,11 @@ TEST_CASE("transcribe: --metal-namer renames only hi-hats and cymbals, and names
     CHECK(after.per_sound[size_t(DetectedSound::Ride)].f() >= before.per_sound[size_t(DetectedSound::Ride)].f() + 0.1);
     CHECK(after.per_class[size_t(ScoreClass::CY)].f() >= before.per_class[size_t(ScoreClass::CY)].f() + 0.1);
   }
-  const Run moved = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer --tsv -o '" + (scratch() / "namer.tsv").string() + "'");
+  const Run moved = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer all --tsv -o '" + (scratch() / "namer.tsv").string() + "'");
   CHECK(moved.exit_code == 0);
-  CHECK(moved.err.find("the metal namer made ") != std::string::npos);
+  CHECK(moved.err.find("the metal namer moved ") != std::string::npos);
   for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
-    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer " + without_song_pass + " --tsv -o '" +
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer cymbals " + without_song_pass + " --tsv -o '" +
                           (scratch() / "namer.tsv").string() + "'");
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("--metal-namer names the song pass's notes") != std::string::npos);
