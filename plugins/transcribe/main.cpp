@@ -201,7 +201,8 @@ int main(int argc, char** argv) {
   app.add_option("--metal-namer", metal_namer,
                  "With the song pass, a small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does "
                  "not) names the hi-hats and cymbals. 'cymbals' (the default): it adds a cymbal where it hears one on a "
-                 "hi-hat note and names the cymbal notes, and the hi-hats stay the detector's; 'all': it names every hi-hat "
+                 "hi-hat note, drops a cymbal note it hears as a hi-hat and names the others, and the hi-hats stay the "
+                 "detector's; 'all': it names every hi-hat "
                  "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
                  "better, and fewer hi-hats are found); 'off': the detector's names")
       ->check(CLI::IsMember({"off", "cymbals", "all"}));
@@ -278,9 +279,9 @@ int main(int argc, char** argv) {
     if (!quiet)
       std::fprintf(stderr, "vdrum-transcribe: %zu notes in %.1f s of audio (latency %u frames compensated)\n",
                    result.notes.size(), seconds, result.latency_frames);
-    if (!quiet && (result.metals.moved || result.metals.added))
-      std::fprintf(stderr, "vdrum-transcribe: the metal namer moved %zu notes between hi-hats and cymbals and added %zu cymbals\n",
-                   result.metals.moved, result.metals.added);
+    if (!quiet && (result.metals.moved || result.metals.added || result.metals.dropped))
+      std::fprintf(stderr, "vdrum-transcribe: the metal namer moved %zu notes between hi-hats and cymbals, added %zu cymbals and dropped %zu\n",
+                   result.metals.moved, result.metals.added, result.metals.dropped);
     if (!quiet && result.unlike_kicks)
       std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the sure ones dropped (--no-kick-template keeps them)\n",
                    result.unlike_kicks);

@@ -38,7 +38,9 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     c.note.note = class_notes[size_t(sound)];
   };
   std::vector<Candidate> added;
-  for (Candidate& c : notes) {
+  std::vector<bool> drop(notes.size(), false);
+  for (size_t i = 0; i < notes.size(); ++i) {
+    Candidate& c = notes[i];
     if (c.group != kHiHats && c.group != kCymbals) continue;
     const auto onset_frame = int64_t(std::floor(std::round(c.note.time_s * sample_rate) / hop));
     const auto p = namer.name(frames.data(), n_frames, onset_frame);
@@ -56,7 +58,10 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     if (use == MetalNamerUse::Cymbals) {
       if (best_enabled[1] < 0) continue;  // no cymbal is enabled
       const dsp::DrumClass cymbal = MetalNamer::kSounds[size_t(best_enabled[1])];
-      if (own == 1) {
+      if (own == 1 && heard_other) {  // a hi-hat heard as a cymbal
+        drop[i] = true;
+        ++result.dropped;
+      } else if (own == 1) {
         if (int(cymbal) != c.drum_class) ++result.renamed;
         name_as(c, cymbal);
       } else if (heard_other) {
@@ -72,17 +77,21 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     else if (int(sound) != c.drum_class) ++result.renamed;
     name_as(c, sound);
   }
+  size_t kept = 0;
+  for (size_t i = 0; i < notes.size(); ++i)
+    if (!drop[i]) notes[kept++] = notes[i];
+  notes.resize(kept);
   if (!added.empty()) {
     const size_t n = notes.size();
     notes.insert(notes.end(), added.begin(), added.end());
     std::inplace_merge(notes.begin(), notes.begin() + long(n), notes.end(),
                        [](const Candidate& a, const Candidate& b) { return a.note.time_s < b.note.time_s; });
   }
-  // A hit is named once: of two notes of a group within min_interval_s, the later goes (the hi-hats
-  // only where they were named again).
+  // A hit is named once: of two notes of a group within min_interval_s, the later goes (the
+  // hi-hats only where they were named again).
   std::array<double, dsp::kGroupCount> last_s;
   last_s.fill(-std::numeric_limits<double>::infinity());
-  size_t kept = 0;
+  kept = 0;
   for (const Candidate& c : notes) {
     const bool thinned = c.group == kCymbals || (c.group == kHiHats && use == MetalNamerUse::All);
     if (thinned) {

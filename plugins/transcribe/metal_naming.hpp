@@ -20,8 +20,9 @@ inline constexpr float kMetalGroupMargin = 0.2f;
 enum class MetalNamerUse : uint8_t {
   Off,
   // Hi-hat notes are left as they are; where the namer hears a cymbal on one (its likeliest cymbal
-  // beats its likeliest hi-hat by kMetalGroupMargin), a cymbal note is added beside it; cymbal
-  // notes are named the likeliest cymbal. The kicks, snares, hi-hats and toms stay the detector's.
+  // beats its likeliest hi-hat by kMetalGroupMargin), a cymbal note is added beside it; a cymbal
+  // note where it hears a hi-hat (the other way round) is dropped, and the others are named the
+  // likeliest cymbal. The kicks, snares, hi-hats and toms stay the detector's.
   Cymbals,
   // Every hi-hat and cymbal note is named by the namer: its group by all five sounds, with
   // kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the group has none
@@ -32,6 +33,7 @@ enum class MetalNamerUse : uint8_t {
 struct MetalNaming {
   size_t moved = 0;    // notes that changed group (All)
   size_t added = 0;    // cymbal notes added on hi-hat notes (Cymbals)
+  size_t dropped = 0;  // cymbal notes heard as hi-hats, dropped (Cymbals)
   size_t renamed = 0;  // notes that kept their group and changed sound
   size_t merged = 0;   // notes dropped: within min_interval_s of an earlier note of their group
 };

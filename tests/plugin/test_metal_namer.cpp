@@ -203,18 +203,18 @@ TEST_CASE("metal naming, all: a ringing hi-hat becomes a ride, a dry cymbal a cl
   CHECK(named[2].drum_class == int(DrumClass::HiHatPedal));
 }
 
-TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, cymbals are named, hi-hats stay", "[transcribe]") {
+TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry one dropped, hi-hats stay", "[transcribe]") {
   const RingSong ring(44100.0);
   std::vector<Candidate> named = ring.song;
   const MetalNaming m = ring.name(named, MetalNamerUse::Cymbals);
   CHECK(m.moved == 0);
   CHECK(m.added == 2);    // rides at 1 s and 8 s
-  CHECK(m.renamed == 2);  // 3 s ride to crash (the likelier of two unlikely cymbals); 8.005 s crash to ride
+  CHECK(m.dropped == 1);  // 3 s: a ride note the namer hears as a closed hi-hat
+  CHECK(m.renamed == 1);  // 8.005 s crash to ride
   CHECK(m.merged == 1);   // 8.005 s: the ride added at 8 s names that hit
-  REQUIRE(named.size() == 7);
-  const std::pair<double, DrumClass> want[] = {{1.0, DrumClass::HiHatClosed}, {1.0, DrumClass::Ride},  {3.0, DrumClass::Crash},
-                                               {5.0, DrumClass::HiHatPedal},  {7.0, DrumClass::Kick},  {8.0, DrumClass::HiHatClosed},
-                                               {8.0, DrumClass::Ride}};
+  REQUIRE(named.size() == 6);
+  const std::pair<double, DrumClass> want[] = {{1.0, DrumClass::HiHatClosed}, {1.0, DrumClass::Ride}, {5.0, DrumClass::HiHatPedal},
+                                               {7.0, DrumClass::Kick},        {8.0, DrumClass::HiHatClosed}, {8.0, DrumClass::Ride}};
   for (size_t i = 0; i < named.size(); ++i) {
     CAPTURE(i);
     CHECK(named[i].note.time_s == want[i].first);
@@ -223,12 +223,12 @@ TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, cymbals
   }
   // The hi-hats and the kick are the detector's notes as they were, their MIDI notes too.
   CHECK(int(named[0].note.note) == 42);
-  CHECK(int(named[3].note.note) == 44);
-  CHECK(int(named[4].note.note) == 36);
+  CHECK(int(named[2].note.note) == 44);
+  CHECK(int(named[3].note.note) == 36);
   CHECK(int(named[1].note.note) == 60 + int(DrumClass::Ride));
   // Off changes nothing.
   named = ring.song;
   const MetalNaming off = ring.name(named, MetalNamerUse::Off);
-  CHECK(off.added + off.moved + off.renamed + off.merged == 0);
+  CHECK(off.added + off.dropped + off.moved + off.renamed + off.merged == 0);
   CHECK(named.size() == ring.song.size());
 }

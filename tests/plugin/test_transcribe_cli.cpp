@@ -290,8 +290,8 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
   CHECK(dropped > 0);
 }
 
-// By default the metal namer adds cymbals on hi-hat notes where it hears one and names the
-// cymbal notes: every other note is the detector's.
+// By default the metal namer adds cymbals on hi-hat notes where it hears one, drops the cymbal
+// notes it hears as hi-hats and names the others: every other note is the detector's.
 TEST_CASE("transcribe: by default the metal namer touches only cymbals, and names the pattern's ride better", "[transcribe][accuracy]") {
   double ride_gain = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
@@ -302,12 +302,15 @@ TEST_CASE("transcribe: by default the metal namer touches only cymbals, and name
       if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(named, e));
     for (const auto& e : named)
       if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(off, e));
-    // Measured 2026-12-25, ride F: 0.607 -> 0.721, 0.554 -> 0.647, 0.710 -> 0.746, 0.792 -> 0.800.
-    const double before = score_at(off).per_sound[size_t(DetectedSound::Ride)].f(), after = score_at(named).per_sound[size_t(DetectedSound::Ride)].f();
-    CHECK(after >= before);
-    ride_gain += after - before;
+    // Measured 2026-12-25 on these dev kits (whose pieces the namer's training kits are made of),
+    // ride F 0.607 -> 0.898, 0.554 -> 0.846, 0.710 -> 0.957, 0.792 -> 0.930; cymbal F up by 0.15
+    // to 0.23.
+    const TranscriptionScore before = score_at(off), after = score_at(named);
+    INFO(before.report() << "\n" << after.report());
+    CHECK(after.per_class[size_t(ScoreClass::CY)].f() >= before.per_class[size_t(ScoreClass::CY)].f() + 0.1);
+    ride_gain += after.per_sound[size_t(DetectedSound::Ride)].f() - before.per_sound[size_t(DetectedSound::Ride)].f();
   }
-  CHECK(ride_gain >= 0.15);
+  CHECK(ride_gain >= 0.6);
 }
 
 TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and names the pattern's ride a ride", "[transcribe][accuracy]") {
