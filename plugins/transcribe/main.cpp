@@ -201,8 +201,8 @@ int main(int argc, char** argv) {
   app.add_option("--metal-namer", metal_namer,
                  "With the song pass, a small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does "
                  "not) names the hi-hats and cymbals. 'cymbals' (the default): it adds a cymbal where it hears one on a "
-                 "hi-hat note, drops a cymbal note it hears as a hi-hat and names the others, and the hi-hats stay the "
-                 "detector's; 'all': it names every hi-hat "
+                 "hi-hat note, drops a cymbal note it hears as a hi-hat and names the others, and names each closed or open "
+                 "hi-hat again, moving none; 'all': it names every hi-hat "
                  "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
                  "better, and fewer hi-hats are found); 'off': the detector's names")
       ->check(CLI::IsMember({"off", "cymbals", "all"}));

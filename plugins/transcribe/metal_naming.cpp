@@ -56,17 +56,26 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
     const bool heard_other = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin;
     if (use == MetalNamerUse::Cymbals) {
-      if (best_enabled[1] < 0) continue;  // no cymbal is enabled
-      const dsp::DrumClass cymbal = MetalNamer::kSounds[size_t(best_enabled[1])];
-      if (own == 1 && heard_other) {  // a hi-hat heard as a cymbal
+      const int cymbal_sound = best_enabled[1];
+      if (own == 0) {
+        // Closed or open: the namer's likelier of the two; a pedal hi-hat is left as it is.
+        const auto hat = p[1] > p[0] ? dsp::DrumClass::HiHatOpen : dsp::DrumClass::HiHatClosed;
+        const bool open_or_closed = c.drum_class == int(dsp::DrumClass::HiHatClosed) || c.drum_class == int(dsp::DrumClass::HiHatOpen);
+        if (open_or_closed && enabled[size_t(hat)] && int(hat) != c.drum_class) {
+          ++result.renamed;
+          name_as(c, hat);
+        }
+        if (heard_other && cymbal_sound >= 0) {
+          added.push_back(c);
+          name_as(added.back(), MetalNamer::kSounds[size_t(cymbal_sound)]);
+        }
+      } else if (heard_other) {  // a hi-hat heard as a cymbal
         drop[i] = true;
         ++result.dropped;
-      } else if (own == 1) {
+      } else if (cymbal_sound >= 0) {
+        const dsp::DrumClass cymbal = MetalNamer::kSounds[size_t(cymbal_sound)];
         if (int(cymbal) != c.drum_class) ++result.renamed;
         name_as(c, cymbal);
-      } else if (heard_other) {
-        added.push_back(c);
-        name_as(added.back(), cymbal);
       }
       continue;
     }

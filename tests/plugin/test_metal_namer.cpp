@@ -28,7 +28,7 @@ constexpr int kRingBand = 40;
 
 // A one-layer namer that hears only how loud band kRingBand stays over the 270 ms after the onset's
 // bin (x, dB against the onset's loudest band): ride = sigmoid((x + 20) / 2), closed hi-hat its
-// opposite, the other three sounds 0.007.
+// opposite, the other three sounds 0.0025.
 std::string ring_namer_text() {
   std::ostringstream t;
   t << "vdrum-metal-namer 1\nbins 2 0 3 3 96\nbands " << kBands << "\nfloor_db -120\nsounds 5\nnorm_mean";
@@ -40,7 +40,7 @@ std::string ring_namer_text() {
   const double w[5] = {-0.5, 0, 0, 0, 0.5};
   for (int o = 0; o < 5; ++o)
     for (int i = 0; i < 2 * kBands; ++i) t << (i == ring_input ? w[o] : 0.0) << ' ';
-  t << "\n-10 -5 -5 -5 10\nend\n";
+  t << "\n-10 -6 -6 -6 10\nend\n";
   return t.str();
 }
 
@@ -151,9 +151,9 @@ TEST_CASE("metal namer: a bad file is refused with its line", "[transcribe]") {
   refused(with("sounds 5", "sounds 4"), "sound count does not match");
   refused(with("5 sigmoid", "5 tanh"), "activation must be");
   refused(with("5 sigmoid", "5 relu"), "hidden layers are relu, the last a sigmoid");
-  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 0x10"), "not a finite number: '0x10'");
-  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 1e999"), "not a finite number");
-  refused(with("-10 -5 -5 -5 10", "-10 -5 -5 -5 1e300"), "not a finite float");
+  refused(with("-10 -6 -6 -6 10", "-10 -6 -6 -6 0x10"), "not a finite number: '0x10'");
+  refused(with("-10 -6 -6 -6 10", "-10 -6 -6 -6 1e999"), "not a finite number");
+  refused(with("-10 -6 -6 -6 10", "-10 -6 -6 -6 1e300"), "not a finite float");
   refused(good.substr(0, good.size() - 4), "unexpected end of file");  // no "end"
   refused(good.substr(0, good.size() / 2), "file too short for the layer's weights");
   MetalNamer namer;
@@ -203,7 +203,7 @@ TEST_CASE("metal naming, all: a ringing hi-hat becomes a ride, a dry cymbal a cl
   CHECK(named[2].drum_class == int(DrumClass::HiHatPedal));
 }
 
-TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry one dropped, hi-hats stay", "[transcribe]") {
+TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry one dropped, hi-hats keep their group", "[transcribe]") {
   const RingSong ring(44100.0);
   std::vector<Candidate> named = ring.song;
   const MetalNaming m = ring.name(named, MetalNamerUse::Cymbals);
@@ -226,6 +226,14 @@ TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry o
   CHECK(int(named[2].note.note) == 44);
   CHECK(int(named[3].note.note) == 36);
   CHECK(int(named[1].note.note) == 60 + int(DrumClass::Ride));
+  // A hi-hat named open where the namer hears a closed one is named closed; a pedal one stays.
+  std::vector<Candidate> hats{metal(3.0, DrumClass::HiHatOpen), metal(5.0, DrumClass::HiHatPedal)};
+  const MetalNaming h = ring.name(hats, MetalNamerUse::Cymbals);
+  CHECK(h.renamed == 1);
+  REQUIRE(hats.size() == 2);
+  CHECK(hats[0].drum_class == int(DrumClass::HiHatClosed));
+  CHECK(int(hats[0].note.note) == 60 + int(DrumClass::HiHatClosed));
+  CHECK(hats[1].drum_class == int(DrumClass::HiHatPedal));
   // Off changes nothing.
   named = ring.song;
   const MetalNaming off = ring.name(named, MetalNamerUse::Off);

@@ -291,17 +291,26 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
 }
 
 // By default the metal namer adds cymbals on hi-hat notes where it hears one, drops the cymbal
-// notes it hears as hi-hats and names the others: every other note is the detector's.
-TEST_CASE("transcribe: by default the metal namer touches only cymbals, and names the pattern's ride better", "[transcribe][accuracy]") {
+// notes it hears as hi-hats, names the others, and names each closed or open hi-hat again: the
+// kicks, snares, toms and pedal hi-hats are the detector's notes, and its hi-hats stay hi-hats.
+TEST_CASE("transcribe: by default the metal namer moves no hi-hat, and names the pattern's ride better", "[transcribe][accuracy]") {
+  auto as_hi_hat = [](NoteEvent e) {  // closed and open alike
+    if (e.note == 46) e.note = 42;
+    return e;
+  };
   double ride_gain = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
     const auto off = notes_of_cli(file, "--metal-namer off"), named = notes_of_cli(file, "");
     REQUIRE(!off.empty());
+    std::vector<NoteEvent> named_hats;
+    for (const auto& e : named) named_hats.push_back(as_hi_hat(e));
     for (const auto& e : off)
-      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(named, e));
+      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(named_hats, as_hi_hat(e)));
+    std::vector<NoteEvent> off_hats;
+    for (const auto& e : off) off_hats.push_back(as_hi_hat(e));
     for (const auto& e : named)
-      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(off, e));
+      if (score_class_of(e.note) != ScoreClass::CY) CHECK(has_note(off_hats, as_hi_hat(e)));
     // Measured 2026-12-25 on these dev kits (whose pieces the namer's training kits are made of),
     // ride F 0.607 -> 0.898, 0.554 -> 0.846, 0.710 -> 0.957, 0.792 -> 0.930; cymbal F up by 0.15
     // to 0.23.
@@ -309,6 +318,8 @@ TEST_CASE("transcribe: by default the metal namer touches only cymbals, and name
     INFO(before.report() << "\n" << after.report());
     CHECK(after.per_class[size_t(ScoreClass::CY)].f() >= before.per_class[size_t(ScoreClass::CY)].f() + 0.1);
     ride_gain += after.per_sound[size_t(DetectedSound::Ride)].f() - before.per_sound[size_t(DetectedSound::Ride)].f();
+    // Closed hi-hat F 0.809 -> 0.903, 0.795 -> 0.818, 0.909 -> 0.926, 0.877 -> 0.877.
+    CHECK(after.per_sound[size_t(DetectedSound::HiHatClosed)].f() >= before.per_sound[size_t(DetectedSound::HiHatClosed)].f());
   }
   CHECK(ride_gain >= 0.6);
 }
