@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   int format = 0;
   bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false,
        by_sound = false, confusion = false;
-  std::string metal_namer = "cymbals";
+  std::string metal_namer = "keep-hi-hats";
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -200,12 +200,12 @@ int main(int argc, char** argv) {
                "does, unlike the sure kicks heard before them)");
   app.add_option("--metal-namer", metal_namer,
                  "With the song pass, a small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does "
-                 "not) names the hi-hats and cymbals. 'cymbals' (the default): it adds a cymbal where it hears one on a "
+                 "not) names the hi-hats and cymbals. 'keep-hi-hats' (the default): it adds a cymbal where it hears one on a "
                  "hi-hat note, drops a cymbal note it hears as a hi-hat and names the others, and names each closed or open "
                  "hi-hat again, moving none; 'all': it names every hi-hat "
                  "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
                  "better, and fewer hi-hats are found); 'off': the detector's names")
-      ->check(CLI::IsMember({"off", "cymbals", "all"}));
+      ->check(CLI::IsMember({"off", "keep-hi-hats", "all"}));
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
       metal_namer = "off";
     }
     options.metal_namer = metal_namer == "all"       ? transcribe::MetalNamerUse::All
-                          : metal_namer == "cymbals" ? transcribe::MetalNamerUse::Cymbals
+                          : metal_namer == "keep-hi-hats" ? transcribe::MetalNamerUse::KeepHiHats
                                                      : transcribe::MetalNamerUse::Off;
     options = with_models(std::move(options), model);
     if (options.metal_namer_path.empty() && options.metal_namer != transcribe::MetalNamerUse::Off) {

@@ -55,7 +55,7 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     }
     const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
     const bool heard_other = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin;
-    if (use == MetalNamerUse::Cymbals) {
+    if (use == MetalNamerUse::KeepHiHats) {
       const int cymbal_sound = best_enabled[1];
       if (own == 0) {
         // Closed or open: the namer's likelier of the two; a pedal hi-hat is left as it is.

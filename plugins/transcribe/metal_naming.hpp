@@ -24,7 +24,7 @@ enum class MetalNamerUse : uint8_t {
   // cymbal beats its likeliest hi-hat by kMetalGroupMargin), a cymbal note is added beside it. A
   // cymbal note where it hears a hi-hat (the other way round) is dropped, and the others are named
   // the likeliest cymbal. The kicks, snares and toms, and where the hi-hats are, stay the detector's.
-  Cymbals,
+  KeepHiHats,
   // Every hi-hat and cymbal note is named by the namer: its group by all five sounds, with
   // kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the group has none
   // enabled, the note is left as it is).
@@ -33,8 +33,8 @@ enum class MetalNamerUse : uint8_t {
 
 struct MetalNaming {
   size_t moved = 0;    // notes that changed group (All)
-  size_t added = 0;    // cymbal notes added on hi-hat notes (Cymbals)
-  size_t dropped = 0;  // cymbal notes heard as hi-hats, dropped (Cymbals)
+  size_t added = 0;    // cymbal notes added on hi-hat notes (KeepHiHats)
+  size_t dropped = 0;  // cymbal notes heard as hi-hats, dropped (KeepHiHats)
   size_t renamed = 0;  // notes that kept their group and changed sound
   size_t merged = 0;   // notes dropped: within min_interval_s of an earlier note of their group
 };

@@ -29,7 +29,7 @@ struct TranscribeOptions {
   // With the song pass and a metal namer file, how the namer, which hears 280 ms of each hit,
   // names the hi-hat and cymbal notes (metal_naming.hpp; scripts/train/README.md, "The metal
   // namer's cymbals alone").
-  MetalNamerUse metal_namer = MetalNamerUse::Cymbals;
+  MetalNamerUse metal_namer = MetalNamerUse::KeepHiHats;
 };
 
 struct Transcription {

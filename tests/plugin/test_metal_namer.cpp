@@ -206,7 +206,7 @@ TEST_CASE("metal naming, all: a ringing hi-hat becomes a ride, a dry cymbal a cl
 TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry one dropped, hi-hats keep their group", "[transcribe]") {
   const RingSong ring(44100.0);
   std::vector<Candidate> named = ring.song;
-  const MetalNaming m = ring.name(named, MetalNamerUse::Cymbals);
+  const MetalNaming m = ring.name(named, MetalNamerUse::KeepHiHats);
   CHECK(m.moved == 0);
   CHECK(m.added == 2);    // rides at 1 s and 8 s
   CHECK(m.dropped == 1);  // 3 s: a ride note the namer hears as a closed hi-hat
@@ -228,7 +228,7 @@ TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry o
   CHECK(int(named[1].note.note) == 60 + int(DrumClass::Ride));
   // A hi-hat named open where the namer hears a closed one is named closed; a pedal one stays.
   std::vector<Candidate> hats{metal(3.0, DrumClass::HiHatOpen), metal(5.0, DrumClass::HiHatPedal)};
-  const MetalNaming h = ring.name(hats, MetalNamerUse::Cymbals);
+  const MetalNaming h = ring.name(hats, MetalNamerUse::KeepHiHats);
   CHECK(h.renamed == 1);
   REQUIRE(hats.size() == 2);
   CHECK(hats[0].drum_class == int(DrumClass::HiHatClosed));

@@ -354,7 +354,7 @@ TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and n
   CHECK(moved.exit_code == 0);
   CHECK(moved.err.find("the metal namer moved ") != std::string::npos);
   for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
-    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer cymbals " + without_song_pass + " --tsv -o '" +
+    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer keep-hi-hats " + without_song_pass + " --tsv -o '" +
                           (scratch() / "namer.tsv").string() + "'");
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("--metal-namer names the song pass's notes") != std::string::npos);
