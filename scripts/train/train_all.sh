@@ -3,7 +3,9 @@
 # the rise picker)
 # or onset_net_offline.txt (offline: vdrum-transcribe's, 24 frames, 70 ms, of look-ahead and a
 # longer reach) from the repository and Debian packages.
-# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline]   (from the repository root)
+# or plugins/dsp/model/metal_namer.txt (namer: vdrum-transcribe's metal namer, about 15 minutes on 2
+# cores: 8 to render its 600 kits, 3 for their features, 4 to train).
+# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline|namer]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 85 minutes on 2 cores (36 min rendering, 5 min features, 36 min for the two networks at
@@ -31,6 +33,18 @@ VARIANT=${3:-live}
 # SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
 # ship.py options; NOISE_BURSTS: bursts of each level in ship.py's steady noise, and in
 # quiet_gates.py's for the offline variant (10 by default; the live one's quiet_gates.py takes 40).
+PY=/usr/bin/python3
+if [ "$VARIANT" = namer ]; then  # scripts/train/README.md, "The metal namer"
+  cmake --build "$BUILD" --target vdrum-dsp-features -j2
+  nice $PY "$T/render_kits.py" "$WORK/vd-met1" --first 8000 --kits 300 --fills --seed 61 --wide --rides &
+  RIDES=$!
+  nice $PY "$T/render_kits.py" "$WORK/vd-met2" --first 9000 --kits 300 --fills --seed 67 --wide --wide-metals
+  wait $RIDES
+  $PY "$T/train_metal_namer.py" "$ROOT/plugins/dsp/model/metal_namer.txt" --corpus "$WORK/vd-met1" --corpus "$WORK/vd-met2" \
+    --tool "$BUILD/bin/vdrum-dsp-features" --cache "$WORK/vdrum-features"
+  $PY "$T/train_metal_namer.py" --example "$ROOT/tests/plugin/data"  # a small random namer: the C++ against Python
+  exit 0
+fi
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
@@ -44,9 +58,8 @@ case "$VARIANT" in
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT --transcribe $BUILD/bin/vdrum-transcribe"
            QUIET="" QUIET_BURSTS=${NOISE_BURSTS:-10} ;;
-  *) echo "train_all.sh: unknown variant '$VARIANT' (live or offline)" >&2; exit 2 ;;
+  *) echo "train_all.sh: unknown variant '$VARIANT' (live, offline or namer)" >&2; exit 2 ;;
 esac
-PY=/usr/bin/python3
 cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
 TOOL=$BUILD/bin/vdrum-dsp-features
 VERSIONS=$(for M in $MEMBERS; do echo "${M%%:*}"; done | sort -u)
