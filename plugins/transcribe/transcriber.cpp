@@ -141,7 +141,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
 
   if (song) {
     std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);
-    const std::vector<float> mono = mono_mix(audio);
+    const std::vector<float> mono = options.kick_template || namer.loaded() ? mono_mix(audio) : std::vector<float>{};
     if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono, audio.sample_rate);
     if (namer.loaded()) {
       std::array<uint8_t, dsp::kDrumClassCount> class_notes{};

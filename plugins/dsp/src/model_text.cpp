@@ -49,8 +49,9 @@ void ModelTokens::expect(std::string_view w) {
 
 // from_chars, not strtod: the host's locale (a decimal comma) must not change what a model file
 // says, and a model holds some 100000 numbers.
-double ModelTokens::number() {
-  const std::string_view w = word();
+double ModelTokens::number() { return parse_number(word()); }
+
+double ModelTokens::parse_number(std::string_view w) const {
   const char* first = w.data() + (w.front() == '+' ? 1 : 0);  // strtod took a leading plus
   double v = 0.0;
   const auto [end, ec] = std::from_chars(first, w.data() + w.size(), v);
@@ -59,8 +60,9 @@ double ModelTokens::number() {
 }
 
 float ModelTokens::float_number() {
-  const double v = number();
-  if (!std::isfinite(float(v))) fail("not a finite float: " + std::to_string(v));
+  const std::string_view w = word();
+  const double v = parse_number(w);
+  if (!std::isfinite(float(v))) fail("not a finite float: '" + std::string(w) + "'");
   return float(v);
 }
 

@@ -25,6 +25,7 @@ class ModelTokens {
   size_t remaining() const { return text_.size() - pos_; }
 
  private:
+  double parse_number(std::string_view w) const;
   std::string_view text_;
   std::string name_;
   size_t pos_ = 0;
