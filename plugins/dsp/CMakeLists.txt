@@ -43,6 +43,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/metal_namer.txt)
 else()
   set(VDRUM_METAL_NAMER "" CACHE INTERNAL "metal namer file")
 endif()
+# vdrum-transcribe's note verifier (a second look at every note); without it, every note stays.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/note_verifier.txt)
+  set(VDRUM_NOTE_VERIFIER ${CMAKE_CURRENT_SOURCE_DIR}/model/note_verifier.txt CACHE INTERNAL "note verifier file")
+else()
+  set(VDRUM_NOTE_VERIFIER "" CACHE INTERNAL "note verifier file")
+endif()
 
 # Tools: features for training (the same code as the plugin), and a file-to-TSV driver.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

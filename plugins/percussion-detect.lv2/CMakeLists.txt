@@ -10,8 +10,8 @@ set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percuss
 # live one, and the offline one (more look-ahead, about 3250 frames of latency), which the plugin runs
 # when its look-ahead is set to Render and vdrum-transcribe runs by default, and the one that
 # gives Render's weak peaks (and vdrum-transcribe's song pass) a second opinion; and
-# vdrum-transcribe's metal namer, which the plugin does not run (it hears 280 ms of each hit).
-# KIND is MODEL, OFFLINE_MODEL, CONFIRM_MODEL or METAL_NAMER; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
+# vdrum-transcribe's metal namer and note verifier, which the plugin does not run (they hear 280 ms
+# of each hit). KIND is MODEL, OFFLINE_MODEL, CONFIRM_MODEL, METAL_NAMER or NOTE_VERIFIER; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
 set(model_output "")
 function(vdrum_bundle_model kind file)
   set(name "")
@@ -30,6 +30,7 @@ vdrum_bundle_model(MODEL "${VDRUM_DETECTOR_MODEL}")
 vdrum_bundle_model(OFFLINE_MODEL "${VDRUM_DETECTOR_OFFLINE_MODEL}")
 vdrum_bundle_model(CONFIRM_MODEL "${VDRUM_DETECTOR_CONFIRM_MODEL}")
 vdrum_bundle_model(METAL_NAMER "${VDRUM_METAL_NAMER}")
+vdrum_bundle_model(NOTE_VERIFIER "${VDRUM_NOTE_VERIFIER}")
 set(model_file_name "${PERCUSSION_DETECT_MODEL_FILE_NAME}")
 
 add_library(percussion_detect MODULE percussion_detect.cpp)

@@ -87,9 +87,11 @@ std::string first_existing(const std::array<const char*, 2>& candidates) {
 
 // The model files to run: the one given alone (whatever its look-ahead), else the plugin's
 // live model, the offline one (the lookahead parameter chooses; this tool defaults to it), the
-// one that confirms the offline model's weak peaks, and the song pass's metal namer.
+// one that confirms the offline model's weak peaks, and the song pass's metal namer and note
+// verifier.
 transcribe::TranscribeOptions with_models(transcribe::TranscribeOptions options, const std::string& given) {
   options.metal_namer_path = first_existing({VDRUM_METAL_NAMER_BUILD_PATH, VDRUM_METAL_NAMER_INSTALL_PATH});
+  options.note_verifier_path = first_existing({VDRUM_NOTE_VERIFIER_BUILD_PATH, VDRUM_NOTE_VERIFIER_INSTALL_PATH});
   if (!given.empty()) {
     if (!std::filesystem::exists(given)) throw std::runtime_error(given + ": no such model file");
     options.model_path = given;
@@ -180,7 +182,7 @@ int main(int argc, char** argv) {
   int format = 0;
   bool tsv = false, quiet = false, json = false, live = false, no_song_pass = false, no_kick_template = false,
        by_sound = false, confusion = false;
-  std::string metal_namer = "keep-hi-hats";
+  std::string metal_namer = "keep-hi-hats", note_verifier = "on";
   double window_s = 0.05;
   app.add_option("input", input, "Sound file (anything libsndfile reads), mono or stereo");
   app.add_option("-o,--output", output, "Output file: a Standard MIDI File, or TSV with --tsv ('-' for stdout)");
@@ -206,6 +208,11 @@ int main(int argc, char** argv) {
                  "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
                  "better, and fewer hi-hats are found); 'off': the detector's names")
       ->check(CLI::IsMember({"off", "keep-hi-hats", "all"}));
+  app.add_option("--note-verifier", note_verifier,
+                 "With the song pass, last, a small network that hears 280 ms of each note judges whether its drum "
+                 "sounded there; 'on' (the default) drops the notes it does not hear (a bass note taken for a tom on a "
+                 "mix, the ring of a ride taken for a hi-hat), 'off' keeps every note")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
   app.add_option("--score-pairs", pairs_file, "Score every REF<TAB>EST line of this file, summed");
@@ -239,12 +246,16 @@ int main(int argc, char** argv) {
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
     if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
-    // The namer names the song pass's notes: --live and --no-song-pass have none for it.
+    // The namer and the verifier hear the song pass's notes: --live and --no-song-pass have none for them.
     if (live || no_song_pass) {
       if (app.count("--metal-namer") && metal_namer != "off")
         throw std::runtime_error("--metal-namer names the song pass's notes: not with --live or --no-song-pass");
+      if (app.count("--note-verifier") && note_verifier != "off")
+        throw std::runtime_error("--note-verifier judges the song pass's notes: not with --live or --no-song-pass");
       metal_namer = "off";
+      note_verifier = "off";
     }
+    options.verify_notes = note_verifier == "on";
     options.metal_namer = metal_namer == "all"       ? transcribe::MetalNamerUse::All
                           : metal_namer == "keep-hi-hats" ? transcribe::MetalNamerUse::KeepHiHats
                                                      : transcribe::MetalNamerUse::Off;
@@ -254,6 +265,12 @@ int main(int argc, char** argv) {
         throw std::runtime_error(std::string("--metal-namer: its file was not found (looked at ") + VDRUM_METAL_NAMER_BUILD_PATH +
                                  " and " + VDRUM_METAL_NAMER_INSTALL_PATH + ")");
       options.metal_namer = transcribe::MetalNamerUse::Off;  // a build without one: the detector's names
+    }
+    if (options.note_verifier_path.empty() && options.verify_notes) {
+      if (app.count("--note-verifier"))
+        throw std::runtime_error(std::string("--note-verifier: its file was not found (looked at ") + VDRUM_NOTE_VERIFIER_BUILD_PATH +
+                                 " and " + VDRUM_NOTE_VERIFIER_INSTALL_PATH + ")");
+      options.verify_notes = false;  // a build without one: every note stays
     }
 
     const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
@@ -282,6 +299,9 @@ int main(int argc, char** argv) {
     if (!quiet && (result.metals.moved || result.metals.added || result.metals.dropped))
       std::fprintf(stderr, "vdrum-transcribe: the metal namer moved %zu notes between hi-hats and cymbals, added %zu cymbals and dropped %zu\n",
                    result.metals.moved, result.metals.added, result.metals.dropped);
+    if (!quiet && result.unheard_notes)
+      std::fprintf(stderr, "vdrum-transcribe: %zu notes the note verifier did not hear dropped (--note-verifier off keeps them)\n",
+                   result.unheard_notes);
     if (!quiet && result.unlike_kicks)
       std::fprintf(stderr, "vdrum-transcribe: %zu unsure kicks unlike the sure ones dropped (--no-kick-template keeps them)\n",
                    result.unlike_kicks);

@@ -4,20 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "vdrum/dsp/band_frontend.hpp"
-
 namespace vdrum::transcribe {
-
-std::vector<float> metal_namer_frames(const std::vector<float>& mono, double sample_rate) {
-  dsp::BandFrontend fe;
-  fe.init(sample_rate, dsp::BandFrontend::kFeatureVersion);
-  const auto bands = size_t(fe.feature_count());
-  std::vector<float> frames;
-  frames.reserve(mono.size() / fe.hop_frames() * bands + bands);
-  for (const float x : mono)
-    if (fe.push(std::isfinite(x) ? x : 0.f)) frames.insert(frames.end(), fe.features(), fe.features() + bands);
-  return frames;
-}
 
 namespace {
 constexpr int kHiHats = 2, kCymbals = 4;  // groups in dsp::kDrumGroups
@@ -31,7 +18,6 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
   if (use == MetalNamerUse::Off) return result;
   const auto bands = size_t(namer.bands());
   const size_t n_frames = bands ? frames.size() / bands : 0;
-  const double hop = dsp::BandFrontend::hop_frames_for(sample_rate, dsp::BandFrontend::kFeatureVersion);
   auto name_as = [&](Candidate& c, dsp::DrumClass sound) {
     c.group = dsp::group_of(sound);
     c.drum_class = int(sound);
@@ -42,8 +28,7 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
   for (size_t i = 0; i < notes.size(); ++i) {
     Candidate& c = notes[i];
     if (c.group != kHiHats && c.group != kCymbals) continue;
-    const auto onset_frame = int64_t(std::floor(std::round(c.note.time_s * sample_rate) / hop));
-    const auto p = namer.name(frames.data(), n_frames, onset_frame);
+    const auto p = namer.name(frames.data(), n_frames, hit_network_frame(c.note.time_s, sample_rate));
     // The group by all five sounds (which metal sounded), the name by the enabled ones.
     std::array<float, 2> likeliest{0.f, 0.f};
     std::array<int, 2> best_enabled{-1, -1};

@@ -39,13 +39,10 @@ struct MetalNaming {
   size_t merged = 0;   // notes dropped: within min_interval_s of an earlier note of their group
 };
 
-// The front end's frames (feature version 1) of a whole recording, mono: what the namer reads.
-std::vector<float> metal_namer_frames(const std::vector<float>& mono, double sample_rate);
-
 // Names the hi-hat and cymbal notes of `notes` (time order, kept so) by the namer as `use` says,
-// naming only enabled sounds. class_notes: each class's MIDI note. Then, of two cymbal notes
-// within min_interval_s (and of two hi-hat notes, with All), the later is dropped: a hit is named
-// once.
+// naming only enabled sounds. frames: hit_network_frames() of the recording; class_notes: each
+// class's MIDI note. Then, of two cymbal notes within min_interval_s (and of two hi-hat notes,
+// with All), the later is dropped: a hit is named once.
 MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const MetalNamer& namer,
                         const std::vector<float>& frames, double sample_rate,
                         const std::array<uint8_t, dsp::kDrumClassCount>& class_notes,

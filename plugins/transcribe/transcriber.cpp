@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "kick_template.hpp"
+#include "note_verification.hpp"
 #include "song_pass.hpp"
 #include "vdrum/dsp/parameters.hpp"
 #include "vdrum/dsp/percussion_detector.hpp"
@@ -90,6 +91,8 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_confirm_model(options.confirm_model_path);
   MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
   if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
+  NoteVerifier verifier;
+  if (options.verify_notes && !options.note_verifier_path.empty()) verifier.load(options.note_verifier_path);
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
   // With the render model running, the live model gives the song pass a second opinion.
@@ -141,8 +144,10 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
 
   if (song) {
     std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);
-    const std::vector<float> mono = options.kick_template || namer.loaded() ? mono_mix(audio) : std::vector<float>{};
+    const bool hear = namer.loaded() || verifier.loaded();
+    const std::vector<float> mono = options.kick_template || hear ? mono_mix(audio) : std::vector<float>{};
     if (options.kick_template) result.unlike_kicks = drop_unlike_kicks(notes, mono, audio.sample_rate);
+    const std::vector<float> frames = hear ? hit_network_frames(mono, audio.sample_rate) : std::vector<float>{};
     if (namer.loaded()) {
       std::array<uint8_t, dsp::kDrumClassCount> class_notes{};
       std::array<bool, dsp::kDrumClassCount> enabled{};
@@ -150,9 +155,9 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
         class_notes[size_t(c)] = uint8_t(std::lround(options.params[size_t(dsp::note_index(c))]));
         enabled[size_t(c)] = options.params[size_t(dsp::enable_index(c))] >= 0.5f;
       }
-      result.metals = name_metals(notes, options.metal_namer, namer, metal_namer_frames(mono, audio.sample_rate),
-                                  audio.sample_rate, class_notes, enabled, min_interval_s);
+      result.metals = name_metals(notes, options.metal_namer, namer, frames, audio.sample_rate, class_notes, enabled, min_interval_s);
     }
+    if (verifier.loaded()) result.unheard_notes = verify_notes(notes, verifier, frames, audio.sample_rate);
     for (const Candidate& c : notes) result.notes.push_back(c.note);
   }
   std::stable_sort(result.notes.begin(), result.notes.end(),

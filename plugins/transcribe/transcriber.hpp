@@ -19,6 +19,7 @@ struct TranscribeOptions {
   std::string render_model_path;                 // the lookahead parameter's Render model (optional)
   std::string confirm_model_path;                // the second opinion's model (optional; else model_path)
   std::string metal_namer_path;                  // names the song pass's hi-hats and cymbals (optional)
+  std::string note_verifier_path;                // a second look at the song pass's notes (optional)
   std::function<void(double fraction_done)> progress;  // optional, called now and then
   // The whole song decides the weak peaks (song_pass.hpp), where the model reports them (the
   // offline model); off, each hit is decided alone, as the plugin decides it.
@@ -30,6 +31,9 @@ struct TranscribeOptions {
   // names the hi-hat and cymbal notes (metal_naming.hpp; scripts/train/README.md, "The metal
   // namer's cymbals alone").
   MetalNamerUse metal_namer = MetalNamerUse::KeepHiHats;
+  // With the song pass and a note verifier file, the notes the verifier does not hear are dropped,
+  // last (note_verification.hpp).
+  bool verify_notes = true;
 };
 
 struct Transcription {
@@ -38,6 +42,7 @@ struct Transcription {
   uint64_t dropped_hits = 0;
   size_t unlike_kicks = 0;  // kicks the kick template dropped
   MetalNaming metals;       // what the metal namer did
+  size_t unheard_notes = 0; // notes the note verifier dropped
 };
 
 Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOptions& options);

@@ -12,7 +12,7 @@ Layout as the corpus: OUT/aug_NNN/CLIP.{drums,mix}.flac, CLIP.tsv, and OUT/kits.
 with each kit's recipe (source kit per piece, and the one development kit it never uses).
 
 usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fills] [--rides]
-                      [--wide [--hybrids] [--wide-metals]]
+                      [--wide [--hybrids] [--wide-metals]] [--hand-percussion]
 --fills adds a third clip per kit: tom grooves, fills and cymbal accents (fill_pattern).
 --rides keeps time on a ride (51 or 59) in half of the pattern clips' grooves, not one in five.
 --no-noise leaves out the steady noise bursts laid over a third of the pattern clips.
@@ -24,6 +24,11 @@ usage: render_kits.py OUT --kits N [--exclude KIT] [--first I] [--seed S] [--fil
   other's wires, split at 500 Hz to 3 kHz (hybrid).
 --wide-metals (with --wide) draws the hi-hats, crashes and rides as --wide draws snares and toms
   (synthesised, layered or a dev piece), the synthesised ones over wider ranges (wide_metal_params).
+--hand-percussion gives each kit hand percussion too (tambourine, cowbell, congas, bongos,
+  timbales, agogos, shakers, claves, wood blocks, cuicas, triangles, hand claps: HAND_NOTES), one
+  dev soundfont's re-pitched and equalised: a song excerpt's own such notes sound, and most pattern
+  and fill clips get a part of them on and between the drums' hits. They are no drum: the truth
+  writes them 'other'.
 --exclude keeps one development kit out of every kit made (for leave-one-kit-out folds).
 Only dev-split kits and songs are used.
 """
@@ -59,13 +64,13 @@ def trim(x, floor_db=-70.0):
     return np.ascontiguousarray(x[:end], dtype=np.float32)
 
 
-def sf2_bank(sf2):
+def sf2_bank(sf2, notes=NOTES):
     """{note: [(vel_lo, vel_hi, audio)]}: one-shots rendered by fluidsynth, 4 velocities."""
     mid = mido.MidiFile(ticks_per_beat=960)
     tr = mido.MidiTrack()
     mid.tracks.append(tr)
     tr.append(mido.MetaMessage("set_tempo", tempo=500000, time=0))
-    slots = [(n, v) for n in NOTES for v in SF2_VELS]
+    slots = [(n, v) for n in notes for v in SF2_VELS]
     now = 0
     for k, (n, v) in enumerate(slots):
         on = k * 4 * 1920
@@ -518,6 +523,54 @@ def fill_pattern(rng):
     return out
 
 
+# GM percussion no drum kit role plays (the whistles, 71 and 72, are tones, left out).
+HAND_NOTES = [39, 54, 56, 58] + list(range(60, 71)) + list(range(73, 82))
+HAND_PART_SHARE = 0.6  # pattern and fill clips that get a hand percussion part
+
+
+def hand_banks(dev_kits, cache):
+    """{soundfont: bank of HAND_NOTES} of the dev soundfonts (the Hydrogen kits have none)."""
+    path = os.path.join(cache, "hand_banks.pkl")
+    if os.path.exists(path):
+        return pickle.load(open(path, "rb"))
+    out = {k: sf2_bank(rc.SF2[k], HAND_NOTES) for k in dev_kits if k in rc.SF2}
+    pickle.dump(out, open(path, "wb"))
+    return out
+
+
+def hand_kit(rng, banks):
+    """{note: layers} of one dev soundfont's hand percussion, each instrument re-pitched, equalised,
+    re-levelled and panned on its own; and its recipe."""
+    src = str(rng.choice(sorted(banks)))
+    kit = {}
+    for note, layers in banks[src].items():
+        semis = rng.uniform(-4, 4)
+        eq = [(float(np.exp(rng.uniform(np.log(100), np.log(12000)))), rng.uniform(-10, 10), rng.uniform(0.5, 2.0))
+              for _ in range(rng.integers(0, 3))]
+        gain = 10 ** (rng.uniform(-8, 8) / 20)
+        side = rng.uniform(-0.6, 0.6)
+        pan = np.array([1 - max(0.0, side), 1 + min(0.0, side)], dtype=np.float32)
+        kit[note] = [(lo, hi, transform(x * pan, rng, semis, eq, None, gain)) for lo, hi, x in layers]
+    return kit, {"source": src}
+
+
+def hand_part(rng, notes, kit):
+    """[(time_s, note, velocity)]: one to three hand percussion instruments playing on a share of the
+    drums' hits and of the midpoints between them, as a tambourine doubles a backbeat or a shaker
+    fills the eighths."""
+    times = np.unique(np.round([t for t, _, _ in notes], 3))
+    if len(times) < 2:
+        return []
+    slots = np.sort(np.concatenate([times, (times[:-1] + times[1:]) / 2]))
+    out = []
+    for note in rng.choice(sorted(kit), size=int(rng.integers(1, 4)), replace=False):
+        share = rng.uniform(0.15, 0.7)
+        lo, hi = sorted(rng.integers(30, 128, 2))
+        for t in slots[rng.random(len(slots)) < share]:
+            out.append((max(0.0, float(t + rng.normal(0, 0.003))), int(note), int(rng.integers(lo, hi + 1))))
+    return out
+
+
 def song_excerpt(song, rng, seconds=30.0):
     """(notes, accompaniment) of a random stretch of a dev song, times from 0.2 s."""
     m = mido.MidiFile(os.path.join(rc.SONGS, song + ".mid"))
@@ -542,6 +595,7 @@ def main():
     hybrids = "--hybrids" in sys.argv
     metals = "--wide-metals" in sys.argv
     rides = "--rides" in sys.argv
+    hand = "--hand-percussion" in sys.argv
     if hybrids and not wide:
         sys.exit("render_kits.py: --hybrids crosses the snares --wide draws from dev kits: give --wide too")
     if metals and not wide:
@@ -553,6 +607,7 @@ def main():
     if "--normalise-levels" in sys.argv:
         src_banks = normalise_levels(src_banks)
     accs = rp.accompaniments(split["songs"], out)
+    hand_src = hand_banks(split["kits"], out) if hand else None
     manifest_path = os.path.join(out, "kits.json")
     manifest = json.load(open(manifest_path)) if os.path.exists(manifest_path) else {}
     for i in range(first, first + count):
@@ -564,6 +619,10 @@ def main():
         rng = np.random.default_rng(seed * 1000003 + i)
         kit, recipe = make_kit(rng, src_banks, allowed, wide, hybrids, metals)
         recipe["excludes"] = exclude
+        if hand:  # its own generator: the drum kit is the one the set would have without the flag
+            hrng = np.random.default_rng(seed * 1000003 + i + 500000)
+            hkit, recipe["hand_percussion"] = hand_kit(hrng, hand_src)
+            kit = {**kit, **hkit}
         if done:  # rendered by a run whose kits.json another run overwrote: the recipe again
             manifest[name] = recipe
             continue
@@ -578,6 +637,8 @@ def main():
         for clip, notes, acc_at in clips:
             if not notes:
                 continue
+            if hand and clip != "song" and hrng.random() < HAND_PART_SHARE:
+                notes = sorted(notes + hand_part(hrng, notes, hkit))
             length = notes[-1][0] + 1.0
             drums = render(kit, recipe, notes, length, rng)[: int((length + 1.0) * SR)]
             if clip == "pat" and with_noise and rng.random() < 0.35:

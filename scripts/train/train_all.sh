@@ -5,7 +5,9 @@
 # longer reach) from the repository and Debian packages.
 # or plugins/dsp/model/metal_namer.txt (namer: vdrum-transcribe's metal namer, about 15 minutes on 2
 # cores: 8 to render its 600 kits, 3 for their features, 4 to train).
-# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline|namer]   (from the repository root)
+# or plugins/dsp/model/note_verifier.txt (verifier: vdrum-transcribe's note verifier, after the namer:
+# its 600 kits and 300 more with hand percussion, the transcriber over all of them, then training).
+# usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline|namer|verifier]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
 # About 85 minutes on 2 cores (36 min rendering, 5 min features, 36 min for the two networks at
@@ -45,6 +47,21 @@ if [ "$VARIANT" = namer ]; then  # scripts/train/README.md, "The metal namer"
   $PY "$T/train_metal_namer.py" --example "$ROOT/tests/plugin/data"  # a small random namer: the C++ against Python
   exit 0
 fi
+if [ "$VARIANT" = verifier ]; then  # scripts/train/README.md, "The note verifier"; the namer's sets first
+  cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
+  for d in vd-met1 vd-met2; do
+    [ -f "$WORK/$d/kits.json" ] || { echo "train_all.sh verifier: $WORK/$d missing: run the namer variant first" >&2; exit 2; }
+  done
+  # Kits with hand percussion (render_kits.py --hand-percussion), two ranges at once.
+  nice $PY "$T/render_kits.py" "$WORK/vd-met3" --first 10000 --kits 150 --fills --seed 71 --wide --wide-metals --rides --hand-percussion &
+  FIRST=$!
+  nice $PY "$T/render_kits.py" "$WORK/vd-met3b" --first 10150 --kits 150 --fills --seed 71 --wide --wide-metals --rides --hand-percussion
+  wait $FIRST
+  $PY "$T/train_note_verifier.py" "$ROOT/plugins/dsp/model/note_verifier.txt" --transcriber "$BUILD/bin/vdrum-transcribe" \
+    --tool "$BUILD/bin/vdrum-dsp-features" --cache "$WORK/vdrum-features" \
+    --corpus "$WORK/vd-met1" --corpus "$WORK/vd-met2" --corpus "$WORK/vd-met3" --corpus "$WORK/vd-met3b"
+  exit 0
+fi
 case "$VARIANT" in
   live) NET="--lookahead 3" PICKER=rise MODEL=onset_net.txt EXAMPLE=net_example.txt TAG=${RUN_TAG:-vd-live} MEMBERS=${LIVE_MEMBERS:-"1:1 1:2"}
         STEPS=9000  # since 2026-12-21 (3000 before): the augmented kits' frames drawn 0.6 times each, not 0.2
@@ -58,7 +75,7 @@ case "$VARIANT" in
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT --transcribe $BUILD/bin/vdrum-transcribe"
            QUIET="" QUIET_BURSTS=${NOISE_BURSTS:-10} ;;
-  *) echo "train_all.sh: unknown variant '$VARIANT' (live, offline or namer)" >&2; exit 2 ;;
+  *) echo "train_all.sh: unknown variant '$VARIANT' (live, offline, namer or verifier)" >&2; exit 2 ;;
 esac
 cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
 TOOL=$BUILD/bin/vdrum-dsp-features

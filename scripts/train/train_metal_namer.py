@@ -97,12 +97,14 @@ def load_examples(corpora, tool, cache, jitter, max_kits=None):
     return np.array(xs), np.array(ys), kits
 
 
-def write_model(path, mean, scale, layers):
+def write_model(path, mean, scale, layers, magic="vdrum-metal-namer", outputs_word="sounds"):
+    """A hit network's file (plugins/transcribe/hit_network.hpp): the metal namer's, or with another
+    first word and outputs the note verifier's."""
     with open(path, "w") as f:
-        f.write("vdrum-metal-namer 1\n")
+        f.write(f"{magic} 1\n")
         f.write(f"bins {len(BINS)} " + " ".join(f"{a} {b}" for a, b in BINS) + "\n")
         f.write(f"bands {dataset.BANDS}\nfloor_db {FLOOR:g}\n")
-        f.write(f"sounds {len(SOUNDS)}\n")
+        f.write(f"{outputs_word} {len(layers[-1][1])}\n")
         f.write("norm_mean " + " ".join(f"{v:.7g}" for v in mean) + "\n")
         f.write("norm_scale " + " ".join(f"{v:.7g}" for v in scale) + "\n")
         f.write(f"layers {len(layers)}\n")
@@ -145,22 +147,22 @@ def namer_outputs(model, x):
     return h
 
 
-def train(a):
+def fit(x, y, hidden, steps, seed):
+    """(mean, scale, layers) of a dense network, two hidden ReLU layers of `hidden` and one sigmoid
+    per column of y, trained on x (normalised by mean and scale) with noise and dropout."""
     import torch
-    torch.manual_seed(a.seed)
-    x, y, _ = load_examples(a.corpus, a.tool, a.cache, jitter=(-2, -1, 0, 1, 2), max_kits=a.max_kits)
-    print(f"{len(x)} examples (5 shifts each); sounds:", dict(zip([dataset.CLASSES[c] for c in SOUNDS], y.sum(0).astype(int))))
+    torch.manual_seed(seed)
     mean = x.mean(0)
     scale = 1 / (x.std(0) + 1e-3)
     xt = torch.tensor((x - mean) * scale, dtype=torch.float32)
     yt = torch.tensor(y)
-    net = torch.nn.Sequential(torch.nn.Linear(x.shape[1], a.hidden), torch.nn.ReLU(), torch.nn.Dropout(0.2),
-                              torch.nn.Linear(a.hidden, a.hidden), torch.nn.ReLU(), torch.nn.Linear(a.hidden, len(SOUNDS)))
+    net = torch.nn.Sequential(torch.nn.Linear(x.shape[1], hidden), torch.nn.ReLU(), torch.nn.Dropout(0.2),
+                              torch.nn.Linear(hidden, hidden), torch.nn.ReLU(), torch.nn.Linear(hidden, y.shape[1]))
     opt = torch.optim.AdamW(net.parameters(), lr=1e-3, weight_decay=1e-3)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=2e-3, total_steps=a.steps)
-    gen = torch.Generator().manual_seed(a.seed)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=2e-3, total_steps=steps)
+    gen = torch.Generator().manual_seed(seed)
     loss_fn = torch.nn.BCEWithLogitsLoss()
-    for step in range(a.steps):
+    for step in range(steps):
         idx = torch.randint(0, len(xt), (512,), generator=gen)
         noisy = xt[idx] + 0.1 * torch.randn(512, xt.shape[1], generator=gen)
         loss = loss_fn(net(noisy), yt[idx])
@@ -168,12 +170,18 @@ def train(a):
         loss.backward()
         opt.step()
         sched.step()
-        if step % 1000 == 0 or step == a.steps - 1:
+        if step % 1000 == 0 or step == steps - 1:
             print(f"step {step} loss {loss.item():.4f}", flush=True)
     net.eval()
     lin = [m for m in net if isinstance(m, torch.nn.Linear)]
     acts = ["relu"] * (len(lin) - 1) + ["sigmoid"]
-    write_model(a.out, mean, scale, [(m.weight.detach().numpy(), m.bias.detach().numpy(), act) for m, act in zip(lin, acts)])
+    return mean, scale, [(m.weight.detach().numpy(), m.bias.detach().numpy(), act) for m, act in zip(lin, acts)]
+
+
+def train(a):
+    x, y, _ = load_examples(a.corpus, a.tool, a.cache, jitter=(-2, -1, 0, 1, 2), max_kits=a.max_kits)
+    print(f"{len(x)} examples (5 shifts each); sounds:", dict(zip([dataset.CLASSES[c] for c in SOUNDS], y.sum(0).astype(int))))
+    write_model(a.out, *fit(x, y, a.hidden, a.steps, a.seed))
     print("wrote", a.out)
 
 

@@ -26,8 +26,9 @@ vdrum_add_fuzzer(fuzz_detector_model
           ${PROJECT_SOURCE_DIR}/plugins/dsp/src/model_text.cpp
   LIBS vdrum::core)
 target_include_directories(fuzz_detector_model PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include)
-vdrum_add_fuzzer(fuzz_metal_namer
-  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_metal_namer.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/metal_namer.cpp
+vdrum_add_fuzzer(fuzz_hit_network
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_hit_network.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/hit_network.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/transcribe/metal_namer.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/note_verifier.cpp
           ${PROJECT_SOURCE_DIR}/plugins/dsp/src/model_text.cpp
   LIBS vdrum::core)
-target_include_directories(fuzz_metal_namer PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include ${PROJECT_SOURCE_DIR}/plugins/transcribe)
+target_include_directories(fuzz_hit_network PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include ${PROJECT_SOURCE_DIR}/plugins/transcribe)

@@ -47,6 +47,10 @@ vdrum_add_test(transcribe_kick_template
   SOURCES test_kick_template.cpp
   LIBS vdrum_transcribe_lib
   LABELS plugin)
+vdrum_add_test(transcribe_note_verifier
+  SOURCES test_note_verifier.cpp
+  LIBS vdrum_transcribe_lib
+  LABELS plugin)
 vdrum_add_test(transcribe_metal_namer
   SOURCES test_metal_namer.cpp
   LIBS vdrum_transcribe_lib

@@ -8,12 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "hit_frames.hpp"
 #include "metal_naming.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
 
 using namespace vdrum;
 using namespace vdrum::transcribe;
 using dsp::DrumClass;
+using test::frames_with;
+using test::kBands;
+using test::note_at;
 
 namespace {
 std::string slurp(const std::string& path) {
@@ -23,7 +27,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-constexpr int kBands = dsp::BandFrontend::kBandCount;
 constexpr int kRingBand = 40;
 
 // A one-layer namer that hears only how loud band kRingBand stays over the 270 ms after the onset's
@@ -44,41 +47,14 @@ std::string ring_namer_text() {
   return t.str();
 }
 
-// Frames at the floor; at each hit, the onset's 3 frames at 0 dB in every band, then band
-// kRingBand at ring_db for 93 frames.
-struct Hit {
-  double t;
-  float ring_db;
-};
-std::vector<float> frames_with(const std::vector<Hit>& hits, double rate, size_t n_frames) {
-  std::vector<float> f(n_frames * kBands, dsp::BandFrontend::kFloorDb);
-  const double hop = dsp::BandFrontend::hop_frames_for(rate);
-  for (const Hit& h : hits) {
-    const auto at = size_t(std::floor(std::round(h.t * rate) / hop));
-    for (size_t i = at; i < at + 3; ++i)
-      for (int b = 0; b < kBands; ++b) f[i * kBands + size_t(b)] = 0.f;
-    for (size_t i = at + 3; i < at + 96; ++i) f[i * kBands + kRingBand] = h.ring_db;
-  }
-  return f;
-}
-
-Candidate metal(double t, DrumClass cls) {
-  Candidate c;
-  c.note.time_s = t;
-  c.note.note = dsp::kDrumClasses[size_t(cls)].default_note;
-  c.drum_class = int(cls);
-  c.group = dsp::group_of(cls);
-  return c;
-}
-
 // Six notes over hits whose rings the ring namer hears: -10 dB (ride 0.99, closed 0.007), -60 dB
 // (the other way round), -19.6 dB (ride 0.55, closed 0.45: within the margin, and closed beats
 // open and pedal). Each class's MIDI note is 60 + its index (not GM: the table's).
 struct RingSong {
   explicit RingSong(double rate_hz) : rate(rate_hz) {
     namer.parse(ring_namer_text());
-    const std::vector<Hit> hits{{1.0, -10.f}, {3.0, -60.f}, {5.0, -19.6f}, {8.0, -10.f}};
-    frames = frames_with(hits, rate, size_t(10 * rate / dsp::BandFrontend::hop_frames_for(rate)));
+    const std::vector<test::BandHit> hits{{1.0, -10.f}, {3.0, -60.f}, {5.0, -19.6f}, {8.0, -10.f}};
+    frames = frames_with(hits, kRingBand, rate, size_t(10 * rate / dsp::BandFrontend::hop_frames_for(rate)));
     for (int c = 0; c < dsp::kDrumClassCount; ++c) notes[size_t(c)] = uint8_t(60 + c);
     enabled.fill(true);
   }
@@ -90,9 +66,9 @@ struct RingSong {
   std::vector<float> frames;
   std::array<uint8_t, dsp::kDrumClassCount> notes{};
   std::array<bool, dsp::kDrumClassCount> enabled{};
-  const std::vector<Candidate> song{metal(1.0, DrumClass::HiHatClosed), metal(3.0, DrumClass::Ride),
-                                    metal(5.0, DrumClass::HiHatPedal),  metal(7.0, DrumClass::Kick),
-                                    metal(8.0, DrumClass::HiHatClosed), metal(8.005, DrumClass::Crash)};
+  const std::vector<Candidate> song{note_at(1.0, DrumClass::HiHatClosed), note_at(3.0, DrumClass::Ride),
+                                    note_at(5.0, DrumClass::HiHatPedal),  note_at(7.0, DrumClass::Kick),
+                                    note_at(8.0, DrumClass::HiHatClosed), note_at(8.005, DrumClass::Crash)};
 };
 }  // namespace
 
@@ -227,7 +203,7 @@ TEST_CASE("metal naming, cymbals: a cymbal is added on a ringing hi-hat, a dry o
   CHECK(int(named[3].note.note) == 36);
   CHECK(int(named[1].note.note) == 60 + int(DrumClass::Ride));
   // A hi-hat named open where the namer hears a closed one is named closed; a pedal one stays.
-  std::vector<Candidate> hats{metal(3.0, DrumClass::HiHatOpen), metal(5.0, DrumClass::HiHatPedal)};
+  std::vector<Candidate> hats{note_at(3.0, DrumClass::HiHatOpen), note_at(5.0, DrumClass::HiHatPedal)};
   const MetalNaming h = ring.name(hats, MetalNamerUse::KeepHiHats);
   CHECK(h.renamed == 1);
   REQUIRE(hats.size() == 2);

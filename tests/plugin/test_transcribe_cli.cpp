@@ -254,7 +254,7 @@ TEST_CASE("transcribe: the song pass's repetition and second opinion only add no
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
     const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template"),
-               with_song = notes_of_cli(file, "--no-kick-template --metal-namer off");
+               with_song = notes_of_cli(file, "--no-kick-template --metal-namer off --note-verifier off");
     REQUIRE(!alone.empty());
     CHECK(with_song.size() >= alone.size());
     for (const auto& e : alone) CHECK(has_note(with_song, e));
@@ -275,7 +275,8 @@ TEST_CASE("transcribe: the kick template only drops kicks, the accompaniment's o
   size_t dropped = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto all = notes_of_cli(file, mode + " --no-kick-template"), kept = notes_of_cli(file, mode);
+    const auto all = notes_of_cli(file, mode + " --no-kick-template --note-verifier off"),
+               kept = notes_of_cli(file, mode + " --note-verifier off");
     for (const auto& e : kept) CHECK(has_note(all, e));
     for (const auto& e : all)
       if (!has_note(kept, e)) CHECK(score_class_of(e.note) == ScoreClass::KD);
@@ -301,7 +302,7 @@ TEST_CASE("transcribe: by default the metal namer moves no hi-hat, and names the
   double ride_gain = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto off = notes_of_cli(file, "--metal-namer off"), named = notes_of_cli(file, "");
+    const auto off = notes_of_cli(file, "--metal-namer off --note-verifier off"), named = notes_of_cli(file, "--note-verifier off");
     REQUIRE(!off.empty());
     std::vector<NoteEvent> named_hats;
     for (const auto& e : named) named_hats.push_back(as_hi_hat(e));
@@ -331,7 +332,8 @@ TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and n
   };
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto plain = notes_of_cli(file, "--metal-namer off"), named = notes_of_cli(file, "--metal-namer all");
+    const auto plain = notes_of_cli(file, "--metal-namer off --note-verifier off"),
+               named = notes_of_cli(file, "--metal-namer all --note-verifier off");
     size_t plain_metals = 0, named_metals = 0;
     for (const auto& e : plain) {
       if (is_metal(e)) ++plain_metals;
@@ -358,6 +360,37 @@ TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and n
                           (scratch() / "namer.tsv").string() + "'");
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("--metal-namer names the song pass's notes") != std::string::npos);
+  }
+}
+
+// Last, by default, the note verifier drops the notes it does not hear: it adds and renames none.
+TEST_CASE("transcribe: the note verifier only drops notes, and the pattern's F3 and F5 rise", "[transcribe][accuracy]") {
+  double f3_gain = 0;
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_drums_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    const auto all = notes_of_cli(file, "--note-verifier off"), heard = notes_of_cli(file, "");
+    REQUIRE(!all.empty());
+    CHECK(heard.size() < all.size());
+    for (const auto& e : heard) CHECK(has_note(all, e));
+    // Measured 2026-12-25 on these dev kits (whose pieces the verifier's training kits are made
+    // of): F3 0.916 -> 0.962, 0.830 -> 0.925, 0.918 -> 0.979, 0.905 -> 0.979; F5 0.931 -> 0.962,
+    // 0.823 -> 0.934, 0.872 -> 0.946, 0.886 -> 0.942.
+    const TranscriptionScore before = score_at(all), after = score_at(heard);
+    INFO(before.report() << "\n" << after.report());
+    CHECK(after.f3() >= before.f3() + 0.03);
+    CHECK(after.f5() >= before.f5());
+    f3_gain += after.f3() - before.f3();
+  }
+  CHECK(f3_gain >= 0.2);
+  const std::string good = "'" + material("FluidR3_drums_44100.wav") + "' --tsv -o '" + (scratch() / "verified.tsv").string() + "'";
+  const Run dropped = run_cli(good);
+  CHECK(dropped.exit_code == 0);
+  CHECK(dropped.err.find("notes the note verifier did not hear dropped") != std::string::npos);
+  for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
+    const Run r = run_cli(good + " --note-verifier on " + without_song_pass);
+    CHECK(r.exit_code != 0);
+    CHECK(r.err.find("--note-verifier judges the song pass's notes") != std::string::npos);
+    CHECK(run_cli(good + " --note-verifier off " + without_song_pass).exit_code == 0);
   }
 }
 

@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Train the note verifier: did a hit of the note's drum sound where vdrum-transcribe wrote it?
+
+The detector's false notes are of a few kinds: a bass or piano note taken for a tom on a mix, a
+conga or a tambourine taken for a drum, the ring of a cymbal taken for a hi-hat, a snare's echo.
+A network trained on the transcriber's own notes learns them: vdrum-transcribe (its default, the
+verifier off) transcribes every clip of the corpora, and each note it wrote is an example: the
+metal namer's input around it (train_metal_namer.pooled: 8 bins of 48 bands, -23 to +280 ms) and
+five targets, one per group (kick, snare, hi-hat, tom, cymbal), 1 where the truth holds a hit of
+that group the kit sounds within 50 ms. Five sigmoids; vdrum-transcribe drops a note whose group's
+is below plugins/transcribe/note_verifier.hpp's threshold. The file is a hit network's
+(plugins/dsp/model/README.md) whose first word is vdrum-note-verifier.
+
+usage: train_note_verifier.py OUT.txt --corpus DIR [--corpus DIR ...] [--transcriber build/bin/vdrum-transcribe]
+                              [--tool build/bin/vdrum-dsp-features] [--cache DIR] [--steps N] [--hidden N] [--seed S]
+Each corpus is a render_kits.py corpus (kits made from the dev kits only). The transcriber's notes
+are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes).
+"""
+import argparse
+import concurrent.futures
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import dataset  # noqa: E402
+import train_metal_namer as namer  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(HERE))
+GROUP_OF_CLASS = {c: g for g, members in enumerate(dataset.GROUPS) for c in members}
+WINDOW_S = 0.05  # the scorer's
+
+
+def transcribed(transcriber, audio, out):
+    """[(time_s, group)] of the notes the transcriber (verifier off) writes for audio, cached in out."""
+    if not os.path.exists(out):
+        part = f"{out}.{os.getpid()}.part"
+        subprocess.run([transcriber, audio, "--tsv", "-q", "--note-verifier", "off", "-o", part], check=True)
+        os.replace(part, out)
+    notes = []
+    for line in open(out):
+        p = line.split("\t")
+        if len(p) >= 2 and int(p[1]) in dataset.NOTE_CLASS:
+            notes.append((float(p[0]), GROUP_OF_CLASS[dataset.NOTE_CLASS[int(p[1])]]))
+    return notes
+
+
+def clip_examples(clip, transcriber, tool, cache):
+    kit, tsv, audio, part, playable = clip
+    notes_dir = os.path.join(os.path.dirname(os.path.dirname(tsv)), "verifier_notes")
+    os.makedirs(notes_dir, exist_ok=True)
+    name = f"{kit}.{os.path.basename(tsv)[:-4]}.{part}.tsv"
+    notes = transcribed(transcriber, audio, os.path.join(notes_dir, name))
+    if not notes:
+        return [], []
+    truth = [np.array([t for t, c, _ in dataset.onsets(tsv, playable) if GROUP_OF_CLASS[c] == g]) for g in range(5)]
+    feats = dataset.features(tool, audio, cache)
+    xs, ys = [], []
+    for t, _ in notes:
+        xs.append(namer.pooled(feats, namer.frame_of(t)))
+        ys.append([float(len(r) > 0 and np.min(np.abs(r - t)) <= WINDOW_S) for r in truth])
+    return xs, ys
+
+
+def load_examples(corpora, transcriber, tool, cache):
+    clips = [c for corpus in corpora for c in namer.corpus_clips(corpus)]
+    xs, ys = [], []
+    # Two at a time (the transcriber, then the features); the examples in the clips' order.
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        for x, y in pool.map(lambda c: clip_examples(c, transcriber, tool, cache), clips):
+            xs += x
+            ys += y
+    return np.array(xs, np.float32), np.array(ys, np.float32)
+
+
+def train(a):
+    x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache)
+    print(f"{len(x)} notes; the share of them where each group (KD SD HH TT CY) sounds:", np.round(y.mean(0), 3), flush=True)
+    namer.write_model(a.out, *namer.fit(x, y, a.hidden, a.steps, a.seed), magic="vdrum-note-verifier", outputs_word="groups")
+    print("wrote", a.out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out")
+    ap.add_argument("--corpus", action="append", required=True)
+    ap.add_argument("--transcriber", default=os.path.join(ROOT, "build/bin/vdrum-transcribe"))
+    ap.add_argument("--tool", default=os.path.join(ROOT, "build/bin/vdrum-dsp-features"))
+    ap.add_argument("--cache", default=os.path.expanduser("~/.cache/vdrum-features"))
+    ap.add_argument("--steps", type=int, default=10000)
+    ap.add_argument("--hidden", type=int, default=128)
+    ap.add_argument("--seed", type=int, default=1)
+    a = ap.parse_args()
+    dataset.FEATURE_VERSION = 1
+    train(a)
+
+
+if __name__ == "__main__":
+    main()
