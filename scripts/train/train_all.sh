@@ -6,7 +6,8 @@
 # or plugins/dsp/model/metal_namer.txt (namer: vdrum-transcribe's metal namer, about 15 minutes on 2
 # cores: 8 to render its 600 kits, 3 for their features, 4 to train).
 # or plugins/dsp/model/note_verifier.txt (verifier: vdrum-transcribe's note verifier, after the namer:
-# its 600 kits and 300 more with hand percussion, the transcriber over all of them, then training).
+# its 600 kits and 300 more with hand percussion, the transcriber over all of them, then training;
+# 19 minutes on 2 cores once the namer's kits are rendered).
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline|namer|verifier]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
