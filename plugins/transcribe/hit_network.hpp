@@ -6,6 +6,8 @@
 // The metal namer (metal_namer.hpp) and the note verifier (note_verifier.hpp) are two of them:
 // one file format ("MAGIC 1", its bins, bands, norms and layers: plugins/dsp/model/README.md),
 // each with its own first word and outputs.
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -36,12 +38,19 @@ class HitNetwork {
   void parse(std::string_view text, const std::string& name);
   bool loaded() const { return !layers_.empty(); }
   int bands() const { return bands_; }
-  int outputs() const { return format_.outputs; }
 
   // The sigmoids for a note whose onset lies in frame `onset_frame` of `frames` (n_frames frames
   // of bands() values, BandFrontend feature version 1). Frames outside the recording count as
   // the floor. A file whose sums overflow (finite weights, inf - inf) gives 0, not NaN.
   std::vector<float> run(const float* frames, size_t n_frames, int64_t onset_frame) const;
+  // The same, for a format of N outputs (parse() has checked the count).
+  template <size_t N>
+  std::array<float, N> run_fixed(const float* frames, size_t n_frames, int64_t onset_frame) const {
+    const std::vector<float> p = run(frames, n_frames, onset_frame);
+    std::array<float, N> out{};
+    std::copy_n(p.begin(), std::min(N, p.size()), out.begin());
+    return out;
+  }
 
  private:
   struct Dense {

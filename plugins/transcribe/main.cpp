@@ -85,6 +85,15 @@ std::string first_existing(const std::array<const char*, 2>& candidates) {
   return "";
 }
 
+// Whether an optional network that `wanted` runs: not where its file was not found, and asked for
+// on the command line (not by default), that is an error naming where it was looked for.
+bool runs_with_file(bool wanted, const std::string& path, bool asked, const char* option, const std::array<const char*, 2>& looked_at) {
+  if (!wanted || !path.empty()) return wanted;
+  if (asked)
+    throw std::runtime_error(std::string(option) + ": its file was not found (looked at " + looked_at[0] + " and " + looked_at[1] + ")");
+  return false;
+}
+
 // The model files to run: the one given alone (whatever its look-ahead), else the plugin's
 // live model, the offline one (the lookahead parameter chooses; this tool defaults to it), the
 // one that confirms the offline model's weak peaks, and the song pass's metal namer and note
@@ -260,18 +269,12 @@ int main(int argc, char** argv) {
                           : metal_namer == "keep-hi-hats" ? transcribe::MetalNamerUse::KeepHiHats
                                                      : transcribe::MetalNamerUse::Off;
     options = with_models(std::move(options), model);
-    if (options.metal_namer_path.empty() && options.metal_namer != transcribe::MetalNamerUse::Off) {
-      if (app.count("--metal-namer"))
-        throw std::runtime_error(std::string("--metal-namer: its file was not found (looked at ") + VDRUM_METAL_NAMER_BUILD_PATH +
-                                 " and " + VDRUM_METAL_NAMER_INSTALL_PATH + ")");
-      options.metal_namer = transcribe::MetalNamerUse::Off;  // a build without one: the detector's names
-    }
-    if (options.note_verifier_path.empty() && options.verify_notes) {
-      if (app.count("--note-verifier"))
-        throw std::runtime_error(std::string("--note-verifier: its file was not found (looked at ") + VDRUM_NOTE_VERIFIER_BUILD_PATH +
-                                 " and " + VDRUM_NOTE_VERIFIER_INSTALL_PATH + ")");
-      options.verify_notes = false;  // a build without one: every note stays
-    }
+    // A build without the namer's file keeps the detector's names, one without the verifier's every note.
+    if (!runs_with_file(options.metal_namer != transcribe::MetalNamerUse::Off, options.metal_namer_path,
+                        app.count("--metal-namer") > 0, "--metal-namer", {VDRUM_METAL_NAMER_BUILD_PATH, VDRUM_METAL_NAMER_INSTALL_PATH}))
+      options.metal_namer = transcribe::MetalNamerUse::Off;
+    options.verify_notes = runs_with_file(options.verify_notes, options.note_verifier_path, app.count("--note-verifier") > 0,
+                                          "--note-verifier", {VDRUM_NOTE_VERIFIER_BUILD_PATH, VDRUM_NOTE_VERIFIER_INSTALL_PATH});
 
     const dsp::tools::AudioFile audio = dsp::tools::read_audio_file(input);
     const double seconds = double(audio.frames()) / audio.sample_rate;

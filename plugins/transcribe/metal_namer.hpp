@@ -31,7 +31,9 @@ class MetalNamer {
 
   // The sigmoids of kSounds for a note whose onset lies in frame `onset_frame` of `frames`
   // (HitNetwork::run).
-  std::array<float, kSoundCount> name(const float* frames, size_t n_frames, int64_t onset_frame) const;
+  std::array<float, kSoundCount> name(const float* frames, size_t n_frames, int64_t onset_frame) const {
+    return net_.run_fixed<kSoundCount>(frames, n_frames, onset_frame);
+  }
 
  private:
   HitNetwork net_{kFormat};

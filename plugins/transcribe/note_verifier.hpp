@@ -28,7 +28,9 @@ class NoteVerifier {
 
   // The sigmoids of the groups (dsp::kDrumGroups order) for a note whose onset lies in frame
   // `onset_frame` of `frames` (HitNetwork::run).
-  std::array<float, dsp::kGroupCount> hear(const float* frames, size_t n_frames, int64_t onset_frame) const;
+  std::array<float, dsp::kGroupCount> hear(const float* frames, size_t n_frames, int64_t onset_frame) const {
+    return net_.run_fixed<dsp::kGroupCount>(frames, n_frames, onset_frame);
+  }
 
  private:
   HitNetwork net_{kFormat};
