@@ -35,23 +35,24 @@ SOUNDS = [2, 3, 4, 8, 9]  # dataset.CLASSES: closed, open, pedal hi-hat, crash, 
 SOUND_SETS = {"metals": list(SOUNDS), "toms": [1, 5, 6, 7]}
 # Bins of feature frames (2.9 ms) relative to the frame that holds the onset: [first, last).
 BINS = [(-8, -3), (-3, 0), (0, 3), (3, 6), (6, 12), (12, 24), (24, 48), (48, 96)]
-ONSET_BIN = next(i for i, (a, b) in enumerate(BINS) if a <= 0 < b)
 FLOOR = -120.0  # the onset network's floor_db: band energies below are raised to it
 MERGE_S = 0.010
 
 
-def pooled(feats, frame):
+def pooled(feats, frame, bins=None):
     """The namer's input: each bin's mean bands, less the loudest band of the onset's bin."""
+    bins = bins or BINS
+    onset_bin = next(i for i, (a, b) in enumerate(bins) if a <= 0 < b)
     n = len(feats)
     out = []
-    for a, b in BINS:
+    for a, b in bins:
         lo, hi = frame + a, frame + b
         seg = feats[max(0, lo):max(0, min(n, hi))]
         pad = (hi - lo) - len(seg)
         s = np.maximum(seg, FLOOR).sum(0) if len(seg) else np.zeros(feats.shape[1])
         out.append((s + pad * FLOOR) / (hi - lo))
     x = np.stack(out)
-    return (x - x[ONSET_BIN].max()).ravel().astype(np.float32)
+    return (x - x[onset_bin].max()).ravel().astype(np.float32)
 
 
 def metal_hits(tsv, playable):
@@ -97,12 +98,13 @@ def load_examples(corpora, tool, cache, jitter, max_kits=None):
     return np.array(xs), np.array(ys), kits
 
 
-def write_model(path, mean, scale, layers, magic="vdrum-metal-namer", outputs_word="sounds"):
+def write_model(path, mean, scale, layers, magic="vdrum-metal-namer", outputs_word="sounds", bins=None):
     """A hit network's file (plugins/transcribe/hit_network.hpp): the metal namer's, or with another
-    first word and outputs the note verifier's."""
+    first word, outputs and bins the note verifiers'."""
+    bins = bins or BINS
     with open(path, "w") as f:
         f.write(f"{magic} 1\n")
-        f.write(f"bins {len(BINS)} " + " ".join(f"{a} {b}" for a, b in BINS) + "\n")
+        f.write(f"bins {len(bins)} " + " ".join(f"{a} {b}" for a, b in bins) + "\n")
         f.write(f"bands {dataset.BANDS}\nfloor_db {FLOOR:g}\n")
         f.write(f"{outputs_word} {len(layers[-1][1])}\n")
         f.write("norm_mean " + " ".join(f"{v:.7g}" for v in mean) + "\n")

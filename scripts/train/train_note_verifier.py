@@ -13,11 +13,13 @@ is below plugins/transcribe/note_verifier.hpp's threshold. The file is a hit net
 
 usage: train_note_verifier.py OUT.txt --corpus DIR [--corpus DIR ...] [--transcriber build/bin/vdrum-transcribe]
                               [--tool build/bin/vdrum-dsp-features] [--cache DIR] [--steps N] [--hidden N] [--seed S]
+                              [--live] [--exclude-source DEV_KIT] [--examples-only]
 Each corpus is a render_kits.py corpus (kits made from the dev kits only). The transcriber's notes
 are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes).
 """
 import argparse
 import concurrent.futures
+import json
 import os
 import subprocess
 import sys
@@ -32,13 +34,19 @@ import train_metal_namer as namer  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(HERE))
 GROUP_OF_CLASS = {c: g for g, members in enumerate(dataset.GROUPS) for c in members}
 WINDOW_S = 0.05  # the scorer's
+# --live: the plugin's Live notes, judged when they are decided. The detector has then heard 3
+# frames after the onset's, and keeps 60 before it (percussion_detector.cpp's kHistory). Measured,
+# not shipped (scripts/train/README.md, "The live verifier"; the detector's side is on the branch
+# live-verifier).
+LIVE_BINS = [(-48, -24), (-24, -12), (-12, -6), (-6, -3), (-3, -1), (-1, 0), (0, 1), (1, 2), (2, 3), (3, 4)]
 
 
-def transcribed(transcriber, audio, out):
+def transcribed(transcriber, audio, out, live=False):
     """[(time_s, group)] of the notes the transcriber (verifier off) writes for audio, cached in out."""
     if not os.path.exists(out):
         part = f"{out}.{os.getpid()}.part"
-        subprocess.run([transcriber, audio, "--tsv", "-q", "--note-verifier", "off", "-o", part], check=True)
+        mode = ["--live"] if live else ["--note-verifier", "off"]
+        subprocess.run([transcriber, audio, "--tsv", "-q", *mode, "-o", part], check=True)
         os.replace(part, out)
     notes = []
     for line in open(out):
@@ -48,38 +56,50 @@ def transcribed(transcriber, audio, out):
     return notes
 
 
-def clip_examples(clip, transcriber, tool, cache):
+def clip_examples(clip, transcriber, tool, cache, live=False):
     kit, tsv, audio, part, playable = clip
-    notes_dir = os.path.join(os.path.dirname(os.path.dirname(tsv)), "verifier_notes")
+    notes_dir = os.path.join(os.path.dirname(os.path.dirname(tsv)), "live_verifier_notes" if live else "verifier_notes")
     os.makedirs(notes_dir, exist_ok=True)
     name = f"{kit}.{os.path.basename(tsv)[:-4]}.{part}.tsv"
-    notes = transcribed(transcriber, audio, os.path.join(notes_dir, name))
+    notes = transcribed(transcriber, audio, os.path.join(notes_dir, name), live)
     if not notes:
         return [], []
     truth = [np.array([t for t, c, _ in dataset.onsets(tsv, playable) if GROUP_OF_CLASS[c] == g]) for g in range(5)]
     feats = dataset.features(tool, audio, cache)
     xs, ys = [], []
     for t, _ in notes:
-        xs.append(namer.pooled(feats, namer.frame_of(t)))
+        xs.append(namer.pooled(feats, namer.frame_of(t), LIVE_BINS if live else None))
         ys.append([float(len(r) > 0 and np.min(np.abs(r - t)) <= WINDOW_S) for r in truth])
     return xs, ys
 
 
-def load_examples(corpora, transcriber, tool, cache):
-    clips = [c for corpus in corpora for c in namer.corpus_clips(corpus)]
+def kit_sources(corpus):
+    """{kit: the set of dev kits (or "synth") its pieces were taken from}, from the corpus's recipes."""
+    recipes = json.load(open(os.path.join(corpus, "kits.json")))
+    return {k: {v["source"] for v in r.values() if isinstance(v, dict) and "source" in v} for k, r in recipes.items()}
+
+
+def load_examples(corpora, transcriber, tool, cache, live=False, exclude_source=None):
+    clips = []
+    for corpus in corpora:
+        sources = kit_sources(corpus)
+        clips += [c for c in namer.corpus_clips(corpus) if exclude_source not in sources[c[0]]]
     xs, ys = [], []
     # Two at a time (the transcriber, then the features); the examples in the clips' order.
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        for x, y in pool.map(lambda c: clip_examples(c, transcriber, tool, cache), clips):
+        for x, y in pool.map(lambda c: clip_examples(c, transcriber, tool, cache, live), clips):
             xs += x
             ys += y
     return np.array(xs, np.float32), np.array(ys, np.float32)
 
 
 def train(a):
-    x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache)
+    x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache, a.live, a.exclude_source)
     print(f"{len(x)} notes; the share of them where each group (KD SD HH TT CY) sounds:", np.round(y.mean(0), 3), flush=True)
-    namer.write_model(a.out, *namer.fit(x, y, a.hidden, a.steps, a.seed), magic="vdrum-note-verifier", outputs_word="groups")
+    if a.examples_only:
+        return
+    namer.write_model(a.out, *namer.fit(x, y, a.hidden, a.steps, a.seed), outputs_word="groups",
+                      magic="vdrum-live-verifier" if a.live else "vdrum-note-verifier", bins=LIVE_BINS if a.live else None)
     print("wrote", a.out)
 
 
@@ -93,6 +113,11 @@ def main():
     ap.add_argument("--steps", type=int, default=10000)
     ap.add_argument("--hidden", type=int, default=128)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--live", action="store_true", help="the live verifier: the plugin's Live notes, heard as they are decided")
+    ap.add_argument("--examples-only", action="store_true", help="transcribe and cache, train nothing")
+    ap.add_argument("--exclude-source", metavar="DEV_KIT",
+                    help="learn only from the kits with no piece of this dev kit: its own songs (render_corpus.py --only DEV_KIT) "
+                         "are then a kit the verifier never heard")
     a = ap.parse_args()
     dataset.FEATURE_VERSION = 1
     train(a)
