@@ -4,6 +4,7 @@ pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 
 add_library(vdrum_dsp STATIC
   src/band_frontend.cpp
+  src/hit_network.cpp
   src/kick_profile.cpp
   src/model_text.cpp
   src/onset_network.cpp

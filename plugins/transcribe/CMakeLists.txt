@@ -1,7 +1,7 @@
 # vdrum-transcribe: the plugin's detector, offline, sound file in, MIDI or TSV out; and a scorer.
 find_package(CLI11 REQUIRED)
 
-add_library(vdrum_transcribe_lib STATIC hit_network.cpp hit_network_frames.cpp kick_template.cpp metal_naming.cpp
+add_library(vdrum_transcribe_lib STATIC hit_network_frames.cpp kick_template.cpp metal_naming.cpp
             note_tsv.cpp note_verification.cpp song_pass.cpp transcriber.cpp)
 target_include_directories(vdrum_transcribe_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vdrum_transcribe_lib PUBLIC vdrum::dsp vdrum_dsp_audio_file vdrum::core)

@@ -1,8 +1,6 @@
-// The frames the hit networks read: the front end's, computed over the whole recording (this file
-// links the front end; hit_network.cpp, the parser, does not, for the fuzzer).
 #include <cmath>
 
-#include "hit_network.hpp"
+#include "hit_network_frames.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
 
 namespace vdrum::transcribe {

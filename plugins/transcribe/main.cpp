@@ -218,9 +218,10 @@ int main(int argc, char** argv) {
                  "better, and fewer hi-hats are found); 'off': the detector's names")
       ->check(CLI::IsMember({"off", "keep-hi-hats", "all"}));
   app.add_option("--note-verifier", note_verifier,
-                 "With the song pass, last, a small network that hears 280 ms of each note judges whether its drum "
-                 "sounded there; 'on' (the default) drops the notes it does not hear (a bass note taken for a tom on a "
-                 "mix, the ring of a ride taken for a hi-hat), 'off' keeps every note")
+                 "Last, a small network that hears 280 ms of each note judges whether its drum sounded there (with "
+                 "--no-song-pass as the plugin's Render does, each note as it is decided); 'on' (the default) drops the "
+                 "notes it does not hear (a bass note taken for a tom on a mix, the ring of a ride taken for a hi-hat), "
+                 "'off' keeps every note")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_option("--score", score, "Score EST against REF (MIDI or TSV) and print per-class P/R/F")->expected(2);
@@ -255,13 +256,16 @@ int main(int argc, char** argv) {
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
     if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
-    // The namer and the verifier hear the song pass's notes: --live and --no-song-pass have none for them.
+    // The namer hears the song pass's notes: --live and --no-song-pass have none for it. The verifier
+    // also hears Render's (--no-song-pass), as the plugin's Render does; a live note cannot wait for it.
     if (live || no_song_pass) {
       if (app.count("--metal-namer") && metal_namer != "off")
         throw std::runtime_error("--metal-namer names the song pass's notes: not with --live or --no-song-pass");
-      if (app.count("--note-verifier") && note_verifier != "off")
-        throw std::runtime_error("--note-verifier judges the song pass's notes: not with --live or --no-song-pass");
       metal_namer = "off";
+    }
+    if (live) {
+      if (app.count("--note-verifier") && note_verifier != "off")
+        throw std::runtime_error("--note-verifier waits 280 ms after each note: not with --live");
       note_verifier = "off";
     }
     options.verify_notes = note_verifier == "on";

@@ -1,7 +1,7 @@
 #pragma once
 // Which hi-hat or cymbal sounded at a metal note, from 280 ms of the hit. The onset networks hear
 // at most 70 ms of it, and a stick on an unseen ride is heard as a closed hi-hat: the two differ
-// most in how long they ring. A hit network (hit_network.hpp) with one sigmoid per metal sound.
+// most in how long they ring. A hit network (vdrum/dsp/hit_network.hpp) with one sigmoid per metal sound.
 // Trained by scripts/train/train_metal_namer.py (scripts/train/README.md, "The metal namer").
 #include <array>
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "hit_network.hpp"
+#include "vdrum/dsp/hit_network.hpp"
 #include "vdrum/dsp/parameters.hpp"
 
 namespace vdrum::transcribe {
@@ -21,7 +21,7 @@ class MetalNamer {
       dsp::DrumClass::HiHatClosed, dsp::DrumClass::HiHatOpen, dsp::DrumClass::HiHatPedal,
       dsp::DrumClass::Crash, dsp::DrumClass::Ride};
   static constexpr int kHiHatSounds = 3;  // kSounds[0..3) are hi-hats, the rest cymbals
-  static constexpr HitNetworkFormat kFormat{"metal namer", "vdrum-metal-namer", "sounds", "sound", kSoundCount};
+  static constexpr dsp::HitNetworkFormat kFormat{"metal namer", "vdrum-metal-namer", "sounds", "sound", kSoundCount};
 
   // Throws std::runtime_error("metal namer FILE: line N: what") on any problem.
   void load(const std::string& path) { net_.load(path); }
@@ -36,7 +36,7 @@ class MetalNamer {
   }
 
  private:
-  HitNetwork net_{kFormat};
+  dsp::HitNetwork net_{kFormat};
 };
 
 }  // namespace vdrum::transcribe

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hit_network_frames.hpp"
+
 namespace vdrum::transcribe {
 
 namespace {

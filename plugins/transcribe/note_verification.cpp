@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hit_network_frames.hpp"
+
 namespace vdrum::transcribe {
 
 size_t verify_notes(std::vector<Candidate>& notes, const NoteVerifier& verifier, const std::vector<float>& frames,

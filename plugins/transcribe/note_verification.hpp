@@ -9,13 +9,9 @@
 
 namespace vdrum::transcribe {
 
-// A note is dropped where the verifier's sigmoid of its group is below this (chosen on kits no
-// network heard: scripts/train/README.md, "The note verifier").
-inline constexpr float kNoteVerifierThreshold = 0.3f;
-
 // Drops the notes (time order, kept so) whose group the verifier hears below `threshold`;
 // frames: hit_network_frames() of the recording. Returns how many were dropped.
 size_t verify_notes(std::vector<Candidate>& notes, const NoteVerifier& verifier, const std::vector<float>& frames,
-                    double sample_rate, float threshold = kNoteVerifierThreshold);
+                    double sample_rate, float threshold = dsp::kNoteVerifierThreshold);
 
 }  // namespace vdrum::transcribe

@@ -1,24 +1,22 @@
 #pragma once
-// A second look at a note: a hit network (hit_network.hpp) hears 280 ms around it and gives one
-// sigmoid per group (kick, snare, hi-hat, tom, cymbal): how likely a hit of that group sounded
-// there; note_verification.hpp drops the notes it does not hear. Trained on the transcriber's own
-// notes of kits made from the dev kits, so its "no" is the detector's kind of false note: a bass
-// or piano note taken for a tom, a cymbal's ring for a hi-hat, a snare's echo. Made by
-// scripts/train/train_note_verifier.py (scripts/train/README.md, "The note verifier").
+// A second look at a note over the whole recording's frames: the note verifier (vdrum/dsp/note_verifier.hpp)
+// hears 280 ms around it and gives one sigmoid per group (kick, snare, hi-hat, tom, cymbal);
+// note_verification.hpp drops the notes of the song pass it does not hear.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-#include "hit_network.hpp"
+#include "vdrum/dsp/hit_network.hpp"
+#include "vdrum/dsp/note_verifier.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 
 namespace vdrum::transcribe {
 
 class NoteVerifier {
  public:
-  static constexpr HitNetworkFormat kFormat{"note verifier", "vdrum-note-verifier", "groups", "group", dsp::kGroupCount};
+  static constexpr dsp::HitNetworkFormat kFormat = dsp::kNoteVerifierFormat;
 
   // Throws std::runtime_error("note verifier FILE: line N: what") on any problem.
   void load(const std::string& path) { net_.load(path); }
@@ -33,7 +31,7 @@ class NoteVerifier {
   }
 
  private:
-  HitNetwork net_{kFormat};
+  dsp::HitNetwork net_{kFormat};
 };
 
 }  // namespace vdrum::transcribe

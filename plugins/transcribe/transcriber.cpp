@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "hit_network_frames.hpp"
 #include "kick_template.hpp"
 #include "note_verification.hpp"
 #include "song_pass.hpp"
@@ -92,9 +93,15 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
   if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
   NoteVerifier verifier;
-  if (options.verify_notes && !options.note_verifier_path.empty()) verifier.load(options.note_verifier_path);
+  if (options.verify_notes && !options.note_verifier_path.empty()) {
+    verifier.load(options.note_verifier_path);
+    detector.load_note_verifier(options.note_verifier_path);
+  }
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
+  // Render runs the verifier on each note as it is decided, as the plugin's does; the song pass
+  // runs it after itself, over the whole song.
+  detector.set_note_verifier(!song);
   // With the render model running, the live model gives the song pass a second opinion.
   const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&
                               options.params[size_t(dsp::Param::Lookahead)] >= 0.5f;
@@ -141,6 +148,7 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   run_detectors(listeners, audio, options);
   result.dropped_hits = detector.dropped_hits() + live.dropped_hits();
   result.unlike_kicks = detector.unlike_kicks();
+  result.unheard_notes = detector.unheard_notes();
 
   if (song) {
     std::vector<Candidate> notes = song_pass(candidates, min_interval_s, confirming_s);

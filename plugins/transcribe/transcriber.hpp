@@ -31,8 +31,8 @@ struct TranscribeOptions {
   // names the hi-hat and cymbal notes (metal_naming.hpp; scripts/train/README.md, "The metal
   // namer's cymbals alone").
   MetalNamerUse metal_namer = MetalNamerUse::KeepHiHats;
-  // With the song pass and a note verifier file, the notes the verifier does not hear are dropped,
-  // last (note_verification.hpp).
+  // With a note verifier file, the notes the verifier does not hear are dropped: after the song
+  // pass (note_verification.hpp), or without it by the detector's Render as each is decided.
   bool verify_notes = true;
 };
 

@@ -4,7 +4,7 @@ if(NOT ARDOUR_LUA OR NOT TARGET percussion_detect)
   return()
 endif()
 add_test(NAME daw.ardour_inserts_percussion_detect
-  COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" \"$2\" \"$1\" \"$3\" 512 3201 3328"
+  COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" \"$2\" \"$1\" \"$3\" 512 12161 12288"
           ${ARDOUR_LUA} ${CMAKE_CURRENT_BINARY_DIR}/ardour-session ${CMAKE_CURRENT_SOURCE_DIR}/ardour_insert.lua
           https://github.com/vdrum/vdrum/lv2/percussion-detect)
 set_tests_properties(daw.ardour_inserts_percussion_detect PROPERTIES

@@ -27,7 +27,7 @@ vdrum_add_fuzzer(fuzz_detector_model
   LIBS vdrum::core)
 target_include_directories(fuzz_detector_model PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include)
 vdrum_add_fuzzer(fuzz_hit_network
-  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_hit_network.cpp ${PROJECT_SOURCE_DIR}/plugins/transcribe/hit_network.cpp
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/plugin/fuzz_hit_network.cpp ${PROJECT_SOURCE_DIR}/plugins/dsp/src/hit_network.cpp
           ${PROJECT_SOURCE_DIR}/plugins/dsp/src/model_text.cpp
   LIBS vdrum::core)
 target_include_directories(fuzz_hit_network PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dsp/include ${PROJECT_SOURCE_DIR}/plugins/transcribe)

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "hit_network.hpp"
+#include "hit_network_frames.hpp"
 #include "song_pass.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/onset_network.hpp"

@@ -91,11 +91,12 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
     const RunResult l = live.run(pattern(kit, "mix"), fixed_blocks(256));
     const RunResult r = render.run(pattern(kit, "mix"), fixed_blocks(256));
     // Live: at most 512 frames (the onset's hop and the look-ahead less the onset's place in its
-    // hop); Render: 26 hops of 128 frames (the onset's, 24 of look-ahead, the peak picker's) less it.
+    // hop); Render: 96 hops of 128 frames less it, the last frame its note verifier hears (its
+    // bins end 96 frames after the onset's; the offline model decides 26 hops after it).
     CHECK(l.latency_frames > 3 * 128.f);
     CHECK(l.latency_frames <= 512.f);
-    CHECK(r.latency_frames > 25 * 128.f);
-    CHECK(r.latency_frames <= 26 * 128.f);
+    CHECK(r.latency_frames > 95 * 128.f);
+    CHECK(r.latency_frames <= 96 * 128.f);
     const TranscriptionScore sl = score_at(notes_of(l, kRate)), sr = score_at(notes_of(r, kRate));
     INFO(kit << "\nlive:\n" << sl.report() << "render:\n" << sr.report());
     CHECK(std::abs(sr.median_offset_s()) <= 0.005);  // latency compensated: on the hits

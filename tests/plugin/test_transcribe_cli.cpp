@@ -386,12 +386,15 @@ TEST_CASE("transcribe: the note verifier only drops notes, and the pattern's F3 
   const Run dropped = run_cli(good);
   CHECK(dropped.exit_code == 0);
   CHECK(dropped.err.find("notes the note verifier did not hear dropped") != std::string::npos);
-  for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
-    const Run r = run_cli(good + " --note-verifier on " + without_song_pass);
-    CHECK(r.exit_code != 0);
-    CHECK(r.err.find("--note-verifier judges the song pass's notes") != std::string::npos);
-    CHECK(run_cli(good + " --note-verifier off " + without_song_pass).exit_code == 0);
-  }
+  // A live note cannot wait 280 ms; Render's (--no-song-pass, as the plugin's) do.
+  const Run live = run_cli(good + " --note-verifier on --live");
+  CHECK(live.exit_code != 0);
+  CHECK(live.err.find("--note-verifier waits 280 ms after each note: not with --live") != std::string::npos);
+  CHECK(run_cli(good + " --note-verifier off --live").exit_code == 0);
+  const auto render_all = notes_of_cli("FluidR3_mix_44100.wav", "--no-song-pass --note-verifier off"),
+             render_heard = notes_of_cli("FluidR3_mix_44100.wav", "--no-song-pass");
+  CHECK(render_heard.size() < render_all.size());
+  for (const auto& e : render_heard) CHECK(has_note(render_all, e));
 }
 
 TEST_CASE("transcribe: the Render look-ahead (the offline model) by default, the plugin's Live with --live", "[transcribe][accuracy]") {

@@ -9,19 +9,27 @@
 #include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/denormal_guard.hpp"
 #include "vdrum/dsp/hit_queue.hpp"
+#include "vdrum/dsp/hit_network.hpp"
 #include "vdrum/dsp/kick_profile.hpp"
 #include "vdrum/dsp/lowpass_peak.hpp"
+#include "vdrum/dsp/note_verifier.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 
 namespace vdrum::dsp {
 namespace {
 constexpr int kBands = BandFrontend::kBandCount;
 // Frames of band energies and activations kept (power of two): the rise gate reads 8 frames
-// before an onset that is decided up to lookahead + 1 frames after it came in.
-constexpr int kHistory = 64;
+// before an onset that is decided up to lookahead + 1 frames after it came in, Render's note
+// verifier up to kMaxVerifiedAfterHops after it.
+constexpr int kHistory = 128;
+// Render's note verifier may hear this many frames after an onset: the note waits for them (the
+// latency port's maximum follows), and its bins must lie in the history then.
+constexpr int kMaxVerifiedAfterHops = 100;
+constexpr size_t kMaxHeldHits = 512;  // notes decided that wait for the verifier
 // Frames heard whose network step waits for the next (Impl::decide_pending).
 constexpr int kPendingFrames = 2;
 static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2 + kPendingFrames - 1, "history shorter than the decision's reach");
+static_assert(kHistory >= kMaxVerifiedAfterHops + kPendingFrames, "history shorter than the note verifier's reach");
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
@@ -120,6 +128,22 @@ struct PercussionDetector::Impl {
   std::array<std::array<int64_t, kConfirmingOnsets>, kGroupCount> confirming_onsets{};
   std::array<size_t, kGroupCount> confirming_next{};
 
+  // Render's note verifier (load_note_verifier), its scratch, what it heard at the onset frame it
+  // was asked of last (every group decided at a frame asks of the same one), and the notes
+  // decided that wait for the frames it hears, in onset order.
+  HitNetwork note_verifier{kNoteVerifierFormat};
+  std::vector<float> verifier_scratch;
+  std::array<float, kGroupCount> verified{};
+  uint64_t verified_frame = UINT64_MAX;
+  bool note_verifier_on = true;
+  struct HeldHit {
+    uint64_t onset_frame = 0, due = 0;
+    DrumHit hit{};
+  };
+  std::array<HeldHit, kMaxHeldHits> held{};
+  size_t held_first = 0, held_count = 0;
+  uint64_t unheard = 0;
+
   float p(Param which) const { return params[static_cast<int>(which)]; }
   OnsetNetwork& net() { return networks[size_t(active)]; }
   BandFrontend& frontend() { return frontends[size_t(active)]; }
@@ -179,10 +203,44 @@ struct PercussionDetector::Impl {
     hop = frontend().hop_frames();  // the models' features may differ in hop
     clear_state();
   }
-  // A hit is decided when the hop latency_hops() after the start of its onset hop ends.
+  // A hit is decided when the hop latency_hops() after the start of its onset hop ends; where
+  // Render's note verifier runs, it leaves when the last frame the verifier hears has been heard.
   uint32_t latency_hops() const {
     if (!net().loaded()) return kBaselineLatencyHops;
-    return uint32_t(net().lookahead_frames()) + (net().picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
+    const uint32_t decided = uint32_t(net().lookahead_frames()) + (net().picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
+    return verifying() ? std::max(decided, uint32_t(note_verifier.reach().second)) : decided;
+  }
+  // Render's notes wait for the note verifier: it hears the short window's bands, which feature
+  // versions 1 and 2 share at the same hop.
+  bool verifying() const {
+    return active == 1 && note_verifier_on && note_verifier.loaded() && frontend().feature_version() != BandFrontend::kShortHopFeatureVersion;
+  }
+  // Whether a verifier reads only frames the history holds when it is asked, at any look-ahead.
+  static bool fits(const HitNetwork& verifier) {
+    const auto [first, last] = verifier.reach();
+    const int asked_after = std::max(OnsetNetwork::kMaxLookaheadFrames + 1, last - 1);
+    return last <= kMaxVerifiedAfterHops && first >= asked_after - (kHistory - kPendingFrames);
+  }
+  // Whether the note verifier hears a hit of `group` at the onset in frame onset_frame (every
+  // frame it reads has been heard).
+  bool verified_as(int group, uint64_t onset_frame) {
+    if (onset_frame != verified_frame) {
+      const auto frame_at = [this](int64_t f) -> const float* { return f < 0 ? nullptr : bands_db[uint64_t(f) & (kHistory - 1)].data(); };
+      note_verifier.hear(frame_at, int64_t(onset_frame), verifier_scratch.data(), verified.data());
+      verified_frame = onset_frame;
+    }
+    return verified[size_t(group)] >= kNoteVerifierThreshold;
+  }
+  // After frame f: the held notes whose frames the verifier has all heard go out, or are dropped.
+  void release_verified(uint64_t f) {
+    const uint64_t asked_after = latency_hops() - 1;
+    while (held_count && held[held_first].onset_frame + asked_after <= f) {
+      const HeldHit& h = held[held_first];
+      if (!verified_as(group_of(h.hit.drum), h.onset_frame)) ++unheard;
+      else if (!queue.push(h.due, h.hit)) ++dropped;
+      held_first = (held_first + 1) % kMaxHeldHits;
+      --held_count;
+    }
   }
   // Where in its hop an onset is placed (the model's mean offset, measured in training).
   uint32_t onset_offset_frames() const {
@@ -209,6 +267,8 @@ struct PercussionDetector::Impl {
     flux_mean.fill(0.f);
     for (auto& a : activation) a.fill(0.f);
     pending = 0;
+    held_first = held_count = 0;
+    verified_frame = UINT64_MAX;
     last_onset.fill(INT64_MIN / 2);
     queue.clear();
     std::fill(mono.begin(), mono.end(), 0.f);
@@ -294,7 +354,13 @@ struct PercussionDetector::Impl {
     last_onset[cls] = onset_sample;
     const uint64_t due = uint64_t(onset_sample) + latency();
     DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity, strength};
-    if (!queue.push(due, h)) ++dropped;
+    if (!verifying()) {
+      if (!queue.push(due, h)) ++dropped;
+    } else if (held_count == kMaxHeldHits) {
+      ++dropped;
+    } else {
+      held[(held_first + held_count++) % kMaxHeldHits] = {onset_frame_index, due, h};
+    }
   }
 
   // One hop of audio is in the front end: update history, decide, schedule hits.
@@ -325,6 +391,7 @@ struct PercussionDetector::Impl {
       step = now_step - uint64_t(pending - 1 - k);
       abs_frame = step * hop;  // hops end on multiples of it since clear_state()
       network_frame(step - 1, y[size_t(k)]);
+      if (verifying()) release_verified(step - 1);
     }
     step = now_step;
     abs_frame = now_frame;
@@ -459,6 +526,29 @@ void PercussionDetector::load_confirm_model(const std::string& path) {
   if (d.initialised) d.make_confirmer();
 }
 
+void PercussionDetector::load_note_verifier(const std::string& path) {
+  if (path.empty()) return;
+  Impl& d = *impl_;
+  HitNetwork verifier(kNoteVerifierFormat);
+  verifier.load(path);
+  if (!Impl::fits(verifier))
+    throw std::runtime_error("note verifier " + path + ": its bins (frames " + std::to_string(verifier.reach().first) + " to " +
+                             std::to_string(verifier.reach().second) + " of the onset's) reach further than the detector keeps (" +
+                             std::to_string(kMaxVerifiedAfterHops) + " after it)");
+  d.verifier_scratch.assign(verifier.scratch_size(), 0.f);
+  d.note_verifier = std::move(verifier);
+  if (d.initialised) d.clear_state();  // Render's latency follows
+}
+
+void PercussionDetector::set_note_verifier(bool on) {
+  Impl& d = *impl_;
+  if (on == d.note_verifier_on) return;
+  d.note_verifier_on = on;
+  if (d.initialised) d.clear_state();
+}
+
+uint64_t PercussionDetector::unheard_notes() const { return impl_->unheard; }
+
 void PercussionDetector::init(double sample_rate) {
   if (!(sample_rate >= 22050.0 && sample_rate <= 192000.0))
     throw std::runtime_error("PercussionDetector: sample rate must be 22050..192000 Hz");
@@ -526,7 +616,7 @@ uint32_t PercussionDetector::hop_frames() const { return impl_->hop; }
 
 uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
   // Feature version 1's hop is the longest.
-  return uint32_t(std::max(OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops))) *
+  return uint32_t(std::max({OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops), kMaxVerifiedAfterHops})) *
          BandFrontend::hop_frames_for(sample_rate);
 }
 

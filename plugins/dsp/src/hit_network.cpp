@@ -1,4 +1,4 @@
-#include "hit_network.hpp"
+#include "vdrum/dsp/hit_network.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +6,15 @@
 #include "vdrum/dsp/band_frontend.hpp"
 #include "vdrum/dsp/model_text.hpp"
 
-namespace vdrum::transcribe {
+namespace vdrum::dsp {
 
 void HitNetwork::load(const std::string& path) {
   const std::string what(format_.what);
-  parse(dsp::read_model_file(path, what, kMaxFileBytes), what + " " + path);
+  parse(read_model_file(path, what, kMaxFileBytes), what + " " + path);
 }
 
 void HitNetwork::parse(std::string_view text, const std::string& name) {
-  dsp::ModelTokens t(text, name);
+  ModelTokens t(text, name);
   t.expect(format_.magic);
   if (t.integer(1, 1000) != 1) t.fail("unsupported format version");
   t.expect("bins");
@@ -27,11 +27,11 @@ void HitNetwork::parse(std::string_view text, const std::string& name) {
   if (onset_bin == bins.end()) t.fail("no bin holds the onset's frame (0)");
   t.expect("bands");
   const int bands = t.integer(1, 4096);
-  if (bands != dsp::BandFrontend::feature_count_for(dsp::BandFrontend::kFeatureVersion))
+  if (bands != BandFrontend::feature_count_for(BandFrontend::kFeatureVersion))
     t.fail("band count does not match the front end's feature version 1");
   t.expect("floor_db");
   const double floor_db = t.number();
-  if (floor_db < dsp::BandFrontend::kFloorDb || floor_db > 0.0) t.fail("floor_db must be in -120..0");
+  if (floor_db < BandFrontend::kFloorDb || floor_db > 0.0) t.fail("floor_db must be in -120..0");
   t.expect(format_.outputs_word);
   if (t.integer(1, 4096) != format_.outputs) t.fail(std::string(format_.output_name) + " count does not match");
   const int inputs = int(bins.size()) * bands;
@@ -73,44 +73,50 @@ void HitNetwork::parse(std::string_view text, const std::string& name) {
   norm_mean_ = std::move(mean);
   norm_scale_ = std::move(scale);
   layers_ = std::move(layers);
+  max_width_ = size_t(inputs);
+  for (const Dense& l : layers_) max_width_ = std::max(max_width_, size_t(l.out));
+}
+
+std::pair<int, int> HitNetwork::reach() const {
+  if (bins_.empty()) return {0, 0};
+  int first = bins_[0].first, last = bins_[0].second;
+  for (const auto& [a, b] : bins_) {
+    first = std::min(first, a);
+    last = std::max(last, b);
+  }
+  return {first, last};
 }
 
 std::vector<float> HitNetwork::run(const float* frames, size_t n_frames, int64_t onset_frame) const {
-  const size_t n_bins = bins_.size(), bands = size_t(bands_);
-  // Each bin's mean bands (raised to the floor), less the loudest band of the bin that holds the
-  // onset: the network hears the hit's shape, not its level.
-  std::vector<float> x(n_bins * bands, 0.f);
-  for (size_t b = 0; b < n_bins; ++b) {
-    const auto [first, last] = bins_[b];
-    float* row = x.data() + b * bands;
-    for (int64_t f = onset_frame + first; f < onset_frame + last; ++f) {
-      if (f < 0 || uint64_t(f) >= n_frames) {
-        for (size_t k = 0; k < bands; ++k) row[k] += floor_db_;
-        continue;
-      }
-      const float* frame = frames + size_t(f) * bands;
-      for (size_t k = 0; k < bands; ++k) row[k] += std::max(frame[k], floor_db_);
-    }
-    for (size_t k = 0; k < bands; ++k) row[k] /= float(last - first);
-  }
-  const float level = *std::max_element(x.begin() + long(onset_bin_ * bands), x.begin() + long((onset_bin_ + 1) * bands));
-  for (size_t i = 0; i < x.size(); ++i) x[i] = (x[i] - level - norm_mean_[i]) * norm_scale_[i];
+  std::vector<float> scratch(scratch_size()), out(size_t(format_.outputs));
+  if (!loaded()) return out;
+  const size_t bands = size_t(bands_);
+  hear([&](int64_t f) { return f < 0 || uint64_t(f) >= n_frames ? nullptr : frames + size_t(f) * bands; }, onset_frame,
+       scratch.data(), out.data());
+  return out;
+}
 
-  std::vector<float> y;
+void HitNetwork::forward(float* scratch, float* out) const {
+  const size_t bands = size_t(bands_), inputs = bins_.size() * bands;
+  // Less the loudest band of the bin that holds the onset: the network hears the hit's shape, not
+  // its level.
+  float* x = scratch;
+  float* y = scratch + max_width_;
+  const float level = *std::max_element(x + onset_bin_ * bands, x + (onset_bin_ + 1) * bands);
+  for (size_t i = 0; i < inputs; ++i) x[i] = (x[i] - level - norm_mean_[i]) * norm_scale_[i];
   for (const Dense& l : layers_) {
-    y.assign(l.bias.begin(), l.bias.end());
+    std::copy(l.bias.begin(), l.bias.end(), y);
     for (int i = 0; i < l.in; ++i) {
       const float v = x[size_t(i)];
       if (v == 0.f) continue;
       const float* w = l.weight.data() + size_t(i) * size_t(l.out);
-      for (int o = 0; o < l.out; ++o) y[size_t(o)] += v * w[o];
+      for (int o = 0; o < l.out; ++o) y[o] += v * w[o];
     }
-    for (float& v : y) v = l.relu ? std::max(v, 0.f) : 1.f / (1.f + std::exp(-v));
-    x.swap(y);
+    for (int o = 0; o < l.out; ++o) y[o] = l.relu ? std::max(y[o], 0.f) : 1.f / (1.f + std::exp(-y[o]));
+    std::swap(x, y);
   }
   // A file's weights may be finite and still overflow a sum (inf - inf): such a network hears nothing.
-  for (float& v : x) v = std::isnan(v) ? 0.f : v;
-  return x;
+  for (int o = 0; o < format_.outputs; ++o) out[o] = std::isnan(x[o]) ? 0.f : x[o];
 }
 
-}  // namespace vdrum::transcribe
+}  // namespace vdrum::dsp
