@@ -15,8 +15,8 @@ usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [
                           [--songs 8] [--skip-songs 0] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
                           [--model FILE]
 --presets runs drums with "Drum bus" and mixes with "Full mix" instead of the defaults.
---render runs the plugin with its look-ahead set to Render (the offline model and the note
-verifier, about 12200 frames of latency), as vdrum-transcribe --no-song-pass runs.
+--render runs the plugin with its look-ahead set to Render (the offline model, the metal namer and
+the note verifier, about 12200 frames of latency), as vdrum-transcribe --no-song-pass runs.
 --model FILE runs vdrum-transcribe with that detector model alone: the transcribe rows are then a
 candidate model's held-out figures (a live model there gives what the plugin would).
 """

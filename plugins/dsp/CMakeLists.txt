@@ -6,6 +6,7 @@ add_library(vdrum_dsp STATIC
   src/band_frontend.cpp
   src/hit_network.cpp
   src/kick_profile.cpp
+  src/metal_verdict.cpp
   src/model_text.cpp
   src/onset_network.cpp
   src/percussion_detector.cpp

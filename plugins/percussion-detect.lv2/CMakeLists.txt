@@ -9,10 +9,10 @@ set(PERCUSSION_DETECT_BUNDLE_DIR ${bundle_dir} CACHE INTERNAL "The built percuss
 # The model files, those the engine has, ship inside the bundle under their own names: the
 # live one, and the offline one (more look-ahead), which the plugin runs when its look-ahead is
 # set to Render and vdrum-transcribe runs by default, and the one that gives Render's weak peaks
-# (and vdrum-transcribe's song pass) a second opinion; the note verifier, which hears 280 ms of
-# each of Render's notes (and of vdrum-transcribe's song pass's); and vdrum-transcribe's metal
-# namer, which the plugin does not run. KIND is MODEL, OFFLINE_MODEL, CONFIRM_MODEL, METAL_NAMER
-# or NOTE_VERIFIER; sets PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
+# (and vdrum-transcribe's song pass) a second opinion; and the metal namer and the note verifier,
+# which hear 280 ms of each of Render's notes (and of vdrum-transcribe's song pass's). KIND is
+# MODEL, OFFLINE_MODEL, CONFIRM_MODEL, METAL_NAMER or NOTE_VERIFIER; sets
+# PERCUSSION_DETECT_<KIND>_FILE_NAME ("" without one).
 set(model_output "")
 function(vdrum_bundle_model kind file)
   set(name "")
@@ -39,6 +39,7 @@ target_link_libraries(percussion_detect PRIVATE vdrum::dsp PkgConfig::LV2)
 target_compile_definitions(percussion_detect PRIVATE VDRUM_MODEL_FILE_NAME="${model_file_name}"
   VDRUM_RENDER_MODEL_FILE_NAME="${PERCUSSION_DETECT_OFFLINE_MODEL_FILE_NAME}"
   VDRUM_CONFIRM_MODEL_FILE_NAME="${PERCUSSION_DETECT_CONFIRM_MODEL_FILE_NAME}"
+  VDRUM_METAL_NAMER_FILE_NAME="${PERCUSSION_DETECT_METAL_NAMER_FILE_NAME}"
   VDRUM_NOTE_VERIFIER_FILE_NAME="${PERCUSSION_DETECT_NOTE_VERIFIER_FILE_NAME}")
 set_target_properties(percussion_detect PROPERTIES
   PREFIX ""

@@ -169,10 +169,11 @@ LV2_Handle instantiate(const LV2_Descriptor*, double rate, const char* bundle_pa
     std::string dir = bundle_path ? bundle_path : "";  // hosts give it with a trailing slash, or not
     if (!dir.empty() && dir.back() != '/') dir += '/';
     // The live model, the offline one that the "Render" look-ahead runs, Render's second opinion,
-    // and the note verifier that Render's notes wait for.
+    // and the metal namer and note verifier that Render's notes wait for.
     if (*VDRUM_MODEL_FILE_NAME) self->detector.load_model(dir + VDRUM_MODEL_FILE_NAME);
     if (*VDRUM_RENDER_MODEL_FILE_NAME) self->detector.load_render_model(dir + VDRUM_RENDER_MODEL_FILE_NAME);
     if (*VDRUM_CONFIRM_MODEL_FILE_NAME) self->detector.load_confirm_model(dir + VDRUM_CONFIRM_MODEL_FILE_NAME);
+    if (*VDRUM_METAL_NAMER_FILE_NAME) self->detector.load_metal_namer(dir + VDRUM_METAL_NAMER_FILE_NAME);
     if (*VDRUM_NOTE_VERIFIER_FILE_NAME) self->detector.load_note_verifier(dir + VDRUM_NOTE_VERIFIER_FILE_NAME);
     self->detector.init(rate);
     for (int i = 0; i < vdrum::dsp::kParamCount; ++i) self->detector.set_param(i, self->applied[size_t(i)] = vdrum::dsp::param_info(i).def);

@@ -202,18 +202,19 @@ int main(int argc, char** argv) {
   app.add_option("--model", model, "Run this detector model file alone (default: the plugin's, with its look-ahead set to Render)");
   app.add_flag("--live", live, "The plugin's Live look-ahead (its default, under 512 frames): the notes the plugin plays live");
   app.add_flag("--no-song-pass", no_song_pass,
-               "Decide each hit alone, as the plugin does (by default the offline model's weak peaks become notes where "
-               "the song's sure hits of their drum recur, or where the live model hears them too, and a weak cymbal on a "
-               "hi-hat note)");
+               "Decide each hit alone, as the plugin's Render does (by default the offline model's weak peaks become notes "
+               "where the song's sure hits of their drum recur, or where the live model hears them too, and a weak cymbal "
+               "on a hi-hat note); the metal namer and the note verifier still hear 280 ms of each note");
   app.add_flag("--no-kick-template", no_kick_template,
                "Keep the kicks the model is unsure of even where their low end is unlike the song's sure kicks' (by "
                "default they are dropped: a bass or piano note on a mix; without the song pass, as the plugin's Render "
                "does, unlike the sure kicks heard before them)");
   app.add_option("--metal-namer", metal_namer,
-                 "With the song pass, a small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does "
-                 "not) names the hi-hats and cymbals. 'keep-hi-hats' (the default): it adds a cymbal where it hears one on a "
+                 "A small network that hears 280 ms of each hit (a ride rings, a closed hi-hat does not) names the "
+                 "hi-hats and cymbals, after the song pass (with --no-song-pass as the plugin's Render does, each note as it "
+                 "is decided). 'keep-hi-hats' (the default): it adds a cymbal where it hears one on a "
                  "hi-hat note, drops a cymbal note it hears as a hi-hat and names the others, and names each closed or open "
-                 "hi-hat again, moving none; 'all': it names every hi-hat "
+                 "hi-hat again, moving none; 'all' (with the song pass): it names every hi-hat "
                  "and cymbal note, moving notes between the two (on held-out songs rides, crashes and open hi-hats are named "
                  "better, and fewer hi-hats are found); 'off': the detector's names")
       ->check(CLI::IsMember({"off", "keep-hi-hats", "all"}));
@@ -256,16 +257,15 @@ int main(int argc, char** argv) {
     if (!preset.empty()) apply_preset(preset, options.params);
     for (const std::string& p : params) apply_param(p, options.params);
     if (live && !model.empty()) throw std::runtime_error("--live and --model: give one of them");
-    // The namer hears the song pass's notes: --live and --no-song-pass have none for it. The verifier
-    // also hears Render's (--no-song-pass), as the plugin's Render does; a live note cannot wait for it.
-    if (live || no_song_pass) {
-      if (app.count("--metal-namer") && metal_namer != "off")
-        throw std::runtime_error("--metal-namer names the song pass's notes: not with --live or --no-song-pass");
-      metal_namer = "off";
-    }
+    // The namer and the verifier hear Render's notes too (--no-song-pass), as the plugin's Render
+    // does, the namer keeping the hi-hats where they are; a live note cannot wait 280 ms for them.
+    if (no_song_pass && metal_namer == "all") throw std::runtime_error("--metal-namer all names the song pass's notes: not with --no-song-pass");
     if (live) {
+      if (app.count("--metal-namer") && metal_namer != "off")
+        throw std::runtime_error("--metal-namer waits 280 ms after each note: not with --live");
       if (app.count("--note-verifier") && note_verifier != "off")
         throw std::runtime_error("--note-verifier waits 280 ms after each note: not with --live");
+      metal_namer = "off";
       note_verifier = "off";
     }
     options.verify_notes = note_verifier == "on";

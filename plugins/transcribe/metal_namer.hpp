@@ -1,8 +1,6 @@
 #pragma once
-// Which hi-hat or cymbal sounded at a metal note, from 280 ms of the hit. The onset networks hear
-// at most 70 ms of it, and a stick on an unseen ride is heard as a closed hi-hat: the two differ
-// most in how long they ring. A hit network (vdrum/dsp/hit_network.hpp) with one sigmoid per metal sound.
-// Trained by scripts/train/train_metal_namer.py (scripts/train/README.md, "The metal namer").
+// The metal namer (vdrum/dsp/metal_namer.hpp) over the whole recording's frames: the sigmoids of
+// the five metal sounds at a note of the song pass (metal_naming.hpp names them).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,18 +8,17 @@
 #include <string_view>
 
 #include "vdrum/dsp/hit_network.hpp"
+#include "vdrum/dsp/metal_namer.hpp"
 #include "vdrum/dsp/parameters.hpp"
 
 namespace vdrum::transcribe {
 
 class MetalNamer {
  public:
-  static constexpr int kSoundCount = 5;
-  static constexpr std::array<dsp::DrumClass, kSoundCount> kSounds{
-      dsp::DrumClass::HiHatClosed, dsp::DrumClass::HiHatOpen, dsp::DrumClass::HiHatPedal,
-      dsp::DrumClass::Crash, dsp::DrumClass::Ride};
-  static constexpr int kHiHatSounds = 3;  // kSounds[0..3) are hi-hats, the rest cymbals
-  static constexpr dsp::HitNetworkFormat kFormat{"metal namer", "vdrum-metal-namer", "sounds", "sound", kSoundCount};
+  static constexpr int kSoundCount = dsp::kMetalSoundCount;
+  static constexpr auto kSounds = dsp::kMetalSounds;
+  static constexpr int kHiHatSounds = dsp::kMetalHiHatSounds;
+  static constexpr dsp::HitNetworkFormat kFormat = dsp::kMetalNamerFormat;
 
   // Throws std::runtime_error("metal namer FILE: line N: what") on any problem.
   void load(const std::string& path) { net_.load(path); }

@@ -31,44 +31,28 @@ MetalNaming name_metals(std::vector<Candidate>& notes, MetalNamerUse use, const 
     Candidate& c = notes[i];
     if (c.group != kHiHats && c.group != kCymbals) continue;
     const auto p = namer.name(frames.data(), n_frames, hit_network_frame(c.note.time_s, sample_rate));
-    // The group by all five sounds (which metal sounded), the name by the enabled ones.
-    std::array<float, 2> likeliest{0.f, 0.f};
-    std::array<int, 2> best_enabled{-1, -1};
-    for (int s = 0; s < MetalNamer::kSoundCount; ++s) {
-      const auto g = size_t(s < MetalNamer::kHiHatSounds ? 0 : 1);
-      likeliest[g] = std::max(likeliest[g], p[size_t(s)]);
-      if (enabled[size_t(MetalNamer::kSounds[size_t(s)])] && (best_enabled[g] < 0 || p[size_t(s)] > p[size_t(best_enabled[g])]))
-        best_enabled[g] = s;
-    }
-    const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
-    const bool heard_other = likeliest[size_t(other)] > likeliest[size_t(own)] + kMetalGroupMargin;
     if (use == MetalNamerUse::KeepHiHats) {
-      const int cymbal_sound = best_enabled[1];
-      if (own == 0) {
-        // Closed or open: the namer's likelier of the two; a pedal hi-hat is left as it is.
-        const auto hat = p[1] > p[0] ? dsp::DrumClass::HiHatOpen : dsp::DrumClass::HiHatClosed;
-        const bool open_or_closed = c.drum_class == int(dsp::DrumClass::HiHatClosed) || c.drum_class == int(dsp::DrumClass::HiHatOpen);
-        if (open_or_closed && enabled[size_t(hat)] && int(hat) != c.drum_class) {
-          ++result.renamed;
-          name_as(c, hat);
-        }
-        if (heard_other && cymbal_sound >= 0) {
-          added.push_back(c);
-          name_as(added.back(), MetalNamer::kSounds[size_t(cymbal_sound)]);
-        }
-      } else if (heard_other) {  // a hi-hat heard as a cymbal
+      const dsp::MetalVerdict v = dsp::keep_hi_hats_verdict(p, dsp::DrumClass(c.drum_class), enabled);
+      if (v.add_cymbal) {
+        added.push_back(c);
+        name_as(added.back(), v.cymbal);
+      }
+      if (v.drop) {
         drop[i] = true;
         ++result.dropped;
-      } else if (cymbal_sound >= 0) {
-        const dsp::DrumClass cymbal = MetalNamer::kSounds[size_t(cymbal_sound)];
-        if (int(cymbal) != c.drum_class) ++result.renamed;
-        name_as(c, cymbal);
+      } else if (int(v.name) != c.drum_class) {
+        ++result.renamed;
+        name_as(c, v.name);
       }
       continue;
     }
+    // The group by all five sounds (which metal sounded), the name by the enabled ones.
+    const dsp::MetalGroups m = dsp::metal_groups(p, enabled);
+    const int own = c.group == kHiHats ? 0 : 1, other = 1 - own;
+    const bool heard_other = m.likeliest[size_t(other)] > m.likeliest[size_t(own)] + dsp::kMetalGroupMargin;
     const int group = heard_other ? other : own;
-    if (best_enabled[size_t(group)] < 0) continue;  // none of the group's sounds is enabled: left as it is
-    const dsp::DrumClass sound = MetalNamer::kSounds[size_t(best_enabled[size_t(group)])];
+    if (m.best_enabled[size_t(group)] < 0) continue;  // none of the group's sounds is enabled: left as it is
+    const dsp::DrumClass sound = MetalNamer::kSounds[size_t(m.best_enabled[size_t(group)])];
     if (group != own) ++result.moved;
     else if (int(sound) != c.drum_class) ++result.renamed;
     name_as(c, sound);

@@ -12,21 +12,18 @@
 
 namespace vdrum::transcribe {
 
-// The namer hears the other group (hi-hats, cymbals) at a note where its likeliest sound of that
-// group beats its likeliest of the note's own group by this much.
-inline constexpr float kMetalGroupMargin = 0.2f;
-
 // How vdrum-transcribe uses the namer.
 enum class MetalNamerUse : uint8_t {
   Off,
   // Hi-hat notes keep their group: one named closed or open is named the namer's likelier of the
   // two (a pedal one is left as it is), and where the namer hears a cymbal on one (its likeliest
-  // cymbal beats its likeliest hi-hat by kMetalGroupMargin), a cymbal note is added beside it. A
-  // cymbal note where it hears a hi-hat (the other way round) is dropped, and the others are named
-  // the likeliest cymbal. The kicks, snares and toms, and where the hi-hats are, stay the detector's.
+  // cymbal beats its likeliest hi-hat by dsp::kMetalGroupMargin), a cymbal note is added beside it.
+  // A cymbal note where it hears a hi-hat (the other way round) is dropped, and the others are
+  // named the likeliest cymbal (dsp::keep_hi_hats_verdict(), which the plugin's Render runs too).
+  // The kicks, snares and toms, and where the hi-hats are, stay the detector's.
   KeepHiHats,
   // Every hi-hat and cymbal note is named by the namer: its group by all five sounds, with
-  // kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the group has none
+  // dsp::kMetalGroupMargin, then its sound, the group's likeliest enabled one (where the group has none
   // enabled, the note is left as it is).
   All,
 };

@@ -91,7 +91,10 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_render_model(options.render_model_path);
   detector.load_confirm_model(options.confirm_model_path);
   MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
-  if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) namer.load(options.metal_namer_path);
+  if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) {
+    namer.load(options.metal_namer_path);
+    if (options.metal_namer == MetalNamerUse::KeepHiHats) detector.load_metal_namer(options.metal_namer_path);
+  }
   NoteVerifier verifier;
   if (options.verify_notes && !options.note_verifier_path.empty()) {
     verifier.load(options.note_verifier_path);
@@ -99,8 +102,9 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   }
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
-  // Render runs the verifier on each note as it is decided, as the plugin's does; the song pass
-  // runs it after itself, over the whole song.
+  // Render names and verifies each note as it is decided, as the plugin's does; the song pass
+  // does so after itself, over the whole song.
+  detector.set_metal_namer(!song);
   detector.set_note_verifier(!song);
   // With the render model running, the live model gives the song pass a second opinion.
   const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&

@@ -38,6 +38,7 @@ vdrum_add_test(plugin_transcribe_cli
   SOURCES test_transcribe_cli.cpp
   LIBS vdrum_lv2_test_host vdrum_transcribe_lib
   DEFINITIONS ${common_defs} VDRUM_TRANSCRIBE_EXE="$<TARGET_FILE:vdrum-transcribe>"
+              VDRUM_METAL_NAMER_PATH="${VDRUM_METAL_NAMER}" VDRUM_NOTE_VERIFIER_PATH="${VDRUM_NOTE_VERIFIER}"
   LABELS plugin)
 vdrum_add_test(transcribe_song_pass
   SOURCES test_song_pass.cpp

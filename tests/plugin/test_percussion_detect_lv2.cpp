@@ -91,8 +91,8 @@ TEST_CASE("look-ahead: Render runs the offline model, with its latency, on the h
     const RunResult l = live.run(pattern(kit, "mix"), fixed_blocks(256));
     const RunResult r = render.run(pattern(kit, "mix"), fixed_blocks(256));
     // Live: at most 512 frames (the onset's hop and the look-ahead less the onset's place in its
-    // hop); Render: 96 hops of 128 frames less it, the last frame its note verifier hears (its
-    // bins end 96 frames after the onset's; the offline model decides 26 hops after it).
+    // hop); Render: 96 hops of 128 frames less it, the last frame its metal namer and note verifier
+    // hear (their bins end 96 frames after the onset's; the offline model decides 26 hops after it).
     CHECK(l.latency_frames > 3 * 128.f);
     CHECK(l.latency_frames <= 512.f);
     CHECK(r.latency_frames > 95 * 128.f);

@@ -13,7 +13,12 @@
 #include <optional>
 #include <string>
 
+#include "audio_file.hpp"
+#include "hit_network_frames.hpp"
+#include "metal_naming.hpp"
+#include "note_verification.hpp"
 #include "test_material.hpp"
+#include "vdrum/dsp/parameters.hpp"
 #include "vdrum/gm_drums.hpp"
 #include "vdrum/smf.hpp"
 
@@ -253,7 +258,7 @@ TEST_CASE("transcribe: the song pass's repetition and second opinion only add no
   size_t added = 0;
   for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
     CAPTURE(file);
-    const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template"),
+    const auto alone = notes_of_cli(file, "--no-song-pass --no-kick-template --metal-namer off --note-verifier off"),
                with_song = notes_of_cli(file, "--no-kick-template --metal-namer off --note-verifier off");
     REQUIRE(!alone.empty());
     CHECK(with_song.size() >= alone.size());
@@ -355,11 +360,58 @@ TEST_CASE("transcribe: --metal-namer all renames only hi-hats and cymbals, and n
   const Run moved = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer all --tsv -o '" + (scratch() / "namer.tsv").string() + "'");
   CHECK(moved.exit_code == 0);
   CHECK(moved.err.find("the metal namer moved ") != std::string::npos);
-  for (const char* without_song_pass : {"--live", "--no-song-pass"}) {
-    const Run r = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer keep-hi-hats " + without_song_pass + " --tsv -o '" +
-                          (scratch() / "namer.tsv").string() + "'");
-    CHECK(r.exit_code != 0);
-    CHECK(r.err.find("--metal-namer names the song pass's notes") != std::string::npos);
+  // A live note cannot wait 280 ms; Render's (--no-song-pass) are named as they are decided, the
+  // hi-hats kept where they are.
+  const std::string out = " --tsv -o '" + (scratch() / "namer.tsv").string() + "'";
+  const Run live = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer keep-hi-hats --live" + out);
+  CHECK(live.exit_code != 0);
+  CHECK(live.err.find("--metal-namer waits 280 ms after each note: not with --live") != std::string::npos);
+  const Run all = run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer all --no-song-pass" + out);
+  CHECK(all.exit_code != 0);
+  CHECK(all.err.find("--metal-namer all names the song pass's notes: not with --no-song-pass") != std::string::npos);
+  CHECK(run_cli("'" + material("FluidR3_drums_44100.wav") + "' --metal-namer keep-hi-hats --no-song-pass" + out).exit_code == 0);
+}
+
+// Render (--no-song-pass, the plugin's) names and verifies each note as it is decided, from the
+// bands it keeps: the notes the song pass's namer and verifier give over the whole recording's
+// frames, applied to Render's own notes (the slow, obvious way).
+TEST_CASE("transcribe: Render's metal namer and note verifier give the whole recording's naming and verifying of its notes", "[transcribe]") {
+  for (const char* file : {"FluidR3_drums_44100.wav", "FluidR3_mix_44100.wav", "TimGM6mb_mix_44100.wav"}) {
+    CAPTURE(file);
+    const auto plain = notes_of_cli(file, "--no-song-pass --metal-namer off --note-verifier off"),
+               heard = notes_of_cli(file, "--no-song-pass");
+    const auto audio = dsp::tools::read_audio_file(material(file));
+    std::vector<float> mono(audio.frames(), 0.f);
+    for (const auto& ch : audio.channels)
+      for (size_t i = 0; i < mono.size(); ++i) mono[i] += ch[i] / float(audio.channels.size());
+    const std::vector<float> frames = transcribe::hit_network_frames(mono, audio.sample_rate);
+    std::vector<transcribe::Candidate> notes;
+    std::array<uint8_t, dsp::kDrumClassCount> class_notes{};
+    std::array<bool, dsp::kDrumClassCount> enabled{};
+    for (int c = 0; c < dsp::kDrumClassCount; ++c) {
+      class_notes[size_t(c)] = dsp::kDrumClasses[size_t(c)].default_note;
+      enabled[size_t(c)] = true;
+    }
+    for (const NoteEvent& e : plain)
+      for (int c = 0; c < dsp::kDrumClassCount; ++c)
+        if (class_notes[size_t(c)] == e.note) notes.push_back({e, dsp::group_of(dsp::DrumClass(c)), c, 1.f});
+    REQUIRE(notes.size() == plain.size());
+    transcribe::MetalNamer namer;
+    namer.load(VDRUM_METAL_NAMER_PATH);
+    transcribe::NoteVerifier verifier;
+    verifier.load(VDRUM_NOTE_VERIFIER_PATH);
+    const double min_interval_s = dsp::param_info(int(dsp::Param::MinIntervalMs)).def / 1000.0;
+    const transcribe::MetalNaming named =
+        transcribe::name_metals(notes, transcribe::MetalNamerUse::KeepHiHats, namer, frames, audio.sample_rate, class_notes, enabled, min_interval_s);
+    CHECK(named.renamed + named.added + named.dropped > 0);
+    CHECK(transcribe::verify_notes(notes, verifier, frames, audio.sample_rate) > 0);
+    REQUIRE(heard.size() == notes.size());
+    for (size_t i = 0; i < notes.size(); ++i) {
+      INFO(i << ": " << heard[i].time_s << " " << int(heard[i].note) << " against " << notes[i].note.time_s << " " << int(notes[i].note.note));
+      CHECK(heard[i].time_s == notes[i].note.time_s);
+      CHECK(heard[i].note == notes[i].note.note);
+      CHECK(heard[i].velocity == notes[i].note.velocity);
+    }
   }
 }
 

@@ -12,6 +12,7 @@
 #include "vdrum/dsp/hit_network.hpp"
 #include "vdrum/dsp/kick_profile.hpp"
 #include "vdrum/dsp/lowpass_peak.hpp"
+#include "vdrum/dsp/metal_namer.hpp"
 #include "vdrum/dsp/note_verifier.hpp"
 #include "vdrum/dsp/onset_network.hpp"
 
@@ -22,10 +23,11 @@ constexpr int kBands = BandFrontend::kBandCount;
 // before an onset that is decided up to lookahead + 1 frames after it came in, Render's note
 // verifier up to kMaxVerifiedAfterHops after it.
 constexpr int kHistory = 128;
-// Render's note verifier may hear this many frames after an onset: the note waits for them (the
-// latency port's maximum follows), and its bins must lie in the history then.
+// Render's metal namer and note verifier may hear this many frames after an onset: the note waits
+// for them (the latency port's maximum follows), and their bins must lie in the history then.
 constexpr int kMaxVerifiedAfterHops = 100;
-constexpr size_t kMaxHeldHits = 512;  // notes decided that wait for the verifier
+constexpr size_t kMaxHeldHits = 512;  // notes decided that wait for them
+constexpr int kHiHatGroup = group_of(DrumClass::HiHatClosed), kCymbalGroup = group_of(DrumClass::Crash);
 // Frames heard whose network step waits for the next (Impl::decide_pending).
 constexpr int kPendingFrames = 2;
 static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2 + kPendingFrames - 1, "history shorter than the decision's reach");
@@ -128,14 +130,16 @@ struct PercussionDetector::Impl {
   std::array<std::array<int64_t, kConfirmingOnsets>, kGroupCount> confirming_onsets{};
   std::array<size_t, kGroupCount> confirming_next{};
 
-  // Render's note verifier (load_note_verifier), its scratch, what it heard at the onset frame it
-  // was asked of last (every group decided at a frame asks of the same one), and the notes
-  // decided that wait for the frames it hears, in onset order.
-  HitNetwork note_verifier{kNoteVerifierFormat};
-  std::vector<float> verifier_scratch;
+  // Render's metal namer and note verifier (load_metal_namer, load_note_verifier), their scratch,
+  // what each heard at the onset frame it was asked of last (every note of an onset asks of the
+  // same frame), and the notes decided that wait for the frames they hear, in onset order.
+  HitNetwork metal_namer{kMetalNamerFormat}, note_verifier{kNoteVerifierFormat};
+  std::vector<float> hearing_scratch;
+  std::array<float, kMetalSoundCount> named{};
   std::array<float, kGroupCount> verified{};
-  uint64_t verified_frame = UINT64_MAX;
-  bool note_verifier_on = true;
+  uint64_t named_frame = UINT64_MAX, verified_frame = UINT64_MAX;
+  bool metal_namer_on = true, note_verifier_on = true;
+  int64_t last_cymbal = INT64_MIN / 2;  // onset sample of the last cymbal note the namer let out
   struct HeldHit {
     uint64_t onset_frame = 0, due = 0;
     DrumHit hit{};
@@ -204,43 +208,87 @@ struct PercussionDetector::Impl {
     clear_state();
   }
   // A hit is decided when the hop latency_hops() after the start of its onset hop ends; where
-  // Render's note verifier runs, it leaves when the last frame the verifier hears has been heard.
+  // Render's metal namer or note verifier runs, it leaves when the last frame they hear has been heard.
   uint32_t latency_hops() const {
     if (!net().loaded()) return kBaselineLatencyHops;
-    const uint32_t decided = uint32_t(net().lookahead_frames()) + (net().picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
-    return verifying() ? std::max(decided, uint32_t(note_verifier.reach().second)) : decided;
+    uint32_t hops = uint32_t(net().lookahead_frames()) + (net().picker() == OnsetNetwork::Picker::Peak ? 2 : 1);
+    if (naming()) hops = std::max(hops, uint32_t(metal_namer.reach().second));
+    if (verifying()) hops = std::max(hops, uint32_t(note_verifier.reach().second));
+    return hops;
   }
-  // Render's notes wait for the note verifier: it hears the short window's bands, which feature
-  // versions 1 and 2 share at the same hop.
-  bool verifying() const {
-    return active == 1 && note_verifier_on && note_verifier.loaded() && frontend().feature_version() != BandFrontend::kShortHopFeatureVersion;
+  // Render's notes wait for the metal namer and the note verifier: they hear the short window's
+  // bands, which feature versions 1 and 2 share at the same hop.
+  bool hears_long(const HitNetwork& network, bool on) const {
+    return active == 1 && on && network.loaded() && frontend().feature_version() != BandFrontend::kShortHopFeatureVersion;
   }
+  bool naming() const { return hears_long(metal_namer, metal_namer_on); }
+  bool verifying() const { return hears_long(note_verifier, note_verifier_on); }
+  bool waiting() const { return naming() || verifying(); }
   // Whether a verifier reads only frames the history holds when it is asked, at any look-ahead.
   static bool fits(const HitNetwork& verifier) {
     const auto [first, last] = verifier.reach();
     const int asked_after = std::max(OnsetNetwork::kMaxLookaheadFrames + 1, last - 1);
     return last <= kMaxVerifiedAfterHops && first >= asked_after - (kHistory - kPendingFrames);
   }
-  // Whether the note verifier hears a hit of `group` at the onset in frame onset_frame (every
-  // frame it reads has been heard).
-  bool verified_as(int group, uint64_t onset_frame) {
-    if (onset_frame != verified_frame) {
+  // A hit network's outputs for the onset in frame onset_frame, from the history (every frame it
+  // reads has been heard), once per onset frame.
+  template <size_t N>
+  const std::array<float, N>& heard(const HitNetwork& network, uint64_t onset_frame, std::array<float, N>& out, uint64_t& out_frame) {
+    if (onset_frame != out_frame) {
       const auto frame_at = [this](int64_t f) -> const float* { return f < 0 ? nullptr : bands_db[uint64_t(f) & (kHistory - 1)].data(); };
-      note_verifier.hear(frame_at, int64_t(onset_frame), verifier_scratch.data(), verified.data());
-      verified_frame = onset_frame;
+      network.hear(frame_at, int64_t(onset_frame), hearing_scratch.data(), out.data());
+      out_frame = onset_frame;
     }
-    return verified[size_t(group)] >= kNoteVerifierThreshold;
+    return out;
   }
-  // After frame f: the held notes whose frames the verifier has all heard go out, or are dropped.
-  void release_verified(uint64_t f) {
+  void name_as(HeldHit& h, DrumClass cls) const {
+    h.hit.drum = cls;
+    h.hit.note = uint8_t(clampf(std::round(params[note_index(int(cls))]), 0.f, 127.f));
+  }
+  // After frame f: the held notes of each onset whose frames have all been heard are named again by
+  // the metal namer (the cymbals it adds beside hi-hats after them, as vdrum-transcribe orders
+  // them), then judged by the verifier.
+  void release_held(uint64_t f) {
     const uint64_t asked_after = latency_hops() - 1;
     while (held_count && held[held_first].onset_frame + asked_after <= f) {
-      const HeldHit& h = held[held_first];
-      if (!verified_as(group_of(h.hit.drum), h.onset_frame)) ++unheard;
-      else if (!queue.push(h.due, h.hit)) ++dropped;
-      held_first = (held_first + 1) % kMaxHeldHits;
-      --held_count;
+      const uint64_t onset_frame = held[held_first].onset_frame;
+      std::array<HeldHit, kGroupCount> added{};
+      size_t n_added = 0;
+      while (held_count && held[held_first].onset_frame == onset_frame) {
+        HeldHit h = held[held_first];
+        held_first = (held_first + 1) % kMaxHeldHits;
+        --held_count;
+        const int g = group_of(h.hit.drum);
+        if (naming() && (g == kHiHatGroup || g == kCymbalGroup)) {
+          std::array<bool, kDrumClassCount> on{};
+          for (int c = 0; c < kDrumClassCount; ++c) on[size_t(c)] = enabled(c);
+          const MetalVerdict v = keep_hi_hats_verdict(heard(metal_namer, onset_frame, named, named_frame), h.hit.drum, on);
+          if (v.add_cymbal && n_added < added.size()) {
+            added[n_added] = h;
+            name_as(added[n_added++], v.cymbal);
+          }
+          if (v.drop) continue;
+          name_as(h, v.name);
+        }
+        send_held(h);
+      }
+      for (size_t k = 0; k < n_added; ++k) send_held(added[k]);
     }
+  }
+  // A named note goes out unless it names a cymbal named within the minimum interval before (a hit
+  // is named once) or the verifier does not hear its drum.
+  void send_held(const HeldHit& h) {
+    const int g = group_of(h.hit.drum);
+    if (naming() && g == kCymbalGroup) {
+      const int64_t onset_sample = onset_sample_of(h.onset_frame);
+      if (onset_sample - last_cymbal < int64_t(p(Param::MinIntervalMs) * 1e-3 * sample_rate)) return;
+      last_cymbal = onset_sample;
+    }
+    if (verifying() && heard(note_verifier, h.onset_frame, verified, verified_frame)[size_t(g)] < kNoteVerifierThreshold) {
+      ++unheard;
+      return;
+    }
+    if (!queue.push(h.due, h.hit)) ++dropped;
   }
   // Where in its hop an onset is placed (the model's mean offset, measured in training).
   uint32_t onset_offset_frames() const {
@@ -268,7 +316,8 @@ struct PercussionDetector::Impl {
     for (auto& a : activation) a.fill(0.f);
     pending = 0;
     held_first = held_count = 0;
-    verified_frame = UINT64_MAX;
+    named_frame = verified_frame = UINT64_MAX;
+    last_cymbal = INT64_MIN / 2;
     last_onset.fill(INT64_MIN / 2);
     queue.clear();
     std::fill(mono.begin(), mono.end(), 0.f);
@@ -354,7 +403,7 @@ struct PercussionDetector::Impl {
     last_onset[cls] = onset_sample;
     const uint64_t due = uint64_t(onset_sample) + latency();
     DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity, strength};
-    if (!verifying()) {
+    if (!waiting()) {
       if (!queue.push(due, h)) ++dropped;
     } else if (held_count == kMaxHeldHits) {
       ++dropped;
@@ -391,7 +440,7 @@ struct PercussionDetector::Impl {
       step = now_step - uint64_t(pending - 1 - k);
       abs_frame = step * hop;  // hops end on multiples of it since clear_state()
       network_frame(step - 1, y[size_t(k)]);
-      if (verifying()) release_verified(step - 1);
+      if (waiting()) release_held(step - 1);
     }
     step = now_step;
     abs_frame = now_frame;
@@ -526,18 +575,41 @@ void PercussionDetector::load_confirm_model(const std::string& path) {
   if (d.initialised) d.make_confirmer();
 }
 
+namespace {
+// Reads a hit network for Render to run, refused where its bins reach further than the history.
+HitNetwork long_hearing_network(const HitNetworkFormat& format, const std::string& path, bool (*fits)(const HitNetwork&)) {
+  HitNetwork network(format);
+  network.load(path);
+  if (!fits(network))
+    throw std::runtime_error(std::string(format.what) + " " + path + ": its bins (frames " + std::to_string(network.reach().first) +
+                             " to " + std::to_string(network.reach().second) +
+                             " of the onset's) reach further than the detector keeps (" + std::to_string(kMaxVerifiedAfterHops) +
+                             " after it)");
+  return network;
+}
+}  // namespace
+
+void PercussionDetector::load_metal_namer(const std::string& path) {
+  if (path.empty()) return;
+  Impl& d = *impl_;
+  d.metal_namer = long_hearing_network(kMetalNamerFormat, path, &Impl::fits);
+  d.hearing_scratch.resize(std::max(d.hearing_scratch.size(), d.metal_namer.scratch_size()));
+  if (d.initialised) d.clear_state();  // Render's latency follows
+}
+
 void PercussionDetector::load_note_verifier(const std::string& path) {
   if (path.empty()) return;
   Impl& d = *impl_;
-  HitNetwork verifier(kNoteVerifierFormat);
-  verifier.load(path);
-  if (!Impl::fits(verifier))
-    throw std::runtime_error("note verifier " + path + ": its bins (frames " + std::to_string(verifier.reach().first) + " to " +
-                             std::to_string(verifier.reach().second) + " of the onset's) reach further than the detector keeps (" +
-                             std::to_string(kMaxVerifiedAfterHops) + " after it)");
-  d.verifier_scratch.assign(verifier.scratch_size(), 0.f);
-  d.note_verifier = std::move(verifier);
-  if (d.initialised) d.clear_state();  // Render's latency follows
+  d.note_verifier = long_hearing_network(kNoteVerifierFormat, path, &Impl::fits);
+  d.hearing_scratch.resize(std::max(d.hearing_scratch.size(), d.note_verifier.scratch_size()));
+  if (d.initialised) d.clear_state();
+}
+
+void PercussionDetector::set_metal_namer(bool on) {
+  Impl& d = *impl_;
+  if (on == d.metal_namer_on) return;
+  d.metal_namer_on = on;
+  if (d.initialised) d.clear_state();
 }
 
 void PercussionDetector::set_note_verifier(bool on) {

@@ -74,7 +74,7 @@ inline constexpr std::array<ParamInfo, kGlobalParamCount> kGlobalParams{{
     {"velocity_curve", "Velocity curve", ParamKind::Float, 0.25f, 4.f, 1.f, "",
      "Exponent from hit strength to velocity: below 1 louder, above 1 softer"},
     {"lookahead", "Look-ahead", ParamKind::Enum, 0.f, 1.f, 0.f, "",
-     "Live: under 512 frames of latency (about 10 ms). Render: about 12200 (280 ms), for bouncing: hears 70 ms into each hit to tell the drums apart, then 280 ms of it to drop the notes whose drum it does not hear there"},
+     "Live: under 512 frames of latency (about 10 ms). Render: about 12200 (280 ms), for bouncing: hears 70 ms into each hit to tell the drums apart, then 280 ms of it to name the hi-hats and cymbals and drop the notes whose drum it does not hear there"},
 }};
 
 inline constexpr ParamInfo enable_param(int cls) {

@@ -39,14 +39,18 @@ class PercussionDetector {
   // The model of Render's second opinion (set_second_opinion()); without one, load_model()'s.
   // The file is read here, to report a bad one at once, and again when the second opinion is made.
   void load_confirm_model(const std::string& path);
-  // The note verifier (vdrum/dsp/note_verifier.hpp), which the Render look-ahead runs on each of its
-  // notes once it has heard the 280 ms after the onset: a note whose drum it does not hear there
-  // is dropped, and Render's latency grows by that wait (to about 12300 frames at 44.1 kHz).
-  // Throws std::runtime_error on a bad file or one whose bins reach further than the detector
-  // keeps. Empty path: none. Never concurrently with process().
+  // The metal namer (vdrum/dsp/metal_namer.hpp) and the note verifier (vdrum/dsp/note_verifier.hpp),
+  // which the Render look-ahead runs on each of its notes once it has heard the 280 ms after the
+  // onset: the namer names each hi-hat and cymbal note again (keep_hi_hats_verdict(); of two
+  // cymbal notes within the minimum interval the later goes), then a note whose drum the verifier
+  // does not hear there is dropped. Render's latency grows by that wait (to about 12200 frames at
+  // 44.1 kHz). Throw std::runtime_error on a bad file or one whose bins reach further than the
+  // detector keeps. Empty path: none. Never concurrently with process().
+  void load_metal_namer(const std::string& path);
   void load_note_verifier(const std::string& path);
-  // On by default; vdrum-transcribe's song pass, which runs the verifier after it over the whole
-  // song, turns it off. Changing it starts detection afresh, as the latency changes.
+  // On by default; vdrum-transcribe's song pass, which runs them after it over the whole song,
+  // turns them off. Changing one starts detection afresh, as the latency changes.
+  void set_metal_namer(bool on);
   void set_note_verifier(bool on);
   uint64_t unheard_notes() const;  // notes the note verifier dropped
   // Sample rates 22050..192000. Allocates every buffer process() will use.
