@@ -1,6 +1,7 @@
+#include "hit_network_frames.hpp"
+
 #include <cmath>
 
-#include "hit_network_frames.hpp"
 #include "vdrum/dsp/band_frontend.hpp"
 
 namespace vdrum::transcribe {

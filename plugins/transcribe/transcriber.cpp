@@ -90,22 +90,22 @@ Transcription transcribe(const dsp::tools::AudioFile& audio, const TranscribeOpt
   detector.load_model(options.model_path);
   detector.load_render_model(options.render_model_path);
   detector.load_confirm_model(options.confirm_model_path);
-  MetalNamer namer;  // loaded before the long run, so that a bad file fails at once
-  if (options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty()) {
-    namer.load(options.metal_namer_path);
-    if (options.metal_namer == MetalNamerUse::KeepHiHats) detector.load_metal_namer(options.metal_namer_path);
-  }
-  NoteVerifier verifier;
-  if (options.verify_notes && !options.note_verifier_path.empty()) {
-    verifier.load(options.note_verifier_path);
-    detector.load_note_verifier(options.note_verifier_path);
-  }
   configure(detector, audio.sample_rate, options);
   const bool song = options.song_pass && detector.reports_candidates();
-  // Render names and verifies each note as it is decided, as the plugin's does; the song pass
-  // does so after itself, over the whole song.
-  detector.set_metal_namer(!song);
-  detector.set_note_verifier(!song);
+  // The song pass names and verifies its notes after itself, over the whole song; without it,
+  // Render does so as each note is decided, as the plugin's does. Read before the long run, so
+  // that a bad file fails at once.
+  MetalNamer namer;
+  NoteVerifier verifier;
+  const bool naming = options.metal_namer != MetalNamerUse::Off && !options.metal_namer_path.empty();
+  const bool verifying = options.verify_notes && !options.note_verifier_path.empty();
+  if (song) {
+    if (naming) namer.load(options.metal_namer_path);
+    if (verifying) verifier.load(options.note_verifier_path);
+  } else {
+    if (naming && options.metal_namer == MetalNamerUse::KeepHiHats) detector.load_metal_namer(options.metal_namer_path);
+    if (verifying) detector.load_note_verifier(options.note_verifier_path);
+  }
   // With the render model running, the live model gives the song pass a second opinion.
   const bool second_opinion = song && !options.model_path.empty() && !options.render_model_path.empty() &&
                               options.params[size_t(dsp::Param::Lookahead)] >= 0.5f;

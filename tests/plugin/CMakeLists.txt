@@ -58,6 +58,7 @@ vdrum_add_test(transcribe_metal_namer
   DEFINITIONS VDRUM_PLUGIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LABELS plugin)
 target_include_directories(transcribe_kick_template PRIVATE ${CMAKE_SOURCE_DIR}/tests/dsp)  # synth_kick.hpp
+target_include_directories(plugin_transcribe_cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/dsp)  # detector_run.hpp
 # The tests load what the build made: the bundle and the executable must exist first.
 add_dependencies(plugin_percussion_detect percussion_detect make_test_pattern)
 add_dependencies(plugin_transcribe_cli percussion_detect vdrum-transcribe make_test_pattern)

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "audio_file.hpp"
+#include "detector_run.hpp"
 #include "hit_network_frames.hpp"
 #include "metal_naming.hpp"
 #include "note_verification.hpp"
@@ -381,10 +382,7 @@ TEST_CASE("transcribe: Render's metal namer and note verifier give the whole rec
     const auto plain = notes_of_cli(file, "--no-song-pass --metal-namer off --note-verifier off"),
                heard = notes_of_cli(file, "--no-song-pass");
     const auto audio = dsp::tools::read_audio_file(material(file));
-    std::vector<float> mono(audio.frames(), 0.f);
-    for (const auto& ch : audio.channels)
-      for (size_t i = 0; i < mono.size(); ++i) mono[i] += ch[i] / float(audio.channels.size());
-    const std::vector<float> frames = transcribe::hit_network_frames(mono, audio.sample_rate);
+    const std::vector<float> frames = transcribe::hit_network_frames(dsp::test::mono_of(audio), audio.sample_rate);
     std::vector<transcribe::Candidate> notes;
     std::array<uint8_t, dsp::kDrumClassCount> class_notes{};
     std::array<bool, dsp::kDrumClassCount> enabled{};

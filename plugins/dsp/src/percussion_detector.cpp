@@ -20,18 +20,18 @@ namespace vdrum::dsp {
 namespace {
 constexpr int kBands = BandFrontend::kBandCount;
 // Frames of band energies and activations kept (power of two): the rise gate reads 8 frames
-// before an onset that is decided up to lookahead + 1 frames after it came in, Render's note
-// verifier up to kMaxVerifiedAfterHops after it.
+// before an onset that is decided up to lookahead + 1 frames after it came in, Render's metal
+// namer and note verifier up to kMaxHeardAfterHops after it.
 constexpr int kHistory = 128;
 // Render's metal namer and note verifier may hear this many frames after an onset: the note waits
 // for them (the latency port's maximum follows), and their bins must lie in the history then.
-constexpr int kMaxVerifiedAfterHops = 100;
+constexpr int kMaxHeardAfterHops = 100;
 constexpr size_t kMaxHeldHits = 512;  // notes decided that wait for them
 constexpr int kHiHatGroup = group_of(DrumClass::HiHatClosed), kCymbalGroup = group_of(DrumClass::Crash);
 // Frames heard whose network step waits for the next (Impl::decide_pending).
 constexpr int kPendingFrames = 2;
 static_assert(kHistory >= OnsetNetwork::kMaxLookaheadFrames + 2 + 8 + 2 + kPendingFrames - 1, "history shorter than the decision's reach");
-static_assert(kHistory >= kMaxVerifiedAfterHops + kPendingFrames, "history shorter than the note verifier's reach");
+static_assert(kHistory >= kMaxHeardAfterHops + kPendingFrames, "history shorter than the metal namer's and note verifier's reach");
 // The rise gate compares an onset with the loudest of these frames before it (onset frame j):
 // j - 3 is the last whose window ends before the onset's hop.
 constexpr int kRiseFromHops = 8, kRiseToHops = 3;
@@ -224,11 +224,30 @@ struct PercussionDetector::Impl {
   bool naming() const { return hears_long(metal_namer, metal_namer_on); }
   bool verifying() const { return hears_long(note_verifier, note_verifier_on); }
   bool waiting() const { return naming() || verifying(); }
-  // Whether a verifier reads only frames the history holds when it is asked, at any look-ahead.
-  static bool fits(const HitNetwork& verifier) {
-    const auto [first, last] = verifier.reach();
+  // Whether a network reads only frames the history holds when it is asked, at any look-ahead.
+  static bool fits(const HitNetwork& network) {
+    const auto [first, last] = network.reach();
     const int asked_after = std::max(OnsetNetwork::kMaxLookaheadFrames + 1, last - 1);
-    return last <= kMaxVerifiedAfterHops && first >= asked_after - (kHistory - kPendingFrames);
+    return last <= kMaxHeardAfterHops && first >= asked_after - (kHistory - kPendingFrames);
+  }
+  // Not in the audio thread: reads the file into `into` (the metal namer or the note verifier,
+  // whose format it keeps), refused where its bins reach further than the history.
+  void load_hearing(HitNetwork& into, const std::string& path) {
+    if (path.empty()) return;
+    HitNetwork network(into.format());
+    network.load(path);
+    if (!fits(network))
+      throw std::runtime_error(std::string(network.format().what) + " " + path + ": its bins (frames " + std::to_string(network.reach().first) + " to " +
+                               std::to_string(network.reach().second) + " of the onset's) reach further than the detector keeps (" +
+                               std::to_string(kMaxHeardAfterHops) + " after it)");
+    into = std::move(network);
+    hearing_scratch.resize(std::max(hearing_scratch.size(), into.scratch_size()));
+    if (initialised) clear_state();  // Render's latency follows
+  }
+  void set_hearing(bool& flag, bool on) {
+    if (on == flag) return;
+    flag = on;
+    if (initialised) clear_state();
   }
   // A hit network's outputs for the onset in frame onset_frame, from the history (every frame it
   // reads has been heard), once per onset frame.
@@ -575,49 +594,13 @@ void PercussionDetector::load_confirm_model(const std::string& path) {
   if (d.initialised) d.make_confirmer();
 }
 
-namespace {
-// Reads a hit network for Render to run, refused where its bins reach further than the history.
-HitNetwork long_hearing_network(const HitNetworkFormat& format, const std::string& path, bool (*fits)(const HitNetwork&)) {
-  HitNetwork network(format);
-  network.load(path);
-  if (!fits(network))
-    throw std::runtime_error(std::string(format.what) + " " + path + ": its bins (frames " + std::to_string(network.reach().first) +
-                             " to " + std::to_string(network.reach().second) +
-                             " of the onset's) reach further than the detector keeps (" + std::to_string(kMaxVerifiedAfterHops) +
-                             " after it)");
-  return network;
-}
-}  // namespace
+void PercussionDetector::load_metal_namer(const std::string& path) { impl_->load_hearing(impl_->metal_namer, path); }
 
-void PercussionDetector::load_metal_namer(const std::string& path) {
-  if (path.empty()) return;
-  Impl& d = *impl_;
-  d.metal_namer = long_hearing_network(kMetalNamerFormat, path, &Impl::fits);
-  d.hearing_scratch.resize(std::max(d.hearing_scratch.size(), d.metal_namer.scratch_size()));
-  if (d.initialised) d.clear_state();  // Render's latency follows
-}
+void PercussionDetector::load_note_verifier(const std::string& path) { impl_->load_hearing(impl_->note_verifier, path); }
 
-void PercussionDetector::load_note_verifier(const std::string& path) {
-  if (path.empty()) return;
-  Impl& d = *impl_;
-  d.note_verifier = long_hearing_network(kNoteVerifierFormat, path, &Impl::fits);
-  d.hearing_scratch.resize(std::max(d.hearing_scratch.size(), d.note_verifier.scratch_size()));
-  if (d.initialised) d.clear_state();
-}
+void PercussionDetector::set_metal_namer(bool on) { impl_->set_hearing(impl_->metal_namer_on, on); }
 
-void PercussionDetector::set_metal_namer(bool on) {
-  Impl& d = *impl_;
-  if (on == d.metal_namer_on) return;
-  d.metal_namer_on = on;
-  if (d.initialised) d.clear_state();
-}
-
-void PercussionDetector::set_note_verifier(bool on) {
-  Impl& d = *impl_;
-  if (on == d.note_verifier_on) return;
-  d.note_verifier_on = on;
-  if (d.initialised) d.clear_state();
-}
+void PercussionDetector::set_note_verifier(bool on) { impl_->set_hearing(impl_->note_verifier_on, on); }
 
 uint64_t PercussionDetector::unheard_notes() const { return impl_->unheard; }
 
@@ -688,7 +671,7 @@ uint32_t PercussionDetector::hop_frames() const { return impl_->hop; }
 
 uint32_t PercussionDetector::max_latency_frames(double sample_rate) {
   // Feature version 1's hop is the longest.
-  return uint32_t(std::max({OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops), kMaxVerifiedAfterHops})) *
+  return uint32_t(std::max({OnsetNetwork::kMaxLookaheadFrames + 2, int(kBaselineLatencyHops), kMaxHeardAfterHops})) *
          BandFrontend::hop_frames_for(sample_rate);
 }
 

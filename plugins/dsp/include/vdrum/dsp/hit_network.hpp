@@ -2,9 +2,9 @@
 // A small dense network that hears a note's onset and the frames around it: the front end's bands
 // (feature version 1) averaged over bins of time around the onset, less the loudest band of the
 // bin that holds it, then ReLU layers and one sigmoid per output. The onset networks hear at most
-// 70 ms of a hit; these hear 280 ms of it: vdrum-transcribe's metal namer and note verifier over
-// the whole song, and the detector's Render look-ahead runs the note verifier (note_verifier.hpp)
-// on each of its notes. One file format ("MAGIC 1", its bins, bands, norms and layers:
+// 70 ms of a hit; these hear 280 ms of it: the metal namer (metal_namer.hpp) and the note verifier
+// (note_verifier.hpp), which vdrum-transcribe runs over the whole song and the detector's Render
+// look-ahead on each of its notes. One file format ("MAGIC 1", its bins, bands, norms and layers:
 // plugins/dsp/model/README.md), each with its own first word and outputs.
 #include <algorithm>
 #include <array>
@@ -37,6 +37,7 @@ class HitNetwork {
   void load(const std::string& path);
   void parse(std::string_view text, const std::string& name);
   bool loaded() const { return !layers_.empty(); }
+  const HitNetworkFormat& format() const { return format_; }
   int bands() const { return bands_; }
   // The frames the bins read, relative to the onset's: [first, last).
   std::pair<int, int> reach() const;
