@@ -5,6 +5,8 @@
 For every (song, kit) pair it writes, under OUT/<kit>/:
   <song>.drums.flac   the drum part alone (stereo, 44.1 kHz)
   <song>.mix.flac     the drum part with the song's other instruments
+  <song>.acc.flac     the song's other instruments alone, at their level in the mix (no drum
+                      is struck: every note made of it is false)
   <song>.tsv          ground truth: time_s, gm_note, velocity, class, of the notes the kit
                       sounds (a Hydrogen kit with no instrument for a note, nor for its
                       FALLBACK, stays silent there: BJA_Pacific has no high tom, so its
@@ -224,7 +226,19 @@ def render_pair(song, kit, out_dir, seed, stems=False):
         mics = render_mics(h2kit(kit), notes, m.length)
         sf.write(os.path.join(out_dir, song + ".mics.flac"), mics * (0.89 / max(np.abs(mics).max(), 1e-6)), SR, subtype="PCM_16")
     sf.write(os.path.join(out_dir, song + ".mix.flac"), mix * g, SR, subtype="PCM_16")
+    sf.write(os.path.join(out_dir, song + ".acc.flac"), acc * g, SR, subtype="PCM_16")
     write_truth(song, kit, out_dir, notes)
+
+
+def write_accompaniment(out_dir, song):
+    """<song>.acc.flac of a corpus rendered before it was written: the mix less the drums, exactly
+    the accompaniment at its level in the mix (both files hold the same drums, 16-bit)."""
+    path = os.path.join(out_dir, song + ".acc.flac")
+    if os.path.exists(path): return
+    mix, _ = sf.read(os.path.join(out_dir, song + ".mix.flac"), dtype="int16")
+    drums, _ = sf.read(os.path.join(out_dir, song + ".drums.flac"), dtype="int16")
+    acc = np.clip(mix.astype(np.int32) - drums.astype(np.int32), -32768, 32767).astype(np.int16)
+    sf.write(path, acc, SR, subtype="PCM_16")
 
 
 # Kits kept apart from development: the MuseScore soundfont and Hydrogen kits not in the dev split.
@@ -262,6 +276,7 @@ def main():
             done = os.path.exists(os.path.join(d, song + ".tsv"))
             if done and (not stems or kit in SF2 or os.path.exists(os.path.join(d, song + ".mics.flac"))):
                 write_truth(song, kit, d)  # a corpus rendered before the truth left silent notes out
+                write_accompaniment(d, song)
                 continue
             render_pair(song, kit, d, seed=i * 7919 + len(kit), stems=stems)
             print(kit, song, flush=True)

@@ -9,7 +9,9 @@ development), runs every file through
     latency allows 512 frames, and the whole-song pass over its weak peaks),
 scores both with vdrum-transcribe --score-pairs at 50 ms and 20 ms, and prints per-class F,
 F3/F5, the median timing error, the real-time factor, the worst block time against its
-budget and the allocations/frees/locks made inside run().
+budget and the allocations/frees/locks made inside run(). With the mixes it also runs both on
+each song's accompaniment alone (corpus.py's <song>.acc.flac: no drum is struck) and prints the
+notes they make of it per minute: guitars, bass, keys and voice must not become drum notes.
 
 usage: bench/run_bench.py [--build build] [--corpus ~/.cache/vdrum-bench/eval] [--out build/bench/results]
                           [--songs 8] [--skip-songs 0] [--kits K1,K2] [--parts drums,mix] [--presets] [--render] [--seed 1]
@@ -50,6 +52,28 @@ def commonest_confusions(table, most=3):
     """(class, other class, count) of a --confusion table's largest cells between two classes."""
     cells = [(c, d, n) for c, row in table.items() for d, n in row.items() if d != "nothing" and n > 0]
     return sorted(cells, key=lambda x: -x[2])[:most]
+
+
+def accompaniment_notes(split, corpus_dir, out, host, transcribe, env, preset_args, cli_args):
+    """Notes per minute, in all and per class, that the plugin (256-frame blocks) and vdrum-transcribe
+    make of the songs' accompaniments alone, run as the mixes are."""
+    counts = {tool: dict.fromkeys(["all"] + CLASSES, 0) for tool in ("plugin", "transcribe")}
+    seconds = 0.0
+    for kit in split["kits"]:
+        kdir = os.path.join(corpus_dir, kit.replace(" ", "_"))
+        for song in split["songs"]:
+            audio = os.path.join(kdir, song + ".acc.flac")
+            if not os.path.exists(audio): continue
+            odir = os.path.join(out, kit.replace(" ", "_"))
+            est = {"plugin": os.path.join(odir, f"{song}.acc.plugin.tsv"), "transcribe": os.path.join(odir, f"{song}.acc.transcribe.tsv")}
+            seconds += json.loads(run([host, audio, "-o", est["plugin"], "-b", "256"] + preset_args("mix"), env=env))["seconds"]
+            run([transcribe, audio, "--tsv", "-q", "-o", est["transcribe"]] + cli_args("mix"))
+            for tool, path in est.items():
+                for group, notes in zip(CLASSES, velocity_score.notes(path)):
+                    counts[tool][group] += len(notes); counts[tool]["all"] += len(notes)
+    if not seconds: return None
+    rates = {tool: {k: v * 60.0 / seconds for k, v in c.items()} for tool, c in counts.items()}
+    return dict(rates, minutes=seconds / 60.0)
 
 
 def main():
@@ -103,6 +127,13 @@ def main():
     split = wanted
 
     env = dict(os.environ, LV2_PATH=os.path.join(build, "lv2"))
+
+    def preset_args(part):  # the plugin host's
+        return (["-p", "Drum bus" if part == "drums" else "Full mix"] if a.presets else []) + (["-c", "lookahead", "1"] if a.render else [])
+
+    def cli_args(part):  # vdrum-transcribe's
+        return ((["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else []) +
+                (["--model", os.path.abspath(a.model)] if a.model else []))
     parts = a.parts.split(",")
     pairs = {(tool, part): [] for tool in ("plugin", "transcribe") for part in parts}
     worst = None
@@ -121,8 +152,7 @@ def main():
                 est_plugin = os.path.join(odir, f"{song}.{part}.plugin.tsv")
                 est_random = os.path.join(odir, f"{song}.{part}.plugin_random.tsv")
                 est_cli = os.path.join(odir, f"{song}.{part}.transcribe.tsv")
-                preset = (["-p", "Drum bus" if part == "drums" else "Full mix"] if a.presets else [])
-                preset += ["-c", "lookahead", "1"] if a.render else []
+                preset = preset_args(part)
                 s = json.loads(run([host, audio, "-o", est_plugin, "-b", "256"] + preset, env=env))
                 r = json.loads(run([host, audio, "-o", est_random, "-B", "8192", "-s", str(a.seed)] + preset, env=env))
                 if open(est_plugin).read() != open(est_random).read(): stats["random_block_mismatches"] += 1
@@ -138,8 +168,7 @@ def main():
                     worst = (audio, preset, s["worst_block_index"])
                 stats["preempted_blocks"] += s["preempted_blocks"]; stats["blocks"] += s["blocks"]
                 stats["latency_frames"] = s["latency_frames"]
-                cli_preset = (["--preset", "drum_bus" if part == "drums" else "full_mix"] if a.presets else [])
-                cli_preset += ["--model", os.path.abspath(a.model)] if a.model else []
+                cli_preset = cli_args(part)
                 c0 = child_cpu()
                 run([transcribe, audio, "--tsv", "-q", "-o", est_cli] + cli_preset)
                 stats["transcribe_cpu_s"] += child_cpu() - c0
@@ -148,11 +177,13 @@ def main():
                 pairs[("transcribe", part)].append(f"{ref}\t{est_cli}")
             print(f"  {kit} {song}", file=sys.stderr, flush=True)
 
+    acc_notes = accompaniment_notes(split, a.corpus, out, host, transcribe, env, preset_args, cli_args) if "mix" in parts else None
+
     if worst:  # a block that is slow again on a second run is the plugin's; one that is not, the machine's
         again = json.loads(run([host, worst[0], "-o", os.devnull, "-b", "256"] + worst[1], env=env))
         stats.update(worst_block_file=worst[0], worst_block_index=worst[2], worst_block_again_us=again["worst_unpreempted_block_us"],
                      worst_block_again_index=again["worst_block_index"])
-    results = {"split": split, "presets": a.presets, "stats": stats, "scores": {}}
+    results = {"split": split, "presets": a.presets, "stats": stats, "scores": {}, "accompaniment_notes_per_min": acc_notes}
     for (tool, part), rows in pairs.items():
         if not rows: continue
         pf = os.path.join(out, f"pairs.{tool}.{part}.tsv")
@@ -185,6 +216,11 @@ def main():
     print("\nvelocity: rank correlation with the reference's, median over the files whose reference velocities vary (files)")
     for key, sc in results["scores"].items():
         print(f"{key:<18}" + "".join(f"{c:>5} {v['median']:.2f} ({v['files']})" if v["files"] else f"{c:>5} -" for c, v in sc["velocity"].items()))
+    if acc_notes:
+        print(f"\nnotes per minute of the accompaniment alone ({acc_notes['minutes']:.1f} min, no drum struck; run as the mixes are)")
+        for tool in ("plugin", "transcribe"):
+            n = acc_notes[tool]
+            print(f"{tool:<18}{n['all']:>7.1f}  (" + "  ".join(f"{c} {n[c]:.1f}" for c in CLASSES) + ")")
     rt = stats["audio_s"] / stats["plugin_cpu_s"] if stats["plugin_cpu_s"] else 0
     rt_cli = stats["audio_s"] / stats["transcribe_cpu_s"] if stats["transcribe_cpu_s"] else 0
     print(f"\nplugin (lilv, 256-frame blocks): {rt:.0f}x real time on one core; latency {stats['latency_frames']} frames; "

@@ -35,10 +35,13 @@ def soft_targets(y):
     return s
 
 
-def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, noise_share=0.0, set_shares=None,
+def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, negative_shares=None, set_shares=None,
             pitch_semitones=0.0, mix_crops=0.0, pitch_above_hz=0.0):
+    """Endless (x, y, weighed) batches; weighed marks the crops of the negatives whose every frame
+    weighs what a frame near an onset does (train.py --negatives-weight)."""
     set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
+    negative_shares = negative_shares or {}
     neg = np.array([bool(i.get("negative")) for i in items])
     if neg.any():
         lengths_all, lengths = lengths, np.where(neg, 0.0, lengths)
@@ -54,8 +57,12 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
         for name, share in set_shares.items():
             mine = np.array([i.get("set") == name for i in items])
             prob[mine] = share * lengths[mine] / lengths[mine].sum()
-    if neg.any():  # render_noise.py's files get noise_share of the crops
-        prob = np.where(neg, noise_share * lengths_all / lengths_all[neg].sum(), (1 - noise_share) * prob)
+    if neg.any():  # each pool of negatives (render_noise.py's, render_accompaniment.py's) gets its share of the crops
+        prob = (1 - sum(negative_shares.values())) * np.where(neg, 0.0, prob)
+        for pool, share in negative_shares.items():
+            mine = np.array([i.get("negative") == pool for i in items])
+            prob[mine] = share * lengths_all[mine] / lengths_all[mine].sum()
+    weighed_crop = np.array([bool(i.get("weigh_every_frame")) for i in items])
     def crop(k):
         it = items[k]
         T = len(it["x"])
@@ -65,11 +72,12 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
         return (x, y) if len(x) == frames + reach and len(y) == frames else (None, None)
 
     while True:
-        xs, ys = [], []
+        xs, ys, ws = [], [], []
         for k in rng.choice(len(items), size=batch, p=prob):
             x, y = crop(k)
             if x is None:
                 continue
+            ws.append(weighed_crop[k])
             if mix_crops > 0 and rng.random() < mix_crops:
                 # Another crop sounding with it, up to 12 dB under it: drums of two kits struck
                 # together, one masking the other. Band energies add as powers.
@@ -90,7 +98,7 @@ def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0
             x = np.maximum(x + rng.uniform(-20, 8) + tilt, -120.0)
             xs.append(x)
             ys.append(y)
-        yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
+        yield torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys)), torch.from_numpy(np.array(ws, dtype=bool))
 
 
 def _mel(hz):
@@ -238,6 +246,11 @@ def main():
                     help="share of the training crops with a second crop laid over them (its hits labelled too)")
     ap.add_argument("--noise", default=None, help="render_noise.py's files: noise in which no drum is struck")
     ap.add_argument("--noise-share", type=float, default=0.05, help="share of the crops drawn from --noise")
+    ap.add_argument("--negatives", default=None,
+                    help="render_accompaniment.py's files: the dev songs' other instruments, in which no drum is struck")
+    ap.add_argument("--negatives-share", type=float, default=0.05, help="share of the crops drawn from --negatives")
+    ap.add_argument("--negatives-weight", type=float, default=1.0,
+                    help="every frame of a --negatives crop weighs this much in the loss (a frame near an onset weighs 21, any other 1)")
     ap.add_argument("--hold-songs", action="store_true",
                     help="also leave out every third dev song (load_corpus.held_songs); validate on those")
     ap.add_argument("--out", required=True)
@@ -262,8 +275,14 @@ def main():
         for it in more:
             it["augmented"], it["set"] = True, d
         items += more
-    if a.noise:
-        items += load_corpus.load_negatives(a.noise, a.tool, a.cache)
+    for it in load_corpus.load_negatives(a.noise, a.tool, a.cache) if a.noise else []:
+        it["negative"] = "noise"
+        items.append(it)
+    if a.negatives:
+        for it in load_corpus.load_negatives(a.negatives, a.tool, a.cache):
+            it["negative"], it["weigh_every_frame"] = "accompaniment", a.negatives_weight != 1.0
+            items.append(it)
+    negative_shares = {pool: share for pool, share, on in (("noise", a.noise_share, a.noise), ("accompaniment", a.negatives_share, a.negatives)) if on}
     val = load_corpus.load(a.corpus, val_kits, a.tool, a.cache) if val_kits else []
     if a.hold_songs:
         held = load_corpus.held_songs(split)
@@ -284,15 +303,17 @@ def main():
     counts = np.sum([i["y"].sum(0) for i in items], axis=0) + 1.0
     pos_weight = torch.from_numpy((2.0 * np.minimum((counts.max() / counts) ** a.rare_boost, 10.0)).astype(np.float32))
     print("positive weights", np.round(pos_weight.numpy(), 2).tolist(), flush=True)
-    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, a.noise_share, set_shares,
+    gen = batches(items, rng, 48, 256, net.reach, net.lookahead, a.aug_share, a.eq_db, negative_shares, set_shares,
                   a.pitch_semitones, a.mix_crops, a.pitch_above_hz)
     t0 = time.time()
     for step in range(a.steps):
-        x, y = next(gen)
+        x, y, weighed = next(gen)
         logits = net(x)
         # Frames near any onset weigh most: there the net must tell the drums apart.
         near = F.max_pool1d(y.amax(-1, keepdim=True).transpose(1, 2), 7, 1, 3).transpose(1, 2)
         w = 1.0 + 20.0 * (near > 0).float()
+        # An accompaniment alone has no drum onset to weigh, yet its attacks are where the net errs.
+        w = torch.where(weighed[:, None, None], torch.full_like(w, a.negatives_weight), w)
         loss_cls = (F.binary_cross_entropy_with_logits(logits, y, pos_weight=pos_weight, reduction="none") * w).mean()
         ug, unot = group_union_logp(logits)
         yg = torch.stack([y[..., g].amax(-1) for g in dataset.GROUPS], -1)

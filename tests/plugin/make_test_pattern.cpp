@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   try {
     vdrum::write_smf(dir + "/pattern_drums.mid", drums);
     vdrum::write_smf(dir + "/pattern_mix.mid", mix);
+    vdrum::write_smf(dir + "/pattern_acc.mid", acc);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_test_pattern: %s\n", e.what());
     return 1;

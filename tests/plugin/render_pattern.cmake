@@ -12,7 +12,7 @@ foreach(entry ${SOUNDFONTS})
   if(NOT EXISTS ${sf2})
     message(FATAL_ERROR "soundfont ${sf2} missing (Debian: fluid-soundfont-gm, timgm6mb-soundfont)")
   endif()
-  foreach(part drums mix)
+  foreach(part drums mix acc)
     foreach(rate 44100 48000)
       execute_process(COMMAND ${FLUIDSYNTH} -ni -q -g 0.5 -r ${rate} -F ${OUT}/${kit}_${part}_${rate}.wav ${sf2} ${OUT}/pattern_${part}.mid
                       RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)

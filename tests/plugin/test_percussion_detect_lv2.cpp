@@ -149,6 +149,27 @@ TEST_CASE("pattern: in a mix with piano bass and chords the drums are still foun
   CHECK(s.any.precision() >= 0.85);  // the piano must not turn into drum notes
 }
 
+TEST_CASE("pattern: the piano bass and chords alone give Render no note and Live few", "[plugin][accuracy]") {
+  // 40 bass notes and 20 three-note chords (make_test_pattern's accompaniment). Render hears
+  // 280 ms of each note and makes none of them. Live decides 9 ms into each onset, and a piano's
+  // attack there is taken for a kick or a snare: measured 2026-12-25, 31 notes (FluidR3) and 17
+  // (TimGM6mb), by default and with "Full mix" alike within 4. These ceilings guard against worse;
+  // the aim is none (held-out songs' accompaniments: bench/README.md).
+  const std::map<std::string, size_t> live_ceiling = {{"FluidR3", 34}, {"TimGM6mb", 20}};
+  for (const auto& [kit, ceiling] : live_ceiling) {
+    Lv2TestHost render(kRate);
+    render.set_control("lookahead", 1.f);
+    CHECK(render.run(pattern(kit, "acc"), fixed_blocks(256)).note_ons().empty());
+    for (const char* preset : {"", "Full mix"}) {
+      Lv2TestHost live(kRate);
+      if (*preset) live.apply_preset(preset);
+      const size_t notes = live.run(pattern(kit, "acc"), fixed_blocks(256)).note_ons().size();
+      INFO(kit << " Live " << preset << ": " << notes << " notes");
+      CHECK(notes <= ceiling);
+    }
+  }
+}
+
 TEST_CASE("pattern: at 48 kHz the notes are as good", "[plugin][accuracy]") {
   Lv2TestHost host(48000.0);
   const RunResult r = host.run(pattern("FluidR3", "drums", 48000), fixed_blocks(256));
