@@ -13,7 +13,7 @@ is below plugins/transcribe/note_verifier.hpp's threshold. The file is a hit net
 
 usage: train_note_verifier.py OUT.txt --corpus DIR [--corpus DIR ...] [--transcriber build/bin/vdrum-transcribe]
                               [--tool build/bin/vdrum-dsp-features] [--cache DIR] [--steps N] [--hidden N] [--seed S]
-                              [--live] [--exclude-source DEV_KIT] [--examples-only]
+                              [--live] [--exclude-source DEV_KIT] [--examples-only] [--negatives DIR [--negatives-repeat N]]
 Each corpus is a render_kits.py corpus (kits made from the dev kits only). The transcriber's notes
 are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes).
 """
@@ -93,8 +93,28 @@ def load_examples(corpora, transcriber, tool, cache, live=False, exclude_source=
     return np.array(xs, np.float32), np.array(ys, np.float32)
 
 
+def negative_examples(negatives_dir, transcriber, tool, cache):
+    """Every note the transcriber writes for render_accompaniment.py's files, where no drum is struck:
+    all five targets 0. The notes are kept in negatives_dir/verifier_notes/."""
+    notes_dir = os.path.join(negatives_dir, "verifier_notes")
+    os.makedirs(notes_dir, exist_ok=True)
+    xs = []
+    for name in sorted(os.listdir(negatives_dir)):
+        if not name.endswith(".flac"):
+            continue
+        audio = os.path.join(negatives_dir, name)
+        notes = transcribed(transcriber, audio, os.path.join(notes_dir, name[:-5] + ".tsv"))
+        feats = dataset.features(tool, audio, cache) if notes else None
+        xs += [namer.pooled(feats, namer.frame_of(t)) for t, _ in notes]
+    return np.array(xs, np.float32).reshape(len(xs), -1), np.zeros((len(xs), 5), np.float32)
+
+
 def train(a):
     x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache, a.live, a.exclude_source)
+    if a.negatives:
+        nx, ny = negative_examples(a.negatives, a.transcriber, a.tool, a.cache)
+        print(f"{len(nx)} notes of the accompaniments alone, each {a.negatives_repeat} times", flush=True)
+        x, y = np.concatenate([x] + [nx] * a.negatives_repeat), np.concatenate([y] + [ny] * a.negatives_repeat)
     print(f"{len(x)} notes; the share of them where each group (KD SD HH TT CY) sounds:", np.round(y.mean(0), 3), flush=True)
     if a.examples_only:
         return
@@ -115,10 +135,15 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--live", action="store_true", help="the live verifier: the plugin's Live notes, heard as they are decided")
     ap.add_argument("--examples-only", action="store_true", help="transcribe and cache, train nothing")
+    ap.add_argument("--negatives", metavar="DIR",
+                    help="render_accompaniment.py's files: every note the transcriber writes there is false (not with --live)")
+    ap.add_argument("--negatives-repeat", type=int, default=1, help="each --negatives note counts this many times")
     ap.add_argument("--exclude-source", metavar="DEV_KIT",
                     help="learn only from the kits with no piece of this dev kit: its own songs (render_corpus.py --only DEV_KIT) "
                          "are then a kit the verifier never heard")
     a = ap.parse_args()
+    if a.negatives and a.live:
+        ap.error("--negatives are the offline transcriber's notes, not Live's")
     dataset.FEATURE_VERSION = 1
     train(a)
 
