@@ -6,8 +6,8 @@
 # or plugins/dsp/model/metal_namer.txt (namer: vdrum-transcribe's metal namer, about 15 minutes on 2
 # cores: 8 to render its 600 kits, 3 for their features, 4 to train).
 # or plugins/dsp/model/note_verifier.txt (verifier: vdrum-transcribe's note verifier, after the namer:
-# its 600 kits and 300 more with hand percussion, the transcriber over all of them, then training;
-# 19 minutes on 2 cores once the namer's kits are rendered).
+# its 600 kits and 300 more with hand percussion, and the dev songs' accompaniments alone, the
+# transcriber over all of them, then training; 21 minutes on 2 cores once the namer's kits are rendered).
 # usage: scripts/train/train_all.sh [BUILD_DIR] [WORK_DIR] [live|offline|namer|verifier]   (from the repository root)
 # Needs: python3-torch python3-scipy python3-numpy python3-soundfile python3-mido python3-mir-eval
 #        fluidsynth fluid-soundfont-gm timgm6mb-soundfont hydrogen-drumkits openttd-openmsx
@@ -58,9 +58,12 @@ if [ "$VARIANT" = verifier ]; then  # scripts/train/README.md, "The note verifie
   FIRST=$!
   nice $PY "$T/render_kits.py" "$WORK/vd-met3b" --first 10150 --kits 150 --fills --seed 71 --wide --wide-metals --rides --hand-percussion
   wait $FIRST
+  # Every note the transcriber writes on the dev songs' accompaniments alone is false (since 2026-12-25).
+  nice $PY "$T/render_accompaniment.py" "$WORK/vd-accneg"
   $PY "$T/train_note_verifier.py" "$ROOT/plugins/dsp/model/note_verifier.txt" --transcriber "$BUILD/bin/vdrum-transcribe" \
     --tool "$BUILD/bin/vdrum-dsp-features" --cache "$WORK/vdrum-features" \
-    --corpus "$WORK/vd-met1" --corpus "$WORK/vd-met2" --corpus "$WORK/vd-met3" --corpus "$WORK/vd-met3b"
+    --corpus "$WORK/vd-met1" --corpus "$WORK/vd-met2" --corpus "$WORK/vd-met3" --corpus "$WORK/vd-met3b" \
+    --negatives "$WORK/vd-accneg" --negatives-repeat 4
   exit 0
 fi
 case "$VARIANT" in
