@@ -72,13 +72,15 @@ case "$VARIANT" in
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         # Since 2026-12-24 the kick's gate reads the low-passed peak, quiet in 40 bursts of each level.
         QUIET="--kick-lowpass-ms 30" QUIET_BURSTS=40
-        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4 ;;  # 0.4 since 2026-12-22 (0.25 before)
+        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4  # 0.4 since 2026-12-22 (0.25 before)
+        # Since 2026-12-25 the dev songs' accompaniments alone, where no drum is struck, a tenth of the crops.
+        NEGATIVES="--negatives $WORK/vd-accneg --negatives-share 0.1 --negatives-weight 8" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
            MODEL=onset_net_offline.txt EXAMPLE=net_example_offline.txt TAG=${RUN_TAG:-vd-offline} MEMBERS=${OFFLINE_MEMBERS:-"2:1 1:1"}
            AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.25 STEPS=3000  # vd-aug4 since 2026-12-21: unseen hi-hats
            # The toms' threshold and gate from the val kits' tom fills as well (2026-12-22); the other groups' from the folds.
            SHIP="--val-kits $WORK/vd-val --val-kits $WORK/vd-val2 --val-kits-for TT --transcribe $BUILD/bin/vdrum-transcribe"
-           QUIET="" QUIET_BURSTS=${NOISE_BURSTS:-10} ;;
+           QUIET="" QUIET_BURSTS=${NOISE_BURSTS:-10} NEGATIVES="" ;;
   *) echo "train_all.sh: unknown variant '$VARIANT' (live, offline, namer or verifier)" >&2; exit 2 ;;
 esac
 cmake --build "$BUILD" --target vdrum-dsp-features vdrum-transcribe -j2
@@ -103,6 +105,8 @@ nice $PY "$T/render_kits.py" "$WORK/vd-val" --first 2000 --kits 60 --fills --see
 nice $PY "$T/render_kits.py" "$WORK/vd-val2" --first 3000 --kits 60 --fills --seed 43 --wide
 # Steady noise in which no drum is struck (RECIPE_ARGS' --noise).
 nice $PY "$T/render_noise.py" "$WORK/vd-noise"
+# The dev songs' accompaniments alone (the live variant's NEGATIVES).
+nice $PY "$T/render_accompaniment.py" "$WORK/vd-accneg"
 AUG="$(for d in $AUG_SETS; do echo -n " --aug $WORK/$d"; done) --aug-share $AUG_SHARE"
 # Warm the feature cache once per version, so the parallel runs below only read it.
 for F in $VERSIONS; do
@@ -112,7 +116,7 @@ load_corpus.load('$WORK/vd-corpus', k, '$TOOL', '$WORK/vd-feat'); load_corpus.lo
 done
 # Both shipped models since 2026-12-24: the crops pitch-shifted above 150 Hz, and steady noise.
 RECIPE_ARGS=${RECIPE_ARGS-"--pitch-semitones 3 --pitch-above-hz 150 --noise $WORK/vd-noise --noise-share 0.05"}
-COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 $RECIPE_ARGS ${TRAIN_ARGS:-}"
+COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 $RECIPE_ARGS $NEGATIVES ${TRAIN_ARGS:-}"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
 # trains on all of it. Two at a time: each run holds about 8 GB of features.

@@ -151,11 +151,12 @@ TEST_CASE("pattern: in a mix with piano bass and chords the drums are still foun
 
 TEST_CASE("pattern: the piano bass and chords alone give Render no note and Live few", "[plugin][accuracy]") {
   // 40 bass notes and 20 three-note chords (make_test_pattern's accompaniment). Render hears
-  // 280 ms of each note and makes none of them. Live decides 9 ms into each onset, and a piano's
-  // attack there is taken for a kick or a snare: measured 2026-12-25, 31 notes (FluidR3) and 17
-  // (TimGM6mb), by default and with "Full mix" alike within 4. These ceilings guard against worse;
-  // the aim is none (held-out songs' accompaniments: bench/README.md).
-  const std::map<std::string, size_t> live_ceiling = {{"FluidR3", 34}, {"TimGM6mb", 20}};
+  // 280 ms of each note and makes none of them. Live decides 9 ms into each onset, where a piano's
+  // attack may pass for a kick or a snare: 31 notes (FluidR3) and 17 (TimGM6mb) with the live model
+  // shipped until 2026-12-25, 6 and 7 with the one trained on the dev songs' accompaniments alone
+  // (by default and with "Full mix" alike within 1). These ceilings guard against worse; the aim
+  // is none (held-out songs' accompaniments: bench/README.md).
+  const std::map<std::string, size_t> live_ceiling = {{"FluidR3", 8}, {"TimGM6mb", 9}};
   for (const auto& [kit, ceiling] : live_ceiling) {
     Lv2TestHost render(kRate);
     render.set_control("lookahead", 1.f);
