@@ -37,8 +37,8 @@ def soft_targets(y):
 
 def batches(items, rng, batch, frames, reach, lookahead, aug_share=None, eq_db=0.0, negative_shares=None, set_shares=None,
             pitch_semitones=0.0, mix_crops=0.0, pitch_above_hz=0.0):
-    """Endless (x, y, weighed) batches; weighed marks the crops of the negatives whose every frame
-    weighs what a frame near an onset does (train.py --negatives-weight)."""
+    """Endless (x, y, weighed) batches; weighed marks the crops (of --negatives) whose every frame
+    weighs --negatives-weight in the loss."""
     set_shares = set_shares or {}
     lengths = np.array([len(i["x"]) for i in items], dtype=np.float64)
     negative_shares = negative_shares or {}

@@ -17,7 +17,7 @@ namespace vdrum::test {
 
 inline std::string material(const std::string& name) { return std::string(VDRUM_TEST_MATERIAL_DIR) + "/" + name; }
 
-// kit: FluidR3 or TimGM6mb; part: drums or mix; rate: 44100 or 48000.
+// kit: FluidR3 or TimGM6mb; part: drums, mix or acc (the mix's piano alone); rate: 44100 or 48000.
 inline dsp::tools::AudioFile pattern_audio(const std::string& kit = "FluidR3", const std::string& part = "drums",
                                        int rate = 44100) {
   return dsp::tools::read_audio_file(material(kit + "_" + part + "_" + std::to_string(rate) + ".wav"));
