@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -44,6 +45,21 @@ std::vector<AbsHit> run(PercussionDetector& det, const std::vector<float>& audio
 }
 inline std::vector<AbsHit> run_fixed(PercussionDetector& det, const std::vector<float>& audio, uint32_t block) {
   return run(det, audio, [block] { return block; });
+}
+
+// Blocks of 1, 64, 1000 and 8192 frames, and of random sizes up to 8192, each from a reset, give
+// `expected`.
+inline void check_any_block_size(PercussionDetector& det, const std::vector<float>& audio, const std::vector<AbsHit>& expected,
+                                 unsigned seed) {
+  for (const uint32_t block : {1u, 64u, 1000u, 8192u}) {
+    CAPTURE(block);
+    det.reset();
+    CHECK(run_fixed(det, audio, block) == expected);
+  }
+  det.reset();
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<uint32_t> sizes(1, 8192);
+  CHECK(run(det, audio, [&] { return sizes(rng); }) == expected);
 }
 
 // A copy of the model file at `path` with `edit` applied to its text, in the temporary directory.

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <random>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -24,6 +23,7 @@
 
 using namespace vdrum::dsp;
 using vdrum::dsp::test::AbsHit;
+using vdrum::dsp::test::check_any_block_size;
 using vdrum::dsp::test::edited_model;
 using vdrum::dsp::test::mono_of;
 using vdrum::dsp::test::PlacedHit;
@@ -256,14 +256,7 @@ TEST_CASE("hits do not depend on the block size", "[dsp]") {
     det.init(44100);
     const auto base = run_fixed(det, audio, 256);
     REQUIRE(base.size() > 20);
-    for (uint32_t block : {1u, 64u, 1000u, 8192u}) {
-      det.reset();
-      CHECK(run_fixed(det, audio, block) == base);
-    }
-    det.reset();
-    std::mt19937 rng(7);
-    std::uniform_int_distribution<uint32_t> dist(1, 8192);
-    CHECK(run(det, audio, [&] { return dist(rng); }) == base);
+    check_any_block_size(det, audio, base, 7);
   }
 }
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,8 +22,8 @@
 
 using namespace vdrum::dsp;
 using vdrum::dsp::test::AbsHit;
+using vdrum::dsp::test::check_any_block_size;
 using vdrum::dsp::test::mono_of;
-using vdrum::dsp::test::run;
 using vdrum::dsp::test::run_fixed;
 
 namespace {
@@ -124,15 +123,7 @@ TEST_CASE("Render's note verifier: the notes it keeps are those it keeps over th
   }
   CHECK(kept == later(expected, int64_t(latency) - int64_t(latency_alone)));
 
-  for (const uint32_t block : {1u, 64u, 1000u, 8192u}) {
-    CAPTURE(block);
-    det.reset();
-    CHECK(run_fixed(det, audio, block) == kept);
-  }
-  det.reset();
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<uint32_t> sizes(1, 8192);
-  CHECK(run(det, audio, [&] { return sizes(rng); }) == kept);
+  check_any_block_size(det, audio, kept, 11);
 }
 
 TEST_CASE("Render's note verifier: one that hears no snare drops every snare and delays nothing else, Render only", "[dsp]") {

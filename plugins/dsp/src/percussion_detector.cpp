@@ -260,9 +260,10 @@ struct PercussionDetector::Impl {
     }
     return out;
   }
+  uint8_t note_of(int cls) const { return uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)); }
   void name_as(HeldHit& h, DrumClass cls) const {
     h.hit.drum = cls;
-    h.hit.note = uint8_t(clampf(std::round(params[note_index(int(cls))]), 0.f, 127.f));
+    h.hit.note = note_of(int(cls));
   }
   // After frame f: the held notes of each onset whose frames have all been heard are named again by
   // the metal namer (the cymbals it adds beside hi-hats after them, as vdrum-transcribe orders
@@ -421,7 +422,7 @@ struct PercussionDetector::Impl {
     if (onset_sample - last_onset[cls] < min_gap) return;
     last_onset[cls] = onset_sample;
     const uint64_t due = uint64_t(onset_sample) + latency();
-    DrumHit h{0, static_cast<DrumClass>(cls), uint8_t(clampf(std::round(params[note_index(cls)]), 0.f, 127.f)), velocity, strength};
+    DrumHit h{0, static_cast<DrumClass>(cls), note_of(cls), velocity, strength};
     if (!waiting()) {
       if (!queue.push(due, h)) ++dropped;
     } else if (held_count == kMaxHeldHits) {
