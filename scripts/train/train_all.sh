@@ -33,6 +33,7 @@ VARIANT=${3:-live}
 # RECIPE_ARGS: the shipped recipe's train.py options (empty: the recipe before 2026-12-24);
 # TRAIN_ARGS: more train.py options for every run (a candidate recipe); RUN_TAG: another name
 # for the runs' files in WORK_DIR, so a candidate's networks do not overwrite the shipped recipe's;
+# LIVE_AUG_SETS: the live variant's augmented sets in WORK_DIR (a candidate's; rendered beforehand);
 # SHIP_ONLY=1: no rendering nor training, ship the runs already in WORK_DIR; SHIP_ARGS: more
 # ship.py options; NOISE_BURSTS: bursts of each level in ship.py's steady noise, and in
 # quiet_gates.py's for the offline variant (10 by default; the live one's quiet_gates.py takes 40).
@@ -72,7 +73,7 @@ case "$VARIANT" in
         SHIP="--max-latency 512 --val-kits $WORK/vd-val --val-kits $WORK/vd-val2"  # the issue's live budget at 44.1 kHz; kits no network heard
         # Since 2026-12-24 the kick's gate reads the low-passed peak, quiet in 40 bursts of each level.
         QUIET="--kick-lowpass-ms 30" QUIET_BURSTS=40
-        AUG_SETS="vd-aug vd-aug2 vd-aug3 vd-aug4" AUG_SHARE=0.4  # 0.4 since 2026-12-22 (0.25 before)
+        AUG_SETS=${LIVE_AUG_SETS:-"vd-aug vd-aug2 vd-aug3 vd-aug4"} AUG_SHARE=0.4  # 0.4 since 2026-12-22 (0.25 before)
         # Since 2026-12-25 the dev songs' accompaniments alone, where no drum is struck, a tenth of the crops.
         NEGATIVES="--negatives $WORK/vd-accneg --negatives-share 0.1 --negatives-weight 8" ;;
   offline) NET="--lookahead 24 --arch 48x5x1,48x3x2,48x3x4,48x3x8,48x3x16" PICKER=peak
