@@ -120,16 +120,19 @@ RECIPE_ARGS=${RECIPE_ARGS-"--pitch-semitones 3 --pitch-above-hz 150 --noise $WOR
 COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns $AUG --tool $TOOL --cache $WORK/vd-feat --steps $STEPS --threads 1 --rare-boost 0.5 --eq-db 10 $RECIPE_ARGS $NEGATIVES ${TRAIN_ARGS:-}"
 # Three leave-one-kit-out folds (a soundfont and two sampled kits) choose thresholds and
 # timing; each fold leaves out every augmented kit made with its kit. The final network
-# trains on all of it. Two at a time: each run holds about 8 GB of features.
+# trains on all of it. Two at a time: each run holds about 8 GB of features. RUNS_AT_ONCE=1
+# runs them one after the other, where two runs' features do not fit in memory (the same runs:
+# each is single-threaded and seeded).
 # A member's files: $WORK/$TAG-v$F-{fold-KIT,final}-s$S.txt(.pt).
+train_run() { if [ "${RUNS_AT_ONCE:-2}" = 1 ]; then nice $PY "$T/train.py" "$@"; else nice $PY "$T/train.py" "$@" & fi; }
 for M in $MEMBERS; do
   F=${M%%:*} S=${M#*:}
   RUN="$WORK/$TAG-v$F"
-  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit ColomboAcousticDrumkit --out "$RUN-fold-ColomboAcousticDrumkit-s$S.txt" &
-  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit TimGM6mb --out "$RUN-fold-TimGM6mb-s$S.txt" &
+  train_run $COMMON --feature-version $F --seed $S --val-kit ColomboAcousticDrumkit --out "$RUN-fold-ColomboAcousticDrumkit-s$S.txt"
+  train_run $COMMON --feature-version $F --seed $S --val-kit TimGM6mb --out "$RUN-fold-TimGM6mb-s$S.txt"
   wait
-  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --val-kit Audiophob --out "$RUN-fold-Audiophob-s$S.txt" &
-  nice $PY "$T/train.py" $COMMON --feature-version $F --seed $S --out "$RUN-final-s$S.txt" &
+  train_run $COMMON --feature-version $F --seed $S --val-kit Audiophob --out "$RUN-fold-Audiophob-s$S.txt"
+  train_run $COMMON --feature-version $F --seed $S --out "$RUN-final-s$S.txt"
   wait
 done
 fi
