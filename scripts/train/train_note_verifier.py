@@ -14,8 +14,10 @@ is below plugins/transcribe/note_verifier.hpp's threshold. The file is a hit net
 usage: train_note_verifier.py OUT.txt --corpus DIR [--corpus DIR ...] [--transcriber build/bin/vdrum-transcribe]
                               [--tool build/bin/vdrum-dsp-features] [--cache DIR] [--steps N] [--hidden N] [--seed S]
                               [--live] [--exclude-source DEV_KIT] [--examples-only] [--negatives DIR [--negatives-repeat N]]
+                              [--notes NAME]
 Each corpus is a render_kits.py corpus (kits made from the dev kits only). The transcriber's notes
-are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes).
+are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes, or give a candidate
+transcriber's notes another NAME).
 """
 import argparse
 import concurrent.futures
@@ -56,9 +58,9 @@ def transcribed(transcriber, audio, out, live=False):
     return notes
 
 
-def clip_examples(clip, transcriber, tool, cache, live=False):
+def clip_examples(clip, transcriber, tool, cache, live=False, notes_name=None):
     kit, tsv, audio, part, playable = clip
-    notes_dir = os.path.join(os.path.dirname(os.path.dirname(tsv)), "live_verifier_notes" if live else "verifier_notes")
+    notes_dir = os.path.join(os.path.dirname(os.path.dirname(tsv)), notes_name or ("live_verifier_notes" if live else "verifier_notes"))
     os.makedirs(notes_dir, exist_ok=True)
     name = f"{kit}.{os.path.basename(tsv)[:-4]}.{part}.tsv"
     notes = transcribed(transcriber, audio, os.path.join(notes_dir, name), live)
@@ -79,7 +81,7 @@ def kit_sources(corpus):
     return {k: {v["source"] for v in r.values() if isinstance(v, dict) and "source" in v} for k, r in recipes.items()}
 
 
-def load_examples(corpora, transcriber, tool, cache, live=False, exclude_source=None):
+def load_examples(corpora, transcriber, tool, cache, live=False, exclude_source=None, notes_name=None):
     clips = []
     for corpus in corpora:
         sources = kit_sources(corpus)
@@ -87,16 +89,16 @@ def load_examples(corpora, transcriber, tool, cache, live=False, exclude_source=
     xs, ys = [], []
     # Two at a time (the transcriber, then the features); the examples in the clips' order.
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        for x, y in pool.map(lambda c: clip_examples(c, transcriber, tool, cache, live), clips):
+        for x, y in pool.map(lambda c: clip_examples(c, transcriber, tool, cache, live, notes_name), clips):
             xs += x
             ys += y
     return np.array(xs, np.float32), np.array(ys, np.float32)
 
 
-def negative_examples(negatives_dir, transcriber, tool, cache):
+def negative_examples(negatives_dir, transcriber, tool, cache, notes_name=None):
     """Every note the transcriber writes for render_accompaniment.py's files, where no drum is struck:
-    all five targets 0. The notes are kept in negatives_dir/verifier_notes/."""
-    notes_dir = os.path.join(negatives_dir, "verifier_notes")
+    all five targets 0. The notes are kept in negatives_dir/verifier_notes/ (or notes_name)."""
+    notes_dir = os.path.join(negatives_dir, notes_name or "verifier_notes")
     os.makedirs(notes_dir, exist_ok=True)
     xs = []
     for name in sorted(os.listdir(negatives_dir)):
@@ -110,9 +112,9 @@ def negative_examples(negatives_dir, transcriber, tool, cache):
 
 
 def train(a):
-    x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache, a.live, a.exclude_source)
+    x, y = load_examples(a.corpus, a.transcriber, a.tool, a.cache, a.live, a.exclude_source, a.notes)
     if a.negatives:
-        nx, ny = negative_examples(a.negatives, a.transcriber, a.tool, a.cache)
+        nx, ny = negative_examples(a.negatives, a.transcriber, a.tool, a.cache, a.notes)
         print(f"{len(nx)} notes of the accompaniments alone, each {a.negatives_repeat} times", flush=True)
         x, y = np.concatenate([x] + [nx] * a.negatives_repeat), np.concatenate([y] + [ny] * a.negatives_repeat)
     print(f"{len(x)} notes; the share of them where each group (KD SD HH TT CY) sounds:", np.round(y.mean(0), 3), flush=True)
@@ -135,6 +137,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--live", action="store_true", help="the live verifier: the plugin's Live notes, heard as they are decided")
     ap.add_argument("--examples-only", action="store_true", help="transcribe and cache, train nothing")
+    ap.add_argument("--notes", metavar="NAME", help="each corpus's subdirectory for the transcriber's notes "
+                    "(verifier_notes, live_verifier_notes with --live): another for a candidate transcriber")
     ap.add_argument("--negatives", metavar="DIR",
                     help="render_accompaniment.py's files: every note the transcriber writes there is false (not with --live)")
     ap.add_argument("--negatives-repeat", type=int, default=1, help="each --negatives note counts this many times")
