@@ -61,10 +61,15 @@ if [ "$VARIANT" = verifier ]; then  # scripts/train/README.md, "The note verifie
   wait $FIRST
   # Every note the transcriber writes on the dev songs' accompaniments alone is false (since 2026-12-25).
   nice $PY "$T/render_accompaniment.py" "$WORK/vd-accneg"
+  # The transcriber's notes are cached under a digest of the models it runs with its verifier off,
+  # so notes of a model trained since are never reused.
+  BUNDLE="$BUILD/lv2/percussion-detect.lv2"
+  NOTES=verifier_notes-$(for f in onset_net onset_net_offline onset_net_confirm metal_namer; do
+    [ ! -f "$BUNDLE/$f.txt" ] || cat "$BUNDLE/$f.txt"; done | sha1sum | cut -c1-12)
   $PY "$T/train_note_verifier.py" "$ROOT/plugins/dsp/model/note_verifier.txt" --transcriber "$BUILD/bin/vdrum-transcribe" \
     --tool "$BUILD/bin/vdrum-dsp-features" --cache "$WORK/vdrum-features" \
     --corpus "$WORK/vd-met1" --corpus "$WORK/vd-met2" --corpus "$WORK/vd-met3" --corpus "$WORK/vd-met3b" \
-    --negatives "$WORK/vd-accneg" --negatives-repeat 4
+    --negatives "$WORK/vd-accneg" --negatives-repeat 4 --notes "$NOTES"
   exit 0
 fi
 case "$VARIANT" in
