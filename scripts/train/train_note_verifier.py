@@ -17,7 +17,7 @@ usage: train_note_verifier.py OUT.txt --corpus DIR [--corpus DIR ...] [--transcr
                               [--notes NAME]
 Each corpus is a render_kits.py corpus (kits made from the dev kits only). The transcriber's notes
 are kept in CORPUS/verifier_notes/ (delete them when the transcriber changes, or give a candidate
-transcriber's notes another NAME).
+transcriber's notes another NAME; train_all.sh names them after a digest of the models).
 """
 import argparse
 import concurrent.futures
