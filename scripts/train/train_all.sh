@@ -129,7 +129,7 @@ COMMON="$NET --picker $PICKER --corpus $WORK/vd-corpus --extra $WORK/vd-patterns
 # runs them one after the other, where two runs' features do not fit in memory (the same runs:
 # each is single-threaded and seeded).
 # A member's files: $WORK/$TAG-v$F-{fold-KIT,final}-s$S.txt(.pt).
-train_run() { if [ "${RUNS_AT_ONCE:-2}" = 1 ]; then nice $PY "$T/train.py" "$@"; else nice $PY "$T/train.py" "$@" & fi; }
+train_run() { nice $PY "$T/train.py" "$@" & if [ "${RUNS_AT_ONCE:-2}" = 1 ]; then wait $!; fi; }
 for M in $MEMBERS; do
   F=${M%%:*} S=${M#*:}
   RUN="$WORK/$TAG-v$F"
